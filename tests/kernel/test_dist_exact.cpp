@@ -261,31 +261,34 @@ void checkSegmentSegment(SegSet set) {
     ::testing::Test::RecordProperty(tag + "_max_point_err_epsL", fmt(maxPointErr));
 }
 
-TEST(DistExactSegmentSegment, GenericDouble) { checkSegmentSegment<double>(Generic); }
-TEST(DistExactSegmentSegment, GenericLongDouble) { checkSegmentSegment<long double>(Generic); }
-TEST(DistExactSegmentSegment, NearParallelDouble) { checkSegmentSegment<double>(NearParallel); }
-TEST(DistExactSegmentSegment, NearParallelLongDouble) { checkSegmentSegment<long double>(NearParallel); }
-TEST(DistExactSegmentSegment, ParallelCollinearDouble) { checkSegmentSegment<double>(ExactParallel); }
-TEST(DistExactSegmentSegment, ParallelCollinearLongDouble) { checkSegmentSegment<long double>(ExactParallel); }
-TEST(DistExactSegmentSegment, ZeroLengthDouble) { checkSegmentSegment<double>(Degenerate); }
-TEST(DistExactSegmentSegment, ZeroLengthLongDouble) { checkSegmentSegment<long double>(Degenerate); }
+// One test per set, both types: the exact reference of a set is computed once per process.
+TEST(DistExactSegmentSegment, Generic) {
+    checkSegmentSegment<double>(Generic);
+    checkSegmentSegment<long double>(Generic);
+}
+TEST(DistExactSegmentSegment, ParallelCollinear) {
+    checkSegmentSegment<double>(ExactParallel);
+    checkSegmentSegment<long double>(ExactParallel);
+}
+TEST(DistExactSegmentSegment, ZeroLength) {
+    checkSegmentSegment<double>(Degenerate);
+    checkSegmentSegment<long double>(Degenerate);
+}
 
-// The textbook clamp-and-resolve routine on the same near-parallel set: its error is recorded (for
-// doc/kernel.md), and it must be worse than the robust routine's bound there -- otherwise the
-// near-parallel set would not be exercising what it is meant to.
-TEST(DistExactSegmentSegment, TextbookNearParallelError) {
-    double maxRel = 0, maxRobustRel = 0;
+// The near-parallel set, and on it the textbook clamp-and-resolve routine: its error is recorded (for
+// doc/kernel.md), and it must exceed the robust routine's bound there -- otherwise the set would not
+// exercise what it is meant to.
+TEST(DistExactSegmentSegment, NearParallelAndTextbook) {
+    checkSegmentSegment<double>(NearParallel);
+    checkSegmentSegment<long double>(NearParallel);
+    double maxRel = 0;
     for (const SegCase& c : segCases(NearParallel)) {
         double s = 0, t = 0;
         const double d2 = textbook::segmentSegment(c.a0, c.a1, c.b0, c.b1, s, t);
         maxRel = std::max(maxRel, errorInEpsL(d2, c.ref.sqrDistance, c.L) * std::numeric_limits<double>::epsilon());
-        const double robust = distSegmentSegment(c.a0, c.a1, c.b0, c.b1).sqrDistance;
-        maxRobustRel = std::max(maxRobustRel, errorInEpsL(robust, c.ref.sqrDistance, c.L) * std::numeric_limits<double>::epsilon());
     }
     RecordProperty("textbook_near_parallel_max_err_over_L", fmt(maxRel));
-    RecordProperty("robust_near_parallel_max_err_over_L", fmt(maxRobustRel));
     EXPECT_GT(maxRel, kSegmentSegmentC * std::numeric_limits<double>::epsilon());
-    EXPECT_LE(maxRobustRel, kSegmentSegmentC * std::numeric_limits<double>::epsilon());
 }
 
 // ---- point-segment --------------------------------------------------------------------------------

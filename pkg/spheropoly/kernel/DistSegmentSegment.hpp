@@ -66,16 +66,11 @@ namespace detail {
 /// feature. lenSq = |d|^2, snapSq = featureRel^2 L^2.
 template <class Real>
 Feature snapSegmentParameter(Real& u, Real lenSq, Real snapSq) {
-    if (u * u * lenSq <= snapSq) {
-        u = Real(0);
-        return Feature::vertex(0);
-    }
     const Real rest = Real(1) - u;
-    if (rest * rest * lenSq <= snapSq) {
-        u = Real(1);
-        return Feature::vertex(1);
-    }
-    return Feature::edge(0);
+    const bool atStart = u * u * lenSq <= snapSq;
+    const bool atEnd = !atStart && rest * rest * lenSq <= snapSq;
+    u = atStart ? Real(0) : (atEnd ? Real(1) : u);
+    return atStart ? Feature::vertex(0) : (atEnd ? Feature::vertex(1) : Feature::edge(0));
 }
 
 template <class Real>
@@ -143,7 +138,7 @@ SegmentSegmentResult<Real> distSegmentSegment(const Vec3<Real>& a0, const Vec3<R
     const Real nn = n.squaredNorm();
     const Real c = d1.dot(r);  // a s~(0)
     const Real b = d1.dot(d2);
-    Real s, t;
+    Real s, t = Real(0);
     res.parallel = nn <= Tol::parallelSq(scaleSq) * std::max(a, e);
     if (res.parallel) {
         // Parallel (or so nearly parallel that the drift along the overlap is below parallelRel L):
@@ -159,45 +154,55 @@ SegmentSegmentResult<Real> distSegmentSegment(const Vec3<Real>& a0, const Vec3<R
         res.sLo = lo;
         res.sHi = hi;
     } else {
-        // Generic: locate the sign change of h over at most three pieces (header comment).
+        // Generic: locate the sign change of h over at most three pieces (header comment). Work with
+        // a h (a = |d1|^2 > 0, same signs) and with c(t) = c + t b = a s~(t), so that no division is
+        // needed to classify a piece: s* = 0 where c(t) <= 0, s* = 1 where c(t) >= a.
         const Real f = d2.dot(r);
-        const Real q = n.dot(d1.cross(r));  // a h at t = 0 on the interior piece
-        const Real sTilde0 = c / a;
-        const Real sTilde1 = (c + b) / a;
-        // Break points: where s~ crosses 0 or 1 strictly inside (0,1). The divisor s~1 - s~0 is at
-        // least as large as the numerator because the crossing is bracketed.
-        Real breaks[4] = {Real(0), Real(1), Real(1), Real(1)};  // piece k = [breaks[k], breaks[k+1]]
-        int count = 1;                                         // number of pieces
-        if (sTilde0 * sTilde1 < Real(0)) breaks[count++] = -sTilde0 / (sTilde1 - sTilde0);
-        if ((sTilde0 - Real(1)) * (sTilde1 - Real(1)) < Real(0)) breaks[count++] = (Real(1) - sTilde0) / (sTilde1 - sTilde0);
-        if (count == 3 && breaks[2] < breaks[1]) std::swap(breaks[1], breaks[2]);
-        // h at the piece boundaries. A break point always borders the interior piece, and there h is
-        // evaluated with the interior (cross-product) formula: near parallel, h is tiny at a break
-        // point (it lies in the flat valley of g) and only that formula resolves its sign; the
-        // clamped formulas carry a rounding noise of eps |d2| L, far larger than the value. The two
-        // ends t = 0 and t = 1 use the formula of their own piece.
-        auto hAt = [&](Real tau, Real sTildeTau) {
-            if (sTildeTau <= Real(0)) return f + tau * e;      // s* = 0
-            if (sTildeTau >= Real(1)) return f - b + tau * e;  // s* = 1
-            return (q + tau * nn) / a;                         // s* = s~ (interior of A)
+        const Real f1 = f - b;              // d2.(r - d1)
+        const Real q = n.dot(d1.cross(r));  // a h(0) on the interior piece
+        const Real c1 = c + b;              // c(1)
+        auto scaledH = [&](Real tau, Real cTau) {  // all three evaluated: a select, not a branch
+            const Real atStart = a * (f + tau * e);   // s* = 0
+            const Real atEnd = a * (f1 + tau * e);    // s* = 1
+            const Real interior = q + tau * nn;       // s* = s~ (interior of A)
+            return cTau <= Real(0) ? atStart : (cTau >= a ? atEnd : interior);
         };
-        Real h[4];
-        h[0] = hAt(Real(0), sTilde0);
-        for (int k = 1; k < count; ++k) h[k] = (q + breaks[k] * nn) / a;
-        h[count] = hAt(Real(1), sTilde1);
-        // g' is nondecreasing: the first piece whose right value is >= 0 holds the minimiser.
-        t = Real(1);
-        for (int k = 0; k < count; ++k) {
-            if (h[k] >= Real(0)) {
-                t = breaks[k];
-                break;
-            }
-            if (h[k + 1] > Real(0)) {  // h[k] < 0 < h[k+1]: the divisor exceeds |h[k]|
-                t = breaks[k] + (breaks[k + 1] - breaks[k]) * (-h[k] / (h[k + 1] - h[k]));
-                break;
+        const Real hStart = scaledH(Real(0), c);
+        const Real hEnd = scaledH(Real(1), c1);
+        if (hStart >= Real(0)) {
+            t = Real(0);  // g increases from t = 0
+        } else if (hEnd <= Real(0)) {
+            t = Real(1);  // g decreases up to t = 1
+        } else {
+            // The minimiser is inside (0,1). Break points: where c(t) crosses 0 or a strictly inside
+            // (0,1); the divisor b is at least as large as the numerator because the crossing is
+            // bracketed.
+            Real breaks[4] = {Real(0), Real(1), Real(1), Real(1)};  // piece k = [breaks[k], breaks[k+1]]
+            int count = 1;                                         // number of pieces
+            if (c * c1 < Real(0)) breaks[count++] = -c / b;
+            if ((c - a) * (c1 - a) < Real(0)) breaks[count++] = (a - c) / b;
+            if (count == 3 && breaks[2] < breaks[1]) std::swap(breaks[1], breaks[2]);
+            // h at the piece boundaries. A break point always borders the interior piece, and there
+            // h is evaluated with the interior (cross-product) formula: near parallel, h is tiny at a
+            // break point (it lies in the flat valley of g) and only that formula resolves its sign;
+            // the clamped formulas carry a rounding noise of about eps |d2| L, far larger than the
+            // value. The ends t = 0 and t = 1 use the formula of their own piece.
+            Real h[4];
+            h[0] = hStart;
+            for (int k = 1; k < count; ++k) h[k] = q + breaks[k] * nn;
+            h[count] = hEnd;
+            // g' is nondecreasing: the first piece whose right value is > 0 holds the minimiser;
+            // h[0] < 0 < h[count], so the loop always finds it.
+            for (int k = 0; k < count; ++k) {
+                if (h[k + 1] > Real(0)) {
+                    // h[k] < 0 < h[k+1] (or h[k] >= 0 at a break point: then t = breaks[k]);
+                    // the divisor exceeds |h[k]|.
+                    t = h[k] >= Real(0) ? breaks[k] : breaks[k] + (breaks[k + 1] - breaks[k]) * (-h[k] / (h[k + 1] - h[k]));
+                    break;
+                }
             }
         }
-        s = detail::clamp01(d1.dot(r + t * d2) / a);
+        s = detail::clamp01((c + t * b) / a);
         res.overlap = false;
     }
 
@@ -208,14 +213,13 @@ SegmentSegmentResult<Real> distSegmentSegment(const Vec3<Real>& a0, const Vec3<R
     if (!res.overlap) res.sLo = res.sHi = s;  // the interval is the representative alone
     res.s = s;
     res.t = t;
-    // Local closest points (relative to a0), exact vertices where snapped.
-    const Vec3<Real> localA = res.featureA.type == FeatureType::Vertex ? (s == Real(0) ? Vec3<Real>::Zero().eval() : d1)
-                                                                       : (s * d1).eval();
-    const Vec3<Real> localB = res.featureB.type == FeatureType::Vertex ? (t == Real(0) ? r : (b1 - a0).eval())
-                                                                       : (r + t * d2).eval();
-    res.sqrDistance = (localB - localA).squaredNorm();
-    res.closestA = res.featureA.type == FeatureType::Vertex ? (s == Real(0) ? a0 : a1) : (a0 + s * d1).eval();
-    res.closestB = res.featureB.type == FeatureType::Vertex ? (t == Real(0) ? b0 : b1) : (b0 + t * d2).eval();
+    // Residual in local coordinates: s = 0 or 1 gives A's vertex exactly (0 or d1), t = 0 gives b0
+    // exactly (r); t = 1 gives r + d2, one rounding (eps L) from b1 - a0.
+    res.sqrDistance = (r + t * d2 - s * d1).squaredNorm();
+    // Global closest points; a snapped vertex is returned exactly.
+    const bool endA = res.featureA == Feature::vertex(1), endB = res.featureB == Feature::vertex(1);
+    res.closestA = endA ? a1 : (a0 + s * d1).eval();
+    res.closestB = endB ? b1 : (b0 + t * d2).eval();
     return res;
 }
 
