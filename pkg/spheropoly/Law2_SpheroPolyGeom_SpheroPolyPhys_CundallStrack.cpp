@@ -1,0 +1,147 @@
+#include <pkg/spheropoly/Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.hpp>
+
+#include <core/Body.hpp>
+#include <core/Interaction.hpp>
+#include <core/Scene.hpp>
+#include <core/State.hpp>
+
+namespace yade {
+
+YADE_PLUGIN((Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack));
+CREATE_LOGGER(Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack);
+
+namespace {
+	Real spheroRadius(const Shape* s)
+	{
+		if (const auto* p = dynamic_cast<const SpheroPoly*>(s)) return p->radius;
+		if (const auto* q = dynamic_cast<const Sphere*>(s)) return q->radius;
+		return std::numeric_limits<Real>::infinity();
+	}
+}
+
+bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig, shared_ptr<IPhys>& ip, Interaction* I)
+{
+	SpheroPolyGeom& g  = static_cast<SpheroPolyGeom&>(*ig);
+	SpheroPolyPhys& ph = static_cast<SpheroPolyPhys&>(*ip);
+	const Body*     b1 = Body::byId(I->getId1(), scene).get();
+	const Body*     b2 = Body::byId(I->getId2(), scene).get();
+	const State&    s1 = *b1->state;
+	const State&    s2 = *b2->state;
+	const Real      dt = scene->dt;
+	const Vector3r  shift2   = scene->isPeriodic ? Vector3r(scene->cell->hSize * I->cellDist.cast<Real>()) : Vector3r::Zero();
+	const Vector3r  shiftVel = scene->isPeriodic ? scene->cell->intrShiftVel(I->cellDist) : Vector3r::Zero();
+	const Vector3r  x1 = s1.pos, x2 = s2.pos + shift2;
+	const int       n  = g.size();
+
+	// ---- match this step's contacts to last step's springs ----
+	std::vector<Vector3r> xi(n, Vector3r::Zero()), nOld(g.normals);
+	std::vector<char>     inherited(n, 0), used(ph.springKeys.size(), 0);
+	std::vector<int>      from(n, -1);
+	for (int i = 0; i < n; ++i)
+		for (std::size_t j = 0; j < ph.springKeys.size(); ++j)
+			if (!used[j] && ph.springKeys[j] == g.keys[i]) {
+				from[i] = int(j);
+				used[j] = 1;
+				break;
+			}
+	const Real follow = followRadius * math::min(spheroRadius(b1->shape.get()), spheroRadius(b2->shape.get()));
+	for (int i = 0; i < n; ++i) {
+		if (from[i] >= 0) continue;
+		Real best = follow;
+		for (std::size_t j = 0; j < ph.springKeys.size(); ++j) {
+			// Only springs whose contact vanished this step (stale ones are not in springPoints' step).
+			if (used[j] || ph.springNormals[j].dot(g.normals[i]) < 0.5) continue;
+			const Real d = (ph.springPoints[j] - g.points[i]).norm();
+			if (d <= best) {
+				best    = d;
+				from[i] = int(j);
+			}
+		}
+		if (from[i] >= 0) {
+			used[from[i]] = 1;
+			inherited[i]  = 1;
+		}
+	}
+	for (int i = 0; i < n; ++i)
+		if (from[i] >= 0) {
+			xi[i]   = ph.springs[from[i]];
+			nOld[i] = ph.springNormals[from[i]];
+		}
+
+	// ---- forces ----
+	const bool energy = scene->trackEnergy;
+	Real       elastic = 0, visc = 0, plast = 0;
+	Vector3r   sumN = Vector3r::Zero(), sumS = Vector3r::Zero();
+	ph.forces.resize(n);
+	for (int i = 0; i < n; ++i) {
+		const Vector3r& nn = g.normals[i];
+		const Vector3r& c  = g.points[i];
+		const Real      d  = g.depths[i];
+		Vector3r&       s  = xi[i];
+		if (inherited[i]) {
+			// A spring handed over from a neighbouring feature pair: put it in the new tangent plane.
+			const Real     len = s.norm();
+			const Vector3r t   = s - s.dot(nn) * nn;
+			s                  = t.norm() > 0 ? Vector3r(t * (len / t.norm())) : Vector3r::Zero();
+		} else {
+			// Rotate with the contact frame: normal change and twist (as ScGeom::rotate).
+			s -= s.cross(nOld[i].cross(nn));
+			s -= s.cross((dt * 0.5 * nOld[i].dot(s1.angVel + s2.angVel)) * nOld[i]);
+		}
+		const Vector3r vRel = (s2.vel + s2.angVel.cross(c - x2)) - (s1.vel + s1.angVel.cross(c - x1)) + shiftVel;
+		const Real     vn   = nn.dot(vRel);
+		const Vector3r vt   = vRel - vn * nn;
+		s += vt * dt;
+		Real fn = ph.kn * d - ph.gammaN * vn;
+		if (!allowAttraction && fn < 0) fn = 0;
+		// Coulomb: |ks xi| <= mu kn delta.
+		const Real fsMax = ph.tangensOfFrictionAngle * ph.kn * d;
+		Vector3r   fs    = -ph.ks * s;
+		if (fs.squaredNorm() > fsMax * fsMax) {
+			const Real     ratio = fsMax / fs.norm();
+			const Vector3r trial = fs;
+			fs *= ratio;
+			s *= ratio;
+			if (energy) plast += math::max(Real(0), ((trial - fs) / ph.ks).dot(fs));
+		}
+		const Vector3r F = fn * nn + fs - ph.gammaT * vt;
+		ph.forces[i]     = F;
+		sumN += fn * nn;
+		sumS += fs - ph.gammaT * vt;
+		scene->forces.addForce(b1->id, -F);
+		scene->forces.addForce(b2->id, F);
+		scene->forces.addTorque(b1->id, (c - x1).cross(-F));
+		scene->forces.addTorque(b2->id, (c - x2).cross(F));
+		if (energy) {
+			elastic += 0.5 * ph.kn * d * d + (ph.ks > 0 ? 0.5 * fs.squaredNorm() / ph.ks : 0);
+			visc += (ph.gammaN * vn * vn + ph.gammaT * vt.squaredNorm()) * dt;
+		}
+	}
+	ph.normalForce = sumN;
+	ph.shearForce  = sumS;
+
+	// ---- keep this step's springs (and, for the paper's behaviour, the stale ones) ----
+	std::vector<Vector3r> keepS(xi), keepN(g.normals), keepP(g.points);
+	std::vector<Vector2i> keepK(g.keys);
+	if (!resetSprings)
+		for (std::size_t j = 0; j < ph.springKeys.size(); ++j)
+			if (!used[j]) {
+				keepS.push_back(ph.springs[j]);
+				keepN.push_back(ph.springNormals[j]);
+				keepP.push_back(ph.springPoints[j]);
+				keepK.push_back(ph.springKeys[j]);
+			}
+	ph.springs.swap(keepS);
+	ph.springNormals.swap(keepN);
+	ph.springPoints.swap(keepP);
+	ph.springKeys.swap(keepK);
+
+	if (energy) {
+		scene->energy->add(elastic, "elastPotential", elastPotentialIx, /*reset*/ true);
+		if (visc > 0) scene->energy->add(visc, "viscDamp", viscDampIx, /*reset*/ false);
+		if (plast > 0) scene->energy->add(plast, "plastDissip", plastDissipIx, /*reset*/ false);
+	}
+	return true;
+}
+
+} // namespace yade

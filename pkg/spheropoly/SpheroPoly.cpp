@@ -1,0 +1,187 @@
+#include <pkg/spheropoly/SpheroPoly.hpp>
+
+#include <core/Body.hpp>
+#include <core/Scene.hpp>
+#include <core/State.hpp>
+#include <pkg/spheropoly/kernel/MassProperties.hpp>
+
+#include <boost/python.hpp>
+
+namespace yade {
+
+YADE_PLUGIN((SpheroPoly)(Bo1_SpheroPoly_Aabb));
+CREATE_LOGGER(SpheroPoly);
+
+SpheroPoly::~SpheroPoly() { }
+
+namespace {
+	// YADE converts std::vector<std::vector<int>> to Python but not back: register the reverse
+	// (any sequence of sequences of ints), so that `SpheroPoly(faces=[[0,1,2],...])` works.
+	struct FaceLoopsFromPython {
+		FaceLoopsFromPython()
+		{
+			namespace bp = boost::python;
+			const bp::type_info ti = bp::type_id<std::vector<std::vector<int>>>();
+			const bp::converter::registration* reg = bp::converter::registry::query(ti);
+			if (reg && reg->rvalue_chain) return; // someone registered it already
+			bp::converter::registry::push_back(&convertible, &construct, ti);
+		}
+		static void* convertible(PyObject* obj)
+		{
+			if (!PySequence_Check(obj) || PyUnicode_Check(obj)) return nullptr;
+			const Py_ssize_t n = PySequence_Size(obj);
+			for (Py_ssize_t i = 0; i < n; ++i) {
+				boost::python::object item(boost::python::handle<>(PySequence_GetItem(obj, i)));
+				if (!PySequence_Check(item.ptr())) return nullptr;
+			}
+			return obj;
+		}
+		static void construct(PyObject* obj, boost::python::converter::rvalue_from_python_stage1_data* data)
+		{
+			namespace bp = boost::python;
+			void* storage = ((bp::converter::rvalue_from_python_storage<std::vector<std::vector<int>>>*)data)->storage.bytes;
+			auto* loops   = new (storage) std::vector<std::vector<int>>();
+			bp::object seq(bp::handle<>(bp::borrowed(obj)));
+			const int  n = int(bp::len(seq));
+			loops->reserve(n);
+			for (int i = 0; i < n; ++i) {
+				std::vector<int> loop;
+				bp::object       item = seq[i];
+				for (int k = 0; k < int(bp::len(item)); ++k)
+					loop.push_back(bp::extract<int>(item[k]));
+				loops->push_back(std::move(loop));
+			}
+			data->convertible = storage;
+		}
+	};
+	const FaceLoopsFromPython registerFaceLoops;
+}
+
+void SpheroPoly::postLoad(SpheroPoly&) { rebuild(); }
+
+void SpheroPoly::rebuild()
+{
+	std::vector<Core::Vec3>         v(vertices.begin(), vertices.end());
+	std::vector<std::array<int, 2>> e;
+	e.reserve(edges.size());
+	for (const Vector2i& x : edges)
+		e.push_back({ x[0], x[1] });
+	try {
+		core = std::make_shared<const Core>(Core::build(std::move(v), std::move(e), faces, radius));
+	} catch (const std::invalid_argument&) {
+		// Leave the shape as it was: restore the last valid geometry, then report.
+		if (core) {
+			vertices.assign(core->vertices.begin(), core->vertices.end());
+			edges.clear();
+			for (const auto& x : core->edges)
+				edges.push_back(Vector2i(x[0], x[1]));
+			faces  = core->faces;
+			radius = core->radius;
+		}
+		throw;
+	}
+	// Store the completed, deduplicated edge list (face sides added).
+	edges.clear();
+	for (const auto& x : core->edges)
+		edges.push_back(Vector2i(x[0], x[1]));
+}
+
+const SpheroPoly::Core& SpheroPoly::poly() const
+{
+	if (!core) throw std::runtime_error("SpheroPoly: the shape has no valid geometry yet (set vertices and radius)");
+	return *core;
+}
+
+boost::python::dict SpheroPoly::pyMassProperties(Real density, Real relTol) const
+{
+	if (!(density > 0) || !std::isfinite(double(density))) throw std::invalid_argument("SpheroPoly.massProperties: density must be finite and > 0");
+	const Core&                     p = poly();
+	std::vector<std::array<int, 2>> e(p.edges.begin(), p.edges.end());
+	const auto                      m = spheropoly::massProperties<Real>(p.vertices, e, p.faces, p.radius, relTol);
+	boost::python::dict             d;
+	d["volume"]           = m.volume;
+	d["mass"]             = m.volume * density;
+	d["centroid"]         = Vector3r(m.centroid);
+	d["inertia"]          = Matrix3r(m.inertia * density);
+	d["principalMoments"] = Vector3r(m.principalMoments * density);
+	d["principalAxes"]    = Matrix3r(m.principalAxes);
+	d["relError"]         = m.relError;
+	d["exact"]            = m.exact;
+	d["evaluations"]      = m.evaluations;
+	return d;
+}
+
+boost::python::dict SpheroPoly::pyTopology() const
+{
+	const Core&            p = poly();
+	boost::python::list    kinds, edgeFaces, normals;
+	static const char*     names[] = { "free", "boundary", "convex", "reflex" };
+	for (std::size_t e = 0; e < p.edges.size(); ++e) {
+		kinds.append(names[int(p.edgeKinds[e])]);
+		edgeFaces.append(Vector2i(p.edgeFaces[e][0], p.edgeFaces[e][1]));
+	}
+	for (const auto& n : p.faceNormals)
+		normals.append(Vector3r(n));
+	boost::python::dict d;
+	d["edgeKinds"]      = kinds;
+	d["edgeFaces"]      = edgeFaces;
+	d["faceNormals"]    = normals;
+	d["boundingRadius"] = p.boundingRadius;
+	d["lengthScale"]    = p.lengthScale;
+	d["closed"]         = p.closed;
+	return d;
+}
+
+void Bo1_SpheroPoly_Aabb::go(const shared_ptr<Shape>& shape, shared_ptr<Bound>& bound, const Se3r& se3, const Body* body)
+{
+	const SpheroPoly& s = static_cast<const SpheroPoly&>(*shape);
+	const auto&       p = s.poly();
+	if (!bound) bound = shared_ptr<Bound>(new Aabb);
+	Aabb& box = static_cast<Aabb&>(*bound);
+
+	const State* st        = body ? body->state.get() : nullptr;
+	const bool   cannotSpin = st && st->angVel.squaredNorm() == 0
+	        && (!body->isDynamic() || (st->blockedDOFs & State::DOF_RXRYRZ) == State::DOF_RXRYRZ);
+	Vector3r lo, hi;
+	if (cannotSpin) {
+		const Matrix3r R = se3.orientation.toRotationMatrix();
+		lo = hi = R * p.vertices[0];
+		for (const auto& v : p.vertices) {
+			const Vector3r w = R * v;
+			lo               = lo.cwiseMin(w);
+			hi               = hi.cwiseMax(w);
+		}
+		lo -= Vector3r::Constant(s.radius);
+		hi += Vector3r::Constant(s.radius);
+	} else {
+		hi = Vector3r::Constant(s.boundingRadius());
+		lo = -hi;
+	}
+	if (aabbEnlargeFactor > 0) {
+		const Vector3r mid = (lo + hi) / 2, half = (hi - lo) / 2 * aabbEnlargeFactor;
+		lo = mid - half;
+		hi = mid + half;
+	}
+	if (!scene->isPeriodic) {
+		box.min = se3.position + lo;
+		box.max = se3.position + hi;
+		return;
+	}
+	// Periodic cell: bounds live in the unsheared frame; widen for the shear as Bo1_Sphere_Aabb does.
+	Vector3r half = (hi - lo) / 2;
+	const Vector3r mid = (hi + lo) / 2;
+	if (scene->cell->hasShear()) {
+		const Vector3r  ref = half;
+		const Vector3r& cos = scene->cell->getCos();
+		for (int i = 0; i < 3; i++) {
+			const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+			half[i1] += .5 * ref[i1] * (1 / cos[i] - 1);
+			half[i2] += .5 * ref[i2] * (1 / cos[i] - 1);
+		}
+	}
+	const Vector3r c = scene->cell->unshearPt(se3.position + mid);
+	box.min          = c - half;
+	box.max          = c + half;
+}
+
+} // namespace yade

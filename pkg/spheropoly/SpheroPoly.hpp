@@ -1,0 +1,80 @@
+// SpheroPoly: the YADE Shape of a spheropolytope (a core polytope swept by a sphere), and its
+// bound functor. A thin adapter over the kernel's Polytope (kernel/Polytope.hpp): the
+// serialised attributes are the user's geometry; the validated, derived topology lives in
+// `core`, rebuilt after loading and after every change from Python.
+#pragma once
+
+#include <core/Dispatching.hpp>
+#include <core/Shape.hpp>
+#include <core/Aabb.hpp>
+
+#include <pkg/spheropoly/kernel/Polytope.hpp>
+
+#include <memory>
+
+namespace yade {
+
+class SpheroPoly : public Shape {
+public:
+	using Core = spheropoly::Polytope<Real>;
+	// Validated topology and derived data; shared, immutable. Never null after construction
+	// from Python or loading (postLoad builds it).
+	std::shared_ptr<const Core> core;
+
+	virtual ~SpheroPoly();
+	void postLoad(SpheroPoly&);
+	// Build `core` from the attributes; on invalid input restore the last valid attributes and
+	// throw std::invalid_argument (ValueError in Python) naming the problem.
+	void                    rebuild();
+	const Core&             poly() const;
+	Real                    boundingRadius() const { return poly().boundingRadius + radius; }
+	boost::python::dict     pyMassProperties(Real density, Real relTol) const;
+	boost::python::dict     pyTopology() const;
+	static boost::python::tuple pyConvexHull(const vector<Vector3r>& points);
+	int                     nVertices() const { return int(vertices.size()); }
+
+	// clang-format off
+	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(SpheroPoly,Shape,
+		"Spheropolytope: a core polytope $P$ (vertices, edges, planar convex faces) swept by a sphere of radius :yref:`radius<SpheroPoly.radius>`, $P\\oplus B_R$ [GalindoTorres2009]_. "
+		"One class covers a sphere (one vertex), a spherocylinder (\"rice\": two vertices, one edge), polylines (\"yermis\"), plates (one face) and polyhedra, convex or not.\n\n"
+		"Vertices are in the body frame; for a body built by :yref:`yade.spheropoly` factories that frame is the principal frame, with the body placed at the centroid. "
+		"Edges are vertex index pairs, faces vertex index loops (counter-clockwise seen from outside for closed meshes). The sides of every face are added to :yref:`edges<SpheroPoly.edges>` if missing.\n\n"
+		"Construction validates: indices in range, no zero-length edge, faces planar and convex within a tolerance scaled by the shape's size, at most two faces per edge, consistent outward orientation, radius > 0, all values finite. "
+		"A violation raises ValueError naming the problem, and an existing shape keeps its previous, valid geometry. Several bodies may share one SpheroPoly (no per-body copy).",
+		((vector<Vector3r>,vertices,,Attr::triggerPostLoad,"Core vertices, in the body frame [m]."))
+		((vector<Vector2i>,edges,,Attr::triggerPostLoad,"Core edges as pairs of vertex indices. Completed with the sides of :yref:`faces<SpheroPoly.faces>`."))
+		((vector<vector<int>>,faces,,Attr::triggerPostLoad,"Core faces as loops of vertex indices; each planar and convex."))
+		((Real,radius,NaN,Attr::triggerPostLoad,"Spheroradius $R$ [m]: the radius of the sweeping sphere (> 0).")),
+		/*ctor*/ createIndex();,
+		/*py*/
+		.def("massProperties",&SpheroPoly::pyMassProperties,(boost::python::arg("density")=1.,boost::python::arg("relTol")=1e-6),
+			"Mass properties of $P\\oplus B_R$ at the given density: a dict with ``volume``, ``mass``, ``centroid``, ``inertia`` (tensor about the centroid, body axes), "
+			"``principalMoments`` (ascending), ``principalAxes`` (columns, right-handed), ``relError`` (estimated relative error; 0 for closed forms), ``exact`` and ``evaluations``. "
+			"Convex cores use the closed-form decomposition (core, face prisms, edge wedges, vertex sectors); non-convex cores an adaptive integration held below ``relTol``.")
+		.def("topology",&SpheroPoly::pyTopology,"Derived topology as a dict: ``edgeKinds`` (free, boundary, convex, reflex), ``edgeFaces``, ``faceNormals``, ``boundingRadius``, ``lengthScale``, ``closed``.")
+		.def("convexHull",&SpheroPoly::pyConvexHull,(boost::python::arg("points")),"Convex hull of ``points`` (CGAL): ``(vertices, faces)``, with coplanar hull triangles merged into convex polygon faces (counter-clockwise seen from outside). A static method.").staticmethod("convexHull")
+		.add_property("boundingRadius",&SpheroPoly::boundingRadius,"Radius of the sphere about the body origin containing the whole body (core + spheroradius) [m].")
+	);
+	// clang-format on
+	REGISTER_CLASS_INDEX(SpheroPoly, Shape);
+	DECLARE_LOGGER;
+};
+REGISTER_SERIALIZABLE(SpheroPoly);
+
+class Bo1_SpheroPoly_Aabb : public BoundFunctor {
+public:
+	void go(const shared_ptr<Shape>& shape, shared_ptr<Bound>& bound, const Se3r& se3, const Body* body) override;
+	FUNCTOR1D(SpheroPoly);
+	// clang-format off
+	YADE_CLASS_BASE_DOC_ATTRS(Bo1_SpheroPoly_Aabb,BoundFunctor,
+		"Axis-aligned bounding box of a :yref:`SpheroPoly`, valid in every orientation the body can reach before the next collision check. "
+		"YADE's collider re-runs on translation only, so the box of a body that can rotate is the cube around its bounding sphere "
+		"(:yref:`SpheroPoly.boundingRadius`); a body that cannot rotate (not dynamic or with all rotations blocked, and no angular velocity) gets the tight box of its rotated vertices, "
+		"which matters for large static bodies (walls, hoppers, rough plates). In periodic cells the box is widened for the cell's shear, as for spheres.",
+		((Real,aabbEnlargeFactor,((void)"deactivated",-1),,"Relative enlargement of the box about its centre; deactivated if negative."))
+	);
+	// clang-format on
+};
+REGISTER_SERIALIZABLE(Bo1_SpheroPoly_Aabb);
+
+} // namespace yade

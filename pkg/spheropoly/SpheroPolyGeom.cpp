@@ -1,0 +1,220 @@
+#include <pkg/spheropoly/SpheroPolyGeom.hpp>
+
+#include <core/Interaction.hpp>
+#include <core/Scene.hpp>
+#include <core/State.hpp>
+
+namespace yade {
+
+YADE_PLUGIN((SpheroPolyGeom)(Ig2_SpheroPoly_Base)(Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom)(Ig2_Sphere_SpheroPoly_SpheroPolyGeom)(
+        Ig2_Wall_SpheroPoly_SpheroPolyGeom)(Ig2_Facet_SpheroPoly_SpheroPolyGeom));
+CREATE_LOGGER(Ig2_SpheroPoly_Base);
+
+SpheroPolyGeom::~SpheroPolyGeom() { }
+
+void Ig2_SpheroPoly_Base::postLoad(Ig2_SpheroPoly_Base&)
+{
+	if (contactSet == "unique") paperSet = false;
+	else if (contactSet == "paper")
+		paperSet = true;
+	else {
+		const std::string bad = contactSet;
+		contactSet            = paperSet ? "paper" : "unique";
+		throw std::invalid_argument("Ig2 contactSet must be 'unique' or 'paper' (got '" + bad + "')");
+	}
+}
+
+bool Ig2_SpheroPoly_Base::goReverse(
+        const shared_ptr<Shape>&       s1,
+        const shared_ptr<Shape>&       s2,
+        const State&                   state1,
+        const State&                   state2,
+        const Vector3r&                shift2,
+        const bool&                    force,
+        const shared_ptr<Interaction>& I)
+{
+	I->swapOrder();
+	return go(s2, s1, state2, state1, -shift2, force, I);
+}
+
+namespace {
+	// The point where the force acts: on the radical plane of the spheres of radii r1, r2
+	// centred at the closest points x1, x2 (distance d along n) [GalindoTorres2009], clamped
+	// into the lens where both spheres overlap so that it stays finite as d -> 0. A boundary of
+	// zero thickness (Facet: r = 0) takes the force on its own surface.
+	Vector3r radicalPoint(const Vector3r& x1, const Vector3r& n, Real d, Real r1, Real r2)
+	{
+		if (r1 == 0) return x1;
+		if (r2 == 0) return x1 + n * d;
+		Real t = d > 0 ? (r1 * r1 - r2 * r2 + d * d) / (2 * d) : (r1 - r2) / 2;
+		t      = math::min(math::max(t, d - r2), r1);
+		return x1 + n * t;
+	}
+}
+
+bool Ig2_SpheroPoly_Base::collide(
+        const SpheroPoly::Core& A,
+        const SpheroPoly::Core& B,
+        const Vector3r&         pos1,
+        const Quaternionr&      ori1,
+        const Vector3r&         pos2,
+        const Quaternionr&      ori2,
+        SpheroPolyGeom&         g,
+        bool                    force)
+{
+	// Bounding-sphere rejection before any feature test.
+	const Real reach = A.radius + B.radius;
+	if ((pos2 - pos1).norm() > A.boundingRadius + B.boundingRadius + reach) {
+		g.clear();
+		return force;
+	}
+	// Compute in the frame of the body with more vertices: the other one is transformed.
+	const bool     swap = B.vertices.size() > A.vertices.size();
+	const auto&    P    = swap ? B : A;
+	const auto&    Q    = swap ? A : B;
+	const Matrix3r RP   = (swap ? ori2 : ori1).toRotationMatrix();
+	const Matrix3r RQ   = (swap ? ori1 : ori2).toRotationMatrix();
+	const Vector3r xP   = swap ? pos2 : pos1;
+	const Vector3r xQ   = swap ? pos1 : pos2;
+	g.scratch.clear();
+	spheropoly::FeatureContactFinder<Real>(P, Q, RP.transpose() * RQ, RP.transpose() * (xQ - xP), set()).find(g.scratch);
+
+	g.clear();
+	g.deepContacts      = 0;
+	const Real deepFrom = math::min(A.radius, B.radius);
+	for (const auto& c : g.scratch) {
+		Vector3r x1 = xP + RP * c.pointA, x2 = xP + RP * c.pointB, n = RP * c.normal;
+		Vector2i key(int(c.key.a), int(c.key.b));
+		if (swap) {
+			std::swap(x1, x2);
+			n   = -n;
+			key = Vector2i(key[1], key[0]);
+		}
+		g.points.push_back(radicalPoint(x1, n, c.distance, A.radius, B.radius));
+		g.normals.push_back(n);
+		g.depths.push_back(c.depth);
+		g.keys.push_back(key);
+		if (c.depth >= deepFrom || c.coreContact) ++g.deepContacts;
+	}
+	if (g.deepContacts > 0) {
+		deepCount += g.deepContacts;
+		if (warnDeep && !warned.exchange(true)) { // once per functor: the counter keeps the tally
+			LOG_WARN("spheropoly: a contact depth reached the spheroradius (" << g.deepContacts
+			                                                                   << " contacts this step): the cores may pass through each other; reduce O.dt. "
+			                                                                      "Further cases are counted in Ig2 deepOverlaps.");
+		}
+	}
+	return force || !g.depths.empty();
+}
+
+namespace {
+	SpheroPolyGeom& geomOf(const shared_ptr<Interaction>& I)
+	{
+		if (!I->geom) I->geom = shared_ptr<IGeom>(new SpheroPolyGeom);
+		return static_cast<SpheroPolyGeom&>(*I->geom);
+	}
+}
+
+bool Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom::go(
+        const shared_ptr<Shape>&       s1,
+        const shared_ptr<Shape>&       s2,
+        const State&                   state1,
+        const State&                   state2,
+        const Vector3r&                shift2,
+        const bool&                    force,
+        const shared_ptr<Interaction>& I)
+{
+	const auto& A = static_cast<const SpheroPoly&>(*s1).poly();
+	const auto& B = static_cast<const SpheroPoly&>(*s2).poly();
+	const Vector3r pos2 = state2.pos + shift2;
+	if (!I->geom && (pos2 - state1.pos).norm() > A.boundingRadius + B.boundingRadius + A.radius + B.radius) return force;
+	return collide(A, B, state1.pos, state1.ori, pos2, state2.ori, geomOf(I), force);
+}
+
+bool Ig2_Sphere_SpheroPoly_SpheroPolyGeom::go(
+        const shared_ptr<Shape>&       s1,
+        const shared_ptr<Shape>&       s2,
+        const State&                   state1,
+        const State&                   state2,
+        const Vector3r&                shift2,
+        const bool&                    force,
+        const shared_ptr<Interaction>& I)
+{
+	const Real  r    = static_cast<const Sphere&>(*s1).radius;
+	const auto& B    = static_cast<const SpheroPoly&>(*s2).poly();
+	const Vector3r pos2 = state2.pos + shift2;
+	if (!I->geom && (pos2 - state1.pos).norm() > r + B.boundingRadius + B.radius) return force;
+	SpheroPolyGeom& g = geomOf(I);
+	if (!g.proxy || g.proxyRadius != r) {
+		g.proxy       = std::make_shared<const SpheroPoly::Core>(SpheroPoly::Core::build({ Vector3r::Zero() }, {}, {}, r));
+		g.proxyRadius = r;
+	}
+	return collide(*g.proxy, B, state1.pos, state1.ori, pos2, state2.ori, g, force);
+}
+
+bool Ig2_Wall_SpheroPoly_SpheroPolyGeom::go(
+        const shared_ptr<Shape>&       s1,
+        const shared_ptr<Shape>&       s2,
+        const State&                   state1,
+        const State&                   state2,
+        const Vector3r&                shift2,
+        const bool&                    force,
+        const shared_ptr<Interaction>& I)
+{
+	const Wall& w    = static_cast<const Wall&>(*s1);
+	const auto& B    = static_cast<const SpheroPoly&>(*s2).poly();
+	const int   ax   = w.axis;
+	const Vector3r pos2 = state2.pos + shift2;
+	const Real  off  = pos2[ax] - state1.pos[ax];
+	const Real  side = w.sense != 0 ? Real(w.sense) : (off >= 0 ? Real(1) : Real(-1));
+	if (!I->geom && side * off > B.boundingRadius + B.radius) return force;
+	SpheroPolyGeom& g = geomOf(I);
+	g.clear();
+	g.deepContacts = 0;
+	Vector3r n     = Vector3r::Zero();
+	n[ax]          = side;
+	const Matrix3r R = state2.ori.toRotationMatrix();
+	for (int v = 0; v < int(B.vertices.size()); ++v) {
+		const Vector3r x = pos2 + R * B.vertices[v];
+		const Real     h = side * (x[ax] - state1.pos[ax]); // height of the vertex above the plane
+		const Real     depth = B.radius - h;
+		if (!(depth > 0)) continue;
+		Vector3r foot = x;
+		foot[ax]      = state1.pos[ax];
+		// A plane of zero thickness takes the force on its surface, at the vertex's foot.
+		g.points.push_back(foot);
+		g.normals.push_back(n);
+		g.depths.push_back(depth);
+		g.keys.push_back(Vector2i(int(spheropoly::FeatureId::pack(spheropoly::FeatureType::Face, 0)), int(spheropoly::FeatureId::pack(spheropoly::FeatureType::Vertex, v))));
+		if (depth >= B.radius) ++g.deepContacts;
+	}
+	if (g.deepContacts > 0) {
+		deepCount += g.deepContacts;
+		if (warnDeep && !warned.exchange(true)) {
+			LOG_WARN("spheropoly: a vertex reached the wall plane (" << g.deepContacts << " contacts this step): reduce O.dt. Further cases are counted in Ig2 deepOverlaps.");
+		}
+	}
+	return force || !g.depths.empty();
+}
+
+bool Ig2_Facet_SpheroPoly_SpheroPolyGeom::go(
+        const shared_ptr<Shape>&       s1,
+        const shared_ptr<Shape>&       s2,
+        const State&                   state1,
+        const State&                   state2,
+        const Vector3r&                shift2,
+        const bool&                    force,
+        const shared_ptr<Interaction>& I)
+{
+	const Facet& f    = static_cast<const Facet&>(*s1);
+	const auto&  B    = static_cast<const SpheroPoly&>(*s2).poly();
+	const Vector3r pos2 = state2.pos + shift2;
+	SpheroPolyGeom& g = geomOf(I);
+	if (!g.proxy) {
+		std::vector<Vector3r> v(f.vertices.begin(), f.vertices.end());
+		g.proxy = std::make_shared<const SpheroPoly::Core>(SpheroPoly::Core::build(v, {}, { { 0, 1, 2 } }, 0, /*allowZeroRadius=*/true));
+	}
+	return collide(*g.proxy, B, state1.pos, state1.ori, pos2, state2.ori, g, force);
+}
+
+} // namespace yade

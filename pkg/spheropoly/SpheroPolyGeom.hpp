@@ -1,0 +1,179 @@
+// SpheroPolyGeom: one IGeom per body pair holding every feature contact of the pair, and the
+// Ig2 functors that fill it: spheropolytope against spheropolytope, YADE Sphere, Wall and Facet.
+// The geometry is the kernel's (kernel/FeatureContacts.hpp); these classes only pose the bodies,
+// call it, and convert to world coordinates.
+#pragma once
+
+#include <lib/base/openmp-accu.hpp>
+#include <core/Dispatching.hpp>
+#include <core/IGeom.hpp>
+#include <pkg/common/Facet.hpp>
+#include <pkg/common/Sphere.hpp>
+#include <pkg/common/Wall.hpp>
+#include <pkg/spheropoly/SpheroPoly.hpp>
+
+#include <pkg/spheropoly/kernel/FeatureContacts.hpp>
+
+#include <atomic>
+
+namespace yade {
+
+class SpheroPolyGeom : public IGeom {
+public:
+	virtual ~SpheroPolyGeom();
+	int  size() const { return int(depths.size()); }
+	void clear()
+	{
+		points.clear();
+		normals.clear();
+		depths.clear();
+		keys.clear();
+	}
+	// Proxies of non-SpheroPoly shapes (Sphere, Facet), built once per interaction.
+	std::shared_ptr<const SpheroPoly::Core> proxy;
+	Real                                    proxyRadius = -1;
+	std::vector<spheropoly::FeatureContact<Real>> scratch; // reused buffer of the narrow phase
+
+	// clang-format off
+	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(SpheroPolyGeom,IGeom,
+		"All feature contacts between two bodies, at least one a :yref:`SpheroPoly`: one entry per contact in each list. "
+		"The normal points from body 1 to body 2; the depth is $\\delta=R_1+R_2-d$ with $d$ the distance of the closest points of the cores; "
+		"the point lies on the radical plane of the two spheres centred at the closest points [GalindoTorres2009]_. "
+		"Each key names the feature pair: ``(id1, id2)`` with ``id >> 30`` the feature type (0 vertex, 1 edge, 2 face) and ``id & 0x3fffffff`` its index in the shape; "
+		"it persists while the contact stays on the same features and carries the tangential spring.",
+		((vector<Vector3r>,points,,Attr::readonly,"Contact points (world frame) [m]."))
+		((vector<Vector3r>,normals,,Attr::readonly,"Unit normals, from body 1 to body 2."))
+		((vector<Real>,depths,,Attr::readonly,"Overlap depths $\\delta>0$ [m]."))
+		((vector<Vector2i>,keys,,Attr::readonly,"Feature-pair keys (see the class description)."))
+		((int,deepContacts,0,Attr::readonly,"Contacts of this step whose depth reached the smaller spheroradius (the cores may pass through each other: reduce the time step).")),
+		/*ctor*/ createIndex();,
+		/*py*/ .add_property("nContacts",&SpheroPolyGeom::size,"Number of feature contacts.")
+	);
+	// clang-format on
+	REGISTER_CLASS_INDEX(SpheroPolyGeom, IGeom);
+};
+REGISTER_SERIALIZABLE(SpheroPolyGeom);
+
+// Common part of the Ig2 functors: the contact-set option, the deep-overlap report, and the
+// conversion of kernel contacts (in body 1's frame) to the world.
+class Ig2_SpheroPoly_Base : public IGeomFunctor {
+public:
+	spheropoly::ContactSet set() const { return paperSet ? spheropoly::ContactSet::Paper : spheropoly::ContactSet::Unique; }
+	void                   postLoad(Ig2_SpheroPoly_Base&);
+	int                    getDeep() const { return deepCount.get(); }
+	void                   resetDeep() { deepCount.reset(); }
+	OpenMPAccumulator<int> deepCount;
+	std::atomic<bool>      warned { false }; // the deep-overlap warning was given
+	// Non-symmetric functors: put the interaction in the functor's order, then dispatch.
+	bool goReverse(
+	        const shared_ptr<Shape>&       s1,
+	        const shared_ptr<Shape>&       s2,
+	        const State&                   state1,
+	        const State&                   state2,
+	        const Vector3r&                shift2,
+	        const bool&                    force,
+	        const shared_ptr<Interaction>& I) override;
+
+protected:
+	// Run the narrow phase of A (pose 1) against B (pose 2) and store world-frame contacts in g.
+	// Computes in the frame of the body with more vertices, so the smaller one is transformed.
+	bool collide(
+	        const SpheroPoly::Core& A,
+	        const SpheroPoly::Core& B,
+	        const Vector3r&         pos1,
+	        const Quaternionr&      ori1,
+	        const Vector3r&         pos2,
+	        const Quaternionr&      ori2,
+	        SpheroPolyGeom&         g,
+	        bool                    force);
+
+public:
+	// clang-format off
+	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(Ig2_SpheroPoly_Base,IGeomFunctor,"Common base of the spheropolytope Ig2 functors (not used directly).",
+		((string,contactSet,"unique",Attr::triggerPostLoad,"Which feature contacts are summed: ``'unique'`` (default): each physical contact counted once, the total force continuous as a vertex slides from a face over a convex edge to the next face; ``'paper'``: the published sum of every edge-edge, vertex-face and face-vertex pair (with vertex-edge and vertex-vertex pairs for shapes without faces), duplicates included, as in [GalindoTorres2009]_. See doc/contact-model.md."))
+		((bool,paperSet,false,(Attr::readonly | Attr::noSave),"True when :yref:`contactSet<Ig2_SpheroPoly_Base.contactSet>` is ``'paper'``."))
+		((bool,warnDeep,true,,"Log a warning (once per functor) when a contact's depth reaches the smaller spheroradius.")),
+		/*ctor*/,
+		/*py*/ .add_property("deepOverlaps",&Ig2_SpheroPoly_Base::getDeep,"Number of contacts, summed over steps, whose depth reached the smaller spheroradius (risk of tunnelling).")
+		.def("resetDeepOverlaps",&Ig2_SpheroPoly_Base::resetDeep,"Set :yref:`deepOverlaps<Ig2_SpheroPoly_Base.deepOverlaps>` to 0.")
+	);
+	// clang-format on
+	DECLARE_LOGGER;
+};
+REGISTER_SERIALIZABLE(Ig2_SpheroPoly_Base);
+
+class Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom : public Ig2_SpheroPoly_Base {
+public:
+	bool go(const shared_ptr<Shape>&       s1,
+	        const shared_ptr<Shape>&       s2,
+	        const State&                   state1,
+	        const State&                   state2,
+	        const Vector3r&                shift2,
+	        const bool&                    force,
+	        const shared_ptr<Interaction>& I) override;
+	// clang-format off
+	YADE_CLASS_BASE_DOC(Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom,Ig2_SpheroPoly_Base,
+		"Feature contacts of two :yref:`SpheroPoly` bodies into a :yref:`SpheroPolyGeom`: edge-edge, vertex-face and face-vertex pairs, and the vertex-edge and vertex-vertex pairs that shapes without faces need. "
+		"Bounding spheres and per-feature spheres reject far features before any distance query.");
+	// clang-format on
+	FUNCTOR2D(SpheroPoly, SpheroPoly);
+	DEFINE_FUNCTOR_ORDER_2D(SpheroPoly, SpheroPoly);
+};
+REGISTER_SERIALIZABLE(Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom);
+
+class Ig2_Sphere_SpheroPoly_SpheroPolyGeom : public Ig2_SpheroPoly_Base {
+public:
+	bool go(const shared_ptr<Shape>&       s1,
+	        const shared_ptr<Shape>&       s2,
+	        const State&                   state1,
+	        const State&                   state2,
+	        const Vector3r&                shift2,
+	        const bool&                    force,
+	        const shared_ptr<Interaction>& I) override;
+	// clang-format off
+	YADE_CLASS_BASE_DOC(Ig2_Sphere_SpheroPoly_SpheroPolyGeom,Ig2_SpheroPoly_Base,
+		"A YADE :yref:`Sphere` against a :yref:`SpheroPoly`: the sphere is a one-vertex spheropolytope of the same radius.");
+	// clang-format on
+	FUNCTOR2D(Sphere, SpheroPoly);
+	DEFINE_FUNCTOR_ORDER_2D(Sphere, SpheroPoly);
+};
+REGISTER_SERIALIZABLE(Ig2_Sphere_SpheroPoly_SpheroPolyGeom);
+
+class Ig2_Wall_SpheroPoly_SpheroPolyGeom : public Ig2_SpheroPoly_Base {
+public:
+	bool go(const shared_ptr<Shape>&       s1,
+	        const shared_ptr<Shape>&       s2,
+	        const State&                   state1,
+	        const State&                   state2,
+	        const Vector3r&                shift2,
+	        const bool&                    force,
+	        const shared_ptr<Interaction>& I) override;
+	// clang-format off
+	YADE_CLASS_BASE_DOC(Ig2_Wall_SpheroPoly_SpheroPolyGeom,Ig2_SpheroPoly_Base,
+		"A YADE :yref:`Wall` (infinite axis-aligned plane, e.g. from ``utils.wall``) against a :yref:`SpheroPoly`: one contact per core vertex within the spheroradius of the plane "
+		"(the closest points of a plane and a polytope are always at vertices). For :yref:`Wall.sense` 0 the side is the one of the body's centre.");
+	// clang-format on
+	FUNCTOR2D(Wall, SpheroPoly);
+	DEFINE_FUNCTOR_ORDER_2D(Wall, SpheroPoly);
+};
+REGISTER_SERIALIZABLE(Ig2_Wall_SpheroPoly_SpheroPolyGeom);
+
+class Ig2_Facet_SpheroPoly_SpheroPolyGeom : public Ig2_SpheroPoly_Base {
+public:
+	bool go(const shared_ptr<Shape>&       s1,
+	        const shared_ptr<Shape>&       s2,
+	        const State&                   state1,
+	        const State&                   state2,
+	        const Vector3r&                shift2,
+	        const bool&                    force,
+	        const shared_ptr<Interaction>& I) override;
+	// clang-format off
+	YADE_CLASS_BASE_DOC(Ig2_Facet_SpheroPoly_SpheroPolyGeom,Ig2_SpheroPoly_Base,
+		"A YADE :yref:`Facet` (triangle of zero thickness, e.g. from ``geom.facetBox``) against a :yref:`SpheroPoly`: the facet is a one-face polytope of spheroradius 0.");
+	// clang-format on
+	FUNCTOR2D(Facet, SpheroPoly);
+	DEFINE_FUNCTOR_ORDER_2D(Facet, SpheroPoly);
+};
+REGISTER_SERIALIZABLE(Ig2_Facet_SpheroPoly_SpheroPolyGeom);
+
+} // namespace yade

@@ -1,0 +1,74 @@
+#include <pkg/spheropoly/SpheroPolyPhys.hpp>
+
+#include <core/Body.hpp>
+#include <core/Interaction.hpp>
+#include <core/Scene.hpp>
+#include <core/State.hpp>
+#include <lib/high-precision/Constants.hpp>
+#include <pkg/common/Sphere.hpp>
+#include <pkg/spheropoly/SpheroPoly.hpp>
+
+namespace yade {
+
+YADE_PLUGIN((SpheroPolyPhys)(Ip2_FrictMat_FrictMat_SpheroPolyPhys));
+
+SpheroPolyPhys::~SpheroPolyPhys() { }
+
+void Ip2_FrictMat_FrictMat_SpheroPolyPhys::postLoad(Ip2_FrictMat_FrictMat_SpheroPolyPhys&)
+{
+	auto check = [](Real x, bool ok, const char* what) {
+		if (!math::isnan(x) && !ok) throw std::invalid_argument(std::string("Ip2_FrictMat_FrictMat_SpheroPolyPhys: ") + what);
+	};
+	check(kn, kn > 0 && math::isfinite(kn), "kn must be finite and > 0 (or NaN)");
+	check(ks, ks >= 0 && math::isfinite(ks), "ks must be finite and >= 0 (or NaN)");
+	check(mu, mu >= 0 && math::isfinite(mu), "mu must be finite and >= 0 (or NaN)");
+	check(en, en > 0 && en <= 1, "en (restitution) must be in (0, 1] (or NaN)");
+	check(gammaN, gammaN >= 0 && math::isfinite(gammaN), "gammaN must be finite and >= 0 (or NaN)");
+	if (!(gammaT >= 0 && math::isfinite(gammaT))) throw std::invalid_argument("Ip2_FrictMat_FrictMat_SpheroPolyPhys: gammaT must be finite and >= 0");
+	if (!math::isnan(en) && !math::isnan(gammaN)) throw std::invalid_argument("Ip2_FrictMat_FrictMat_SpheroPolyPhys: give en or gammaN, not both");
+}
+
+namespace {
+	// The length that turns a Young modulus into a contact stiffness: the spheroradius.
+	Real stiffnessLength(const Shape* s)
+	{
+		if (const auto* p = dynamic_cast<const SpheroPoly*>(s)) return p->radius;
+		if (const auto* q = dynamic_cast<const Sphere*>(s)) return q->radius;
+		return NaN; // Wall, Facet: take the other body's
+	}
+	Real harmonic(Real a, Real b) { return (a > 0 && b > 0) ? 2 * a * b / (a + b) : 0; }
+}
+
+void Ip2_FrictMat_FrictMat_SpheroPolyPhys::go(const shared_ptr<Material>& m1, const shared_ptr<Material>& m2, const shared_ptr<Interaction>& I)
+{
+	if (I->phys) return;
+	const FrictMat& a  = static_cast<const FrictMat&>(*m1);
+	const FrictMat& b  = static_cast<const FrictMat&>(*m2);
+	const Body*     b1 = Body::byId(I->getId1(), scene).get();
+	const Body*     b2 = Body::byId(I->getId2(), scene).get();
+	Real            l1 = stiffnessLength(b1->shape.get()), l2 = stiffnessLength(b2->shape.get());
+	if (math::isnan(l1)) l1 = l2;
+	if (math::isnan(l2)) l2 = l1;
+
+	auto phys = shared_ptr<SpheroPolyPhys>(new SpheroPolyPhys);
+	const Real kn1 = a.young * l1, kn2 = b.young * l2;
+	phys->kn       = math::isnan(kn) ? harmonic(kn1, kn2) : kn;
+	if (!math::isnan(ks)) phys->ks = ks;
+	else if (math::isnan(kn))
+		phys->ks = harmonic(kn1 * a.poisson, kn2 * b.poisson);
+	else
+		phys->ks = phys->kn * harmonic(a.poisson, b.poisson);
+	phys->tangensOfFrictionAngle = math::isnan(mu) ? math::tan(math::min(a.frictionAngle, b.frictionAngle)) : mu;
+	phys->gammaT                 = gammaT;
+	if (!math::isnan(gammaN)) phys->gammaN = gammaN;
+	else if (!math::isnan(en) && en < 1) {
+		const Real m1e = b1->isDynamic() ? b1->state->mass : Real(0), m2e = b2->isDynamic() ? b2->state->mass : Real(0);
+		const Real me  = (m1e > 0 && m2e > 0) ? m1e * m2e / (m1e + m2e) : math::max(m1e, m2e);
+		const Real le  = math::log(en);
+		const Real zeta = -le / math::sqrt(Mathr::PI * Mathr::PI + le * le);
+		phys->gammaN   = 2 * zeta * math::sqrt(phys->kn * me);
+	}
+	I->phys = phys;
+}
+
+} // namespace yade

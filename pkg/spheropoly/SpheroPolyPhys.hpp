@@ -1,0 +1,60 @@
+// SpheroPolyPhys: the physics of a multi-contact interaction (stiffnesses, friction, damping,
+// and one tangential spring per feature contact), and its Ip2 from two FrictMat materials.
+#pragma once
+
+#include <core/Dispatching.hpp>
+#include <pkg/common/ElastMat.hpp>
+#include <pkg/dem/FrictPhys.hpp>
+
+namespace yade {
+
+class SpheroPolyPhys : public FrictPhys {
+public:
+	virtual ~SpheroPolyPhys();
+	// clang-format off
+	YADE_CLASS_BASE_DOC_ATTRS_CTOR(SpheroPolyPhys,FrictPhys,
+		"Physics of a spheropolytope interaction: every feature contact of the :yref:`SpheroPolyGeom` is a linear spring of stiffness :yref:`kn<NormPhys.kn>` with viscous damping "
+		":yref:`gammaN<SpheroPolyPhys.gammaN>`, and carries a Cundall tangential spring of stiffness :yref:`ks<NormShearPhys.ks>` capped by the Coulomb limit "
+		"$\\mu k_n\\delta$, $\\mu$ = :yref:`tangensOfFrictionAngle<FrictPhys.tangensOfFrictionAngle>`. "
+		":yref:`normalForce<NormPhys.normalForce>` and :yref:`shearForce<NormShearPhys.shearForce>` hold the sums over the contacts (force on body 2).",
+		((Real,gammaN,0,,"Normal viscous damping coefficient per contact [N s/m]."))
+		((Real,gammaT,0,,"Tangential viscous damping coefficient per contact [N s/m]."))
+		((vector<Vector3r>,springs,,Attr::readonly,"Tangential spring elongation $\\xi$ of each contact [m], in the order of :yref:`SpheroPolyGeom.keys`."))
+		((vector<Vector2i>,springKeys,,Attr::readonly,"Feature-pair key of each spring (follows :yref:`SpheroPolyGeom.keys`; with stale springs kept, also keys not touching now)."))
+		((vector<Vector3r>,springNormals,,(Attr::readonly),"Normal of each spring's contact at the last step (to rotate the spring with the contact frame)."))
+		((vector<Vector3r>,springPoints,,(Attr::readonly),"Point of each spring's contact at the last step (to follow a contact across feature pairs)."))
+		((vector<Vector3r>,forces,,Attr::readonly,"Total force on body 2 of each contact at the last step [N], in the order of :yref:`SpheroPolyGeom.keys`.")),
+		createIndex();
+	);
+	// clang-format on
+	REGISTER_CLASS_INDEX(SpheroPolyPhys, FrictPhys);
+};
+REGISTER_SERIALIZABLE(SpheroPolyPhys);
+
+class Ip2_FrictMat_FrictMat_SpheroPolyPhys : public IPhysFunctor {
+public:
+	void go(const shared_ptr<Material>& m1, const shared_ptr<Material>& m2, const shared_ptr<Interaction>& I) override;
+	void postLoad(Ip2_FrictMat_FrictMat_SpheroPolyPhys&);
+	FUNCTOR2D(FrictMat, FrictMat);
+	// clang-format off
+	YADE_CLASS_BASE_DOC_ATTRS(Ip2_FrictMat_FrictMat_SpheroPolyPhys,IPhysFunctor,
+		"Create a :yref:`SpheroPolyPhys` from two :yref:`FrictMat` materials.\n\n"
+		"Stiffness per feature contact: :yref:`kn<Ip2_FrictMat_FrictMat_SpheroPolyPhys.kn>` directly (force per length, as in [GalindoTorres2009]_), or, if it is NaN, from the materials as YADE does for spheres: "
+		"$k_n = 2k_1k_2/(k_1+k_2)$ with $k_i = E_i R_i$, $R_i$ the spheroradius (or sphere radius; a Wall or Facet takes the other body's). "
+		"Shear: :yref:`ks<Ip2_FrictMat_FrictMat_SpheroPolyPhys.ks>`, or the same rule with $E_i\\nu_i$. "
+		"Friction coefficient: :yref:`mu<Ip2_FrictMat_FrictMat_SpheroPolyPhys.mu>`, or $\\tan\\min(\\varphi_1,\\varphi_2)$ of the materials' friction angles. "
+		"Damping: :yref:`gammaN<Ip2_FrictMat_FrictMat_SpheroPolyPhys.gammaN>` directly, or from a restitution coefficient :yref:`en<Ip2_FrictMat_FrictMat_SpheroPolyPhys.en>`: "
+		"$\\zeta=-\\ln e/\\sqrt{\\pi^2+\\ln^2 e}$, $\\gamma_n = 2\\zeta\\sqrt{k_n m_e}$, $m_e=m_1m_2/(m_1+m_2)$ (a body that is not dynamic counts as infinitely heavy). "
+		"The restitution is exact for one contact at a time; $N$ simultaneous contacts of one pair damp as $\\sqrt N\\zeta$.",
+		((Real,kn,NaN,Attr::triggerPostLoad,"Normal stiffness per feature contact [N/m]; NaN: from the materials."))
+		((Real,ks,NaN,Attr::triggerPostLoad,"Tangential stiffness per feature contact [N/m]; NaN: from the materials (or ks/kn = harmonic Poisson ratio when kn is given)."))
+		((Real,mu,NaN,Attr::triggerPostLoad,"Friction coefficient; NaN: tan of the smaller friction angle of the materials."))
+		((Real,en,NaN,Attr::triggerPostLoad,"Normal restitution coefficient in (0, 1]; NaN: use gammaN."))
+		((Real,gammaN,NaN,Attr::triggerPostLoad,"Normal viscous damping coefficient [N s/m]; NaN with en NaN: no damping."))
+		((Real,gammaT,0,Attr::triggerPostLoad,"Tangential viscous damping coefficient [N s/m]."))
+	);
+	// clang-format on
+};
+REGISTER_SERIALIZABLE(Ip2_FrictMat_FrictMat_SpheroPolyPhys);
+
+} // namespace yade

@@ -1,0 +1,397 @@
+// FeatureContacts.hpp -- every feature contact between two spheropolytopes (the narrow phase).
+//
+// A pure function of two validated polytopes and the pose of B in A's frame; no world, no YADE.
+// Each returned contact is one term of the paper's multi-contact force (Galindo-Torres et al.
+// 2009, eq. 1): closest points X_A, X_B of a feature pair of the cores, unit normal n from A to B,
+// depth delta = R_A + R_B - |X_B - X_A| > 0, and a persistent key naming the feature pair.
+//
+// Two contact sets:
+//  * ContactSet::Paper -- the published sum: every vertex-face pair (both ways; when the
+//    projection leaves the face, the closest point on the face's boundary, as the authors' code
+//    does), every edge-edge pair, and, for shapes without faces or edges, the vertex-edge and
+//    vertex-vertex pairs of isolated vertices. A touching vertex near an edge is counted by up to
+//    2 + deg(v) terms, as published. Keys name the queried pair.
+//  * ContactSet::Unique (default) -- each physical contact counted once, with the total force
+//    continuous as a vertex slides from a face over a convex edge onto the next face. Every
+//    closest-point pair is reduced to its minimal features (vertex, edge interior, face interior)
+//    and kept only when it is locally closest on the side(s) where a neighbouring term exists to
+//    take over (a Voronoi-region test, see `voronoiOk`):
+//      - vertex / face interior: always kept (no edge-face family could take it over);
+//      - vertex / edge: kept if the vertex lies in the edge's normal wedge (outside the bordering
+//        faces' regions) and no edge at the vertex leads closer (else the edge-edge term has it);
+//      - vertex / vertex: kept if no edge at either vertex leads closer;
+//      - edge / edge (interiors): kept if n lies in both edges' normal wedges; a parallel
+//        overlapping pair is dropped: its overlap ends are vertex terms, found by the vertex
+//        queries, so aligned face-on-face stacks get the corners of their contact patch.
+//    Terms with the same minimal key are one contact. At a reflex (concave) edge or vertex the
+//    face's boundary fallback is kept under the face's key, as the paper does: dropping it would
+//    make the force jump there.
+//    Known discontinuity (documented in doc/contact-model.md): two faceless edges that become
+//    exactly parallel switch from one crossing term to the two overlap-end terms.
+#pragma once
+
+#include "DistPointPolygon.hpp"
+#include "DistPointSegment.hpp"
+#include "DistSegmentSegment.hpp"
+#include "Polytope.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace spheropoly {
+
+enum class ContactSet : std::uint8_t { Unique = 0, Paper = 1 };
+
+// A feature of one body, packed in 32 bits: 2 bits of type (FeatureType), 30 of index.
+struct FeatureId {
+	static constexpr std::uint32_t pack(FeatureType t, int index) { return (std::uint32_t(t) << 30) | std::uint32_t(index); }
+	static constexpr FeatureType   type(std::uint32_t id) { return FeatureType(id >> 30); }
+	static constexpr int           index(std::uint32_t id) { return int(id & 0x3fffffffu); }
+};
+
+// Which pair of features a contact belongs to: persistent from one step to the next while the
+// contact stays on the same features; used to carry the tangential spring.
+struct FeatureKey {
+	std::uint32_t a = 0, b = 0;
+	std::uint64_t packed() const { return (std::uint64_t(a) << 32) | b; }
+	bool          operator==(const FeatureKey& o) const { return a == o.a && b == o.b; }
+	bool          operator!=(const FeatureKey& o) const { return !(*this == o); }
+};
+
+template <class Real> struct FeatureContact {
+	using Vec3 = Eigen::Matrix<Real, 3, 1>;
+	Vec3       pointA, pointB; // closest points on the cores (A's frame)
+	Vec3       normal;         // unit, from A to B
+	Real       depth;          // R_A + R_B - |pointB - pointA|
+	Real       distance;       // |pointB - pointA|
+	FeatureKey key;
+	bool       coreContact; // the cores touch (distance ~ 0): normal taken from the features, not the points
+};
+
+// Named tolerances of the contact set, relative (dimensionless).
+struct ContactTolerances {
+	// Voronoi-region tests accept a direction up to this cosine outside the region, so that
+	// exactly aligned configurations (a cube resting on a cube) keep their boundary terms
+	// against rounding noise.
+	static constexpr double voronoiCos = 1e-9;
+	// Two terms of the same vertex whose closest points on the other body are closer than this
+	// times the distance scale are the same contact (the band where a face-interior and an
+	// edge term of the same vertex coexist at a Voronoi boundary).
+	static constexpr double mergeDistance = 1e-8;
+	// Cores closer than this times the length scale "touch": the closest points give no normal.
+	static constexpr double coreTouch = 1e-12;
+};
+
+template <class Real> class FeatureContactFinder {
+public:
+	using Vec3 = Eigen::Matrix<Real, 3, 1>;
+	using Mat3 = Eigen::Matrix<Real, 3, 3>;
+
+	// Pose of B in A's frame: x_A = rotB * x_B + posB. `margin` widens the culling only.
+	FeatureContactFinder(const Polytope<Real>& A, const Polytope<Real>& B, const Mat3& rotB, const Vec3& posB, ContactSet set, Real margin = 0)
+	        : a(A)
+	        , b(B)
+	        , set_(set)
+	        , rotB_(rotB)
+	        , cB(posB)
+	        , touchRadius(A.radius + B.radius)
+	        , reach(A.radius + B.radius + margin)
+	{
+		vB.resize(B.vertices.size());
+		for (std::size_t i = 0; i < B.vertices.size(); ++i)
+			vB[i] = rotB * B.vertices[i] + posB;
+	}
+
+	// Append the contacts with depth > 0 to `out`; returns how many were appended.
+	int find(std::vector<FeatureContact<Real>>& out)
+	{
+		const std::size_t start = out.size();
+		// Candidate features: those within reach of the other body's bounding sphere.
+		candidates(a, a.vertices.data(), cB, b.boundingRadius, aVertices, aEdges, aFaces);
+		candidates(b, vB.data(), Vec3::Zero(), a.boundingRadius, bVertices, bEdges, bFaces);
+		if (!aVertices.empty() && !bVertices.empty()) {
+			for (int f : bFaces)
+				for (int v : aVertices)
+					vertexFace(Side::A, v, f, out);
+			for (int f : aFaces)
+				for (int v : bVertices)
+					vertexFace(Side::B, v, f, out);
+			edgeEdge(out);
+			vertexFreeEdge(Side::A, out);
+			vertexFreeEdge(Side::B, out);
+			isolatedPairs(out);
+		}
+		if (set_ == ContactSet::Unique) deduplicate(out, start);
+		return int(out.size() - start);
+	}
+
+private:
+	// Which body owns the vertex of a vertex-feature term.
+	enum class Side { A, B };
+
+	const Polytope<Real>& a;
+	const Polytope<Real>& b;
+	ContactSet            set_;
+	Mat3                  rotB_;
+	Vec3                  cB;          // B's frame origin in A's frame
+	Real                  touchRadius; // R_A + R_B: terms closer than this overlap
+	Real                  reach;       // touchRadius + margin: culling radius
+	std::vector<Vec3>     vB;          // B's vertices in A's frame
+	std::vector<int>      aVertices, aEdges, aFaces, bVertices, bEdges, bFaces;
+
+	static Real sqr(Real x) { return x * x; }
+	const Polytope<Real>& body(Side s) const { return s == Side::A ? a : b; }
+	const Vec3*           verts(Side s) const { return s == Side::A ? a.vertices.data() : vB.data(); }
+	const std::vector<int>& candVertices(Side s) const { return s == Side::A ? aVertices : bVertices; }
+	const std::vector<int>& candEdges(Side s) const { return s == Side::A ? aEdges : bEdges; }
+	static Side           other(Side s) { return s == Side::A ? Side::B : Side::A; }
+	// A direction given in A's frame, expressed in the own frame of body s.
+	Vec3 own(Side s, const Vec3& d) const { return s == Side::A ? d : Vec3(rotB_.transpose() * d); }
+	// Unit vector from A's origin towards B's: the normal of last resort.
+	Vec3 centreNormal() const
+	{
+		const Real l = cB.norm();
+		return l > 0 ? Vec3(cB / l) : Vec3(0, 0, 1);
+	}
+
+	void candidates(const Polytope<Real>& p, const Vec3* v, const Vec3& c, Real r, std::vector<int>& vs, std::vector<int>& es, std::vector<int>& fs) const
+	{
+		vs.clear();
+		es.clear();
+		fs.clear();
+		const Real lim = r + reach;
+		for (int i = 0; i < int(p.vertices.size()); ++i)
+			if ((v[i] - c).squaredNorm() <= sqr(lim)) vs.push_back(i);
+		for (int e = 0; e < int(p.edges.size()); ++e)
+			if (((v[p.edges[e][0]] + v[p.edges[e][1]]) / 2 - c).norm() <= lim + p.featureRadius[p.edgeSphere(e)]) es.push_back(e);
+		for (int f = 0; f < int(p.faces.size()); ++f)
+			if ((faceCentre(p, v, f) - c).norm() <= lim + p.featureRadius[p.faceSphere(f)]) fs.push_back(f);
+	}
+	static Vec3 faceCentre(const Polytope<Real>& p, const Vec3* v, int f)
+	{
+		Vec3 m = Vec3::Zero();
+		for (int i : p.faces[f])
+			m += v[i];
+		return m / Real(p.faces[f].size());
+	}
+
+	// Build a term from closest points pA (on A) and pB (on B). `fallbackNormal` (A to B) is
+	// used when the cores touch. False when the term does not overlap.
+	bool push(const Vec3& pA, const Vec3& pB, const Vec3& fallbackNormal, FeatureKey key, std::vector<FeatureContact<Real>>& out) const
+	{
+		const Vec3 u = pB - pA;
+		const Real d = u.norm();
+		if (!(d < touchRadius)) return false;
+		FeatureContact<Real> c;
+		c.pointA         = pA;
+		c.pointB         = pB;
+		c.distance       = d;
+		c.depth          = touchRadius - d;
+		c.key            = key;
+		const Real touch = Real(ContactTolerances::coreTouch) * std::max(a.lengthScale, b.lengthScale);
+		c.coreContact    = !(d > touch);
+		c.normal         = c.coreContact ? fallbackNormal : Vec3(u / d);
+		out.push_back(c);
+		return true;
+	}
+	// Push a vertex term: x is the vertex (of body `vs`), y the closest point on the other body.
+	void pushVertexTerm(Side vs, const Vec3& x, const Vec3& y, std::uint32_t vertexId, std::uint32_t otherId, const Vec3& fallbackFromVertex, std::vector<FeatureContact<Real>>& out) const
+	{
+		if (vs == Side::A) push(x, y, fallbackFromVertex, FeatureKey { vertexId, otherId }, out);
+		else
+			push(y, x, Vec3(-fallbackFromVertex), FeatureKey { otherId, vertexId }, out);
+	}
+
+	// ---------------------------------------------------------------- Voronoi tests (Unique set)
+	// Is `out` (unit, pointing away from body s at edge e, in A's frame) inside the edge's normal
+	// wedge: not pointing over any face that borders the edge?
+	bool edgeWedgeOk(Side s, int e, const Vec3& out) const
+	{
+		const Polytope<Real>& p = body(s);
+		const Vec3            o = own(s, out);
+		for (int k = 0; k < 2; ++k) {
+			const int f = p.edgeFaces[e][k];
+			if (f < 0) continue;
+			int side = 0;
+			while (p.faceEdges[f][side] != e)
+				++side;
+			if (p.faceInward[f][side].dot(o) > Real(ContactTolerances::voronoiCos)) return false;
+		}
+		return true;
+	}
+	// Does no edge at vertex v of body s lead towards the other body (along `towards`, unit, A's
+	// frame)? If one does, a term of that edge is the closer one and owns the contact.
+	bool vertexConeOk(Side s, int v, const Vec3& towards) const
+	{
+		const Polytope<Real>& p = body(s);
+		const Vec3*           x = verts(s);
+		for (int e : p.vertexEdges[v])
+			if ((x[p.otherEnd(e, v)] - x[v]).normalized().dot(towards) > Real(ContactTolerances::voronoiCos)) return false;
+		return true;
+	}
+
+	// ---------------------------------------------------------------- families
+	// Vertex v of body vs against face f of the other body (vertex-face, or face-vertex).
+	void vertexFace(Side vs, int v, int f, std::vector<FeatureContact<Real>>& out) const
+	{
+		const Side            fs = other(vs);
+		const Polytope<Real>& fp = body(fs);
+		const Vec3*           fv = verts(fs);
+		const Vec3&           x  = verts(vs)[v];
+		const Vec3            nf = fs == Side::A ? fp.faceNormals[f] : Vec3(rotB_ * fp.faceNormals[f]);
+		if ((x - faceCentre(fp, fv, f)).norm() > reach + fp.featureRadius[fp.faceSphere(f)]) return;
+		const std::vector<int>&        loop = fp.faces[f];
+		const PointPolygonResult<Real> r    = distPointPolygon<Real>(x, fv, loop.data(), int(loop.size()), nf);
+		if (!(r.sqrDistance < sqr(touchRadius))) return;
+		std::uint32_t faceSide    = FeatureId::pack(FeatureType::Face, f);
+		const Vec3    towardsVert = r.height >= 0 ? nf : Vec3(-nf); // from the face towards the vertex
+		if (set_ == ContactSet::Unique && r.feature.type != FeatureType::Face) {
+			const int  edge   = r.feature.type == FeatureType::Edge ? fp.faceEdges[f][r.feature.index] : -1;
+			const int  vertex = r.feature.type == FeatureType::Vertex ? loop[r.feature.index] : -1;
+			const bool convex = edge >= 0 ? fp.edgeKinds[edge] != EdgeKind::Reflex : fp.vertexIsConvex(vertex);
+			if (convex) {
+				// The contact belongs to the boundary feature: key it and test it by that feature.
+				const Vec3 u   = x - r.closest;
+				const Real d   = u.norm();
+				const Vec3 dir = d > 0 ? Vec3(u / d) : towardsVert;
+				if (edge >= 0) {
+					if (!edgeWedgeOk(fs, edge, dir)) return;
+					faceSide = FeatureId::pack(FeatureType::Edge, edge);
+				} else {
+					if (!vertexConeOk(fs, vertex, dir)) return;
+					faceSide = FeatureId::pack(FeatureType::Vertex, vertex);
+				}
+				// No edge at v may lead closer: then an edge term owns the contact.
+				if (!vertexConeOk(vs, v, Vec3(-dir))) return;
+			}
+			// At a reflex edge or vertex the boundary fallback stays under the face's key, as in
+			// the paper: dropping it would make the force jump there.
+		}
+		pushVertexTerm(vs, x, r.closest, FeatureId::pack(FeatureType::Vertex, v), faceSide, Vec3(-towardsVert), out);
+	}
+
+	void edgeEdge(std::vector<FeatureContact<Real>>& out) const
+	{
+		for (int eb : bEdges) {
+			const Vec3& b0 = vB[b.edges[eb][0]];
+			const Vec3& b1 = vB[b.edges[eb][1]];
+			const Vec3  mb = (b0 + b1) / 2;
+			const Real  rb = b.featureRadius[b.edgeSphere(eb)];
+			for (int ea : aEdges) {
+				if ((a.featureCentre[a.edgeSphere(ea)] - mb).norm() > reach + rb + a.featureRadius[a.edgeSphere(ea)]) continue;
+				const Vec3&                      a0 = a.vertices[a.edges[ea][0]];
+				const Vec3&                      a1 = a.vertices[a.edges[ea][1]];
+				const SegmentSegmentResult<Real> r  = distSegmentSegment<Real>(a0, a1, b0, b1);
+				if (!(r.sqrDistance < sqr(touchRadius))) continue;
+				FeatureKey key { FeatureId::pack(FeatureType::Edge, ea), FeatureId::pack(FeatureType::Edge, eb) };
+				const Vec3 crossN   = (a1 - a0).cross(b1 - b0);
+				Vec3       fallback = crossN.norm() > 0 ? Vec3(crossN.normalized()) : centreNormal();
+				if (fallback.dot(cB) < 0) fallback = -fallback;
+				if (set_ == ContactSet::Unique) {
+					const Vec3 u   = r.closestB - r.closestA;
+					const Real d   = u.norm();
+					const Vec3 dir = d > 0 ? Vec3(u / d) : fallback;
+					const int  va  = r.featureA.type == FeatureType::Vertex ? a.edges[ea][r.featureA.index] : -1;
+					const int  vb  = r.featureB.type == FeatureType::Vertex ? b.edges[eb][r.featureB.index] : -1;
+					if (va < 0 && vb < 0 && r.overlap) continue; // parallel overlap: its ends are vertex terms
+					// Each side: a vertex must have no edge leading closer; an edge interior must
+					// see the other body inside its normal wedge. A vertex term found here carries
+					// the same key as the vertex queries give it, and is merged with it.
+					if (va >= 0) {
+						if (!vertexConeOk(Side::A, va, dir)) continue;
+						key.a = FeatureId::pack(FeatureType::Vertex, va);
+					} else if (!edgeWedgeOk(Side::A, ea, dir))
+						continue;
+					if (vb >= 0) {
+						if (!vertexConeOk(Side::B, vb, Vec3(-dir))) continue;
+						key.b = FeatureId::pack(FeatureType::Vertex, vb);
+					} else if (!edgeWedgeOk(Side::B, eb, Vec3(-dir)))
+						continue;
+				}
+				push(r.closestA, r.closestB, fallback, key, out);
+			}
+		}
+	}
+
+	// Vertices of body vs against free edges (bordering no face) of the other: what shapes
+	// without faces need. Paper set: only isolated vertices (edges meet edges through the
+	// edge-edge family). Unique set: every vertex with no face, so that faceless edges get their
+	// end-cap terms; face-bearing vertices get theirs from vertex-face and edge-edge.
+	void vertexFreeEdge(Side vs, std::vector<FeatureContact<Real>>& out) const
+	{
+		const Side            es    = other(vs);
+		const Polytope<Real>& vp    = body(vs);
+		const Polytope<Real>& ep    = body(es);
+		const Vec3*           vx    = verts(vs);
+		const Vec3*           ex    = verts(es);
+		const bool            paper = set_ == ContactSet::Paper;
+		for (int e : candEdges(es)) {
+			if (ep.edgeKinds[e] != EdgeKind::Free) continue;
+			for (int v : candVertices(vs)) {
+				if (paper ? !vp.vertexEdges[v].empty() : !vp.vertexFaces[v].empty()) continue;
+				const Vec3&                    x = vx[v];
+				const PointSegmentResult<Real> r = distPointSegment<Real>(x, ex[ep.edges[e][0]], ex[ep.edges[e][1]]);
+				if (!(r.sqrDistance < sqr(touchRadius))) continue;
+				std::uint32_t edgeSide = FeatureId::pack(FeatureType::Edge, e);
+				const Vec3    u        = x - r.closest; // from the edge towards the vertex
+				const Real    d        = u.norm();
+				const Vec3    towardsV = d > 0 ? Vec3(u / d) : Vec3(vs == Side::A ? Vec3(-centreNormal()) : centreNormal());
+				if (!paper) {
+					if (!vertexConeOk(vs, v, Vec3(-towardsV))) continue;
+					if (r.feature.type == FeatureType::Vertex) {
+						const int ev = ep.edges[e][r.feature.index];
+						if (!vertexConeOk(es, ev, towardsV)) continue;
+						edgeSide = FeatureId::pack(FeatureType::Vertex, ev);
+					}
+				}
+				pushVertexTerm(vs, x, r.closest, FeatureId::pack(FeatureType::Vertex, v), edgeSide, Vec3(-towardsV), out);
+			}
+		}
+	}
+
+	// Isolated vertices (on no edge) of both bodies: sphere against sphere.
+	void isolatedPairs(std::vector<FeatureContact<Real>>& out) const
+	{
+		for (int vb : b.isolatedVertices)
+			for (int va : a.isolatedVertices)
+				push(a.vertices[va], vB[vb], centreNormal(), FeatureKey { FeatureId::pack(FeatureType::Vertex, va), FeatureId::pack(FeatureType::Vertex, vb) }, out);
+	}
+
+	// Unique set: one contact per minimal key, and one per vertex where a face-interior term and
+	// a boundary term of the same vertex coincide (the Voronoi boundary band).
+	void deduplicate(std::vector<FeatureContact<Real>>& out, std::size_t start) const
+	{
+		const Real  merge = Real(ContactTolerances::mergeDistance) * std::max(a.lengthScale, b.lengthScale);
+		std::size_t keep  = start;
+		for (std::size_t i = start; i < out.size(); ++i) {
+			bool dup = false;
+			for (std::size_t j = start; j < keep && !dup; ++j) {
+				const bool sameA = out[j].key.a == out[i].key.a && FeatureId::type(out[i].key.a) == FeatureType::Vertex;
+				const bool sameB = out[j].key.b == out[i].key.b && FeatureId::type(out[i].key.b) == FeatureType::Vertex;
+				dup              = out[j].key == out[i].key || (sameA && (out[j].pointB - out[i].pointB).norm() <= merge)
+				        || (sameB && (out[j].pointA - out[i].pointA).norm() <= merge);
+				if (dup && out[i].depth > out[j].depth) out[j] = out[i]; // keep the deeper of coincident terms
+			}
+			if (!dup) out[keep++] = out[i];
+		}
+		out.resize(keep);
+	}
+};
+
+// Convenience: all contacts of B (posed by rotB, posB in A's frame) against A.
+template <class Real>
+std::vector<FeatureContact<Real>> featureContacts(
+        const Polytope<Real>&               A,
+        const Polytope<Real>&               B,
+        const Eigen::Matrix<Real, 3, 3>&    rotB,
+        const Eigen::Matrix<Real, 3, 1>&    posB,
+        ContactSet                          set = ContactSet::Unique)
+{
+	std::vector<FeatureContact<Real>> out;
+	FeatureContactFinder<Real>(A, B, rotB, posB, set).find(out);
+	return out;
+}
+
+} // namespace spheropoly

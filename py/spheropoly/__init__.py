@@ -1,0 +1,34 @@
+# encoding: utf-8
+"""Spheropolytopes for YADE: polytopes dilated by a sphere, interacting through many feature
+contacts at once (Galindo-Torres, Alonso-Marroquín et al., Phys. Rev. E 79, 060301, 2009).
+
+The C++ classes (:yref:`SpheroPoly`, :yref:`Bo1_SpheroPoly_Aabb`, :yref:`SpheroPolyGeom`,
+``Ig2_*_SpheroPoly_SpheroPolyGeom``, :yref:`SpheroPolyPhys`,
+:yref:`Ip2_FrictMat_FrictMat_SpheroPolyPhys`,
+:yref:`Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack`) are a YADE plugin and live in
+``yade`` like the built-in ones. This module adds what a script needs around them:
+
+* body factories in the style of ``utils.sphere``: :func:`sphere`, :func:`rice`, :func:`tetra`,
+  :func:`cube`, :func:`box`, :func:`yermis`, :func:`riceFromAspect`, :func:`yermisFromAspect`,
+  :func:`polyline`, :func:`polygon`, :func:`polyhedron`, :func:`convexHull`; each computes the
+  exact mass properties (:func:`massProperties`) and stores the vertices in the principal frame;
+* :func:`engines`, the engine list of a spheropolytope scene;
+* :func:`timeStep`, a stable time step that counts simultaneous contacts.
+
+Example::
+
+    from yade import spheropoly
+    O.bodies.append(utils.wall(0, axis=2))
+    O.bodies.append(spheropoly.cube(edge=1, radius=0.1, center=(0, 0, 2)))
+    O.engines = spheropoly.engines(gravity=(0, 0, -9.81), kn=1e4)
+    O.dt = spheropoly.timeStep()
+    O.run(1000, True)
+"""
+from .shapes import (sphere, rice, tetra, cube, box, yermis, riceFromAspect, yermisFromAspect, polyline, polygon,
+                     polyhedron, convexHull, massProperties, fromCore, aspectRatio)
+from .scene import engines, timeStep, contactsOf
+
+__all__ = [
+    'sphere', 'rice', 'tetra', 'cube', 'box', 'yermis', 'riceFromAspect', 'yermisFromAspect', 'polyline', 'polygon',
+    'polyhedron', 'convexHull', 'massProperties', 'fromCore', 'aspectRatio', 'engines', 'timeStep', 'contactsOf'
+]

@@ -1,0 +1,137 @@
+# encoding: utf-8
+"""Engines and time step of a spheropolytope scene."""
+import math
+
+from yade.wrapper import (Omega, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator,
+                          Bo1_SpheroPoly_Aabb, Bo1_Sphere_Aabb, Bo1_Wall_Aabb, Bo1_Facet_Aabb,
+                          Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom, Ig2_Sphere_SpheroPoly_SpheroPolyGeom,
+                          Ig2_Wall_SpheroPoly_SpheroPolyGeom, Ig2_Facet_SpheroPoly_SpheroPolyGeom,
+                          Ip2_FrictMat_FrictMat_SpheroPolyPhys, Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack,
+                          SpheroPoly, Sphere, SpheroPolyPhys)
+
+O = Omega()
+
+_CONTACT_SETS = ('unique', 'paper')
+
+
+def _smallestRadius():
+    radii = [b.shape.radius for b in O.bodies if isinstance(b.shape, (SpheroPoly, Sphere))]
+    return min(radii) if radii else None
+
+
+def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks=None, mu=None, en=None, gammaN=None,
+            resetSprings=True, verletDist=None, withSpheres=True):
+    """The engine list of a spheropolytope scene, to assign to ``O.engines``::
+
+        ForceResetter, InsertionSortCollider (SpheroPoly, Sphere, Wall, Facet bounds),
+        InteractionLoop (Ig2 for SpheroPoly against SpheroPoly, Sphere, Wall and Facet;
+                         Ip2_FrictMat_FrictMat_SpheroPolyPhys; the multi-contact Law2),
+        NewtonIntegrator(exactAsphericalRot=True)
+
+    :param gravity: gravity vector.
+    :param damping: YADE's non-viscous damping of NewtonIntegrator (0: none).
+    :param contactSet: ``'unique'`` (each physical contact once) or ``'paper'`` (the published sum).
+    :param kn, ks, mu, en, gammaN: contact parameters (see
+        :yref:`Ip2_FrictMat_FrictMat_SpheroPolyPhys`); None: from the materials.
+    :param resetSprings: Cundall reset of a separated contact's spring (False: the paper's code).
+    :param verletDist: how far bounds are enlarged [m]; default: 0.1 x the smallest spheroradius of
+        the bodies already in the scene (so add bodies first, or give it).
+    :param withSpheres: also dispatch YADE's own spheres against each other (Ig2_Sphere_Sphere_ScGeom
+        with the FrictPhys law) when True.
+    """
+    if contactSet not in _CONTACT_SETS:
+        raise ValueError("contactSet must be one of %s (got %r)" % (_CONTACT_SETS, contactSet))
+    if verletDist is None:
+        r = _smallestRadius()
+        if r is None:
+            raise ValueError('verletDist: no SpheroPoly or Sphere body in the scene yet to take a length from; '
+                             'append the bodies first or give verletDist (e.g. 0.1 x the spheroradius)')
+        verletDist = 0.1 * r
+    if not (isinstance(verletDist, (int, float)) and math.isfinite(verletDist) and verletDist >= 0):
+        raise ValueError('verletDist must be a finite length >= 0 (got %r)' % (verletDist, ))
+    ip2 = Ip2_FrictMat_FrictMat_SpheroPolyPhys()
+    for name, value in (('kn', kn), ('ks', ks), ('mu', mu), ('en', en), ('gammaN', gammaN)):
+        if value is not None:
+            setattr(ip2, name, float(value))
+    ig2 = [Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom(contactSet=contactSet), Ig2_Sphere_SpheroPoly_SpheroPolyGeom(contactSet=contactSet),
+           Ig2_Wall_SpheroPoly_SpheroPolyGeom(), Ig2_Facet_SpheroPoly_SpheroPolyGeom(contactSet=contactSet)]
+    ip2s = [ip2]
+    law2 = [Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack(resetSprings=resetSprings)]
+    if withSpheres:
+        from yade.wrapper import Ig2_Sphere_Sphere_ScGeom, Ip2_FrictMat_FrictMat_FrictPhys, Law2_ScGeom_FrictPhys_CundallStrack
+        ig2.append(Ig2_Sphere_Sphere_ScGeom())
+        law2.append(Law2_ScGeom_FrictPhys_CundallStrack())
+    return [
+        ForceResetter(),
+        InsertionSortCollider([Bo1_SpheroPoly_Aabb(), Bo1_Sphere_Aabb(), Bo1_Wall_Aabb(), Bo1_Facet_Aabb()], verletDist=verletDist),
+        InteractionLoop(ig2, ip2s, law2),
+        NewtonIntegrator(gravity=gravity, damping=damping, exactAsphericalRot=True, label='newton'),
+    ]
+
+
+def _ip2():
+    for e in O.engines:
+        if isinstance(e, InteractionLoop):
+            for f in e.physDispatcher.functors:
+                if isinstance(f, Ip2_FrictMat_FrictMat_SpheroPolyPhys):
+                    return f
+    return None
+
+
+def timeStep(safety=0.1, contacts=None):
+    """A stable time step for the spheropolytope bodies in ``O.bodies``::
+
+        dt = safety * min over dynamic bodies of min( sqrt(m / (N k_n)), sqrt(I_min / (N k_n r^2)) )
+
+    with m, I_min the mass and smallest principal moment, r the bounding radius (the largest lever
+    arm), k_n the normal stiffness per feature contact and N the number of simultaneous feature
+    contacts the body can carry. The paper's rule, dt = 0.1 sqrt(m/k_n), ignores N: with N
+    contacts the contact frequency is sqrt(N k_n / m), and the rotational one sqrt(N k_n r^2 / I).
+
+    :param safety: fraction of the critical step (the leap-frog bound is 2/omega; 0.1 keeps the
+        energy error of a collision well below 1 %).
+    :param contacts: N; default: the largest current feature-contact count of the body, and at
+        least the number of its core vertices (capped at 8), so that a cube about to land flat is
+        counted with its 4 vertices.
+    """
+    if not (isinstance(safety, (int, float)) and 0 < safety <= 1):
+        raise ValueError('safety must be in (0, 1] (got %r)' % (safety, ))
+    ip2 = _ip2()
+    if ip2 is None:
+        raise RuntimeError('timeStep: no Ip2_FrictMat_FrictMat_SpheroPolyPhys in O.engines (use spheropoly.engines())')
+    counts = {}
+    for i in O.interactions:
+        if i.isReal and hasattr(i.geom, 'nContacts'):
+            for bid in (i.id1, i.id2):
+                counts[bid] = counts.get(bid, 0) + i.geom.nContacts
+    best = math.inf
+    for b in O.bodies:
+        if b is None or not b.dynamic or not isinstance(b.shape, (SpheroPoly, Sphere)):
+            continue
+        R = b.shape.radius
+        if not math.isnan(ip2.kn):
+            kn = ip2.kn
+        else:
+            kn = b.mat.young * R  # a contact with an equal body: harmonic mean = own stiffness
+        if isinstance(b.shape, SpheroPoly):
+            nv, r = b.shape.nVertices(), b.shape.boundingRadius
+        else:
+            nv, r = 1, R
+        N = contacts if contacts is not None else max(counts.get(b.id, 0), min(nv, 8), 1)
+        m = b.state.mass
+        I = min(b.state.inertia)
+        w2 = N * kn / m
+        if I > 0:
+            w2 = max(w2, N * kn * r * r / I)
+        best = min(best, 1 / math.sqrt(w2))
+    if best == math.inf:
+        raise RuntimeError('timeStep: no dynamic SpheroPoly or Sphere body in the scene')
+    return safety * best
+
+
+def contactsOf(interaction):
+    """The feature contacts of an interaction as a list of dicts (point, normal, depth, key, force)."""
+    g, p = interaction.geom, interaction.phys
+    forces = p.forces if isinstance(p, SpheroPolyPhys) else [None] * len(g.depths)
+    return [dict(point=g.points[k], normal=g.normals[k], depth=g.depths[k], key=tuple(g.keys[k]), force=forces[k] if k < len(forces) else None)
+            for k in range(len(g.depths))]

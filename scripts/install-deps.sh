@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Install the Debian 12 packages the project needs (as root). Skips apt entirely when all are
+# already installed, so a second run costs nothing.
+set -euo pipefail
+pkgs=(
+  # compilers and build tools
+  cmake g++ make pkg-config
+  # YADE 2025.2.0's build dependencies for the options we use (OpenMP, logger, CGAL; no GUI)
+  libboost-all-dev libeigen3-dev python3-dev libbz2-dev zlib1g-dev libcgal-dev libgmp-dev libmpfr-dev
+  python3-numpy python3-mpmath python3-future python3-matplotlib python3-ipython python3-pygraphviz
+  python3-xlib python3-sphinx python3-tk python3-pil
+  # the project's own tests and benchmarks
+  libgtest-dev googletest libbenchmark-dev
+)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#pkgs[@]} packages present"; exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -q
+apt-get install -y -q --no-install-recommends "${missing[@]}"
