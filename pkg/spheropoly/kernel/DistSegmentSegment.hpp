@@ -14,10 +14,11 @@
 //   s* = 1:        h = d2.(r - d1) + t |d2|^2
 //   s* = s~:       h = d2.P(r + t d2), P = projector orthogonal to d1; written with n = d1 x d2 as
 //                  |d1|^2 h = n.(d1 x r) + t |n|^2.
-// The minimiser t is where h changes sign: scan the pieces in order; the first piece whose right
-// value is >= 0 holds it, found by linear interpolation between the piece's end values
-// hL < 0 < hR, t = tL + (tR - tL) (-hL)/(hR - hL). The divisor hR - hL > |hL| > 0: no division by a
-// vanishing determinant anywhere, however close to parallel the segments are. Then s = s*(t).
+// The minimiser t is where h changes sign: t = 0 if h(0) >= 0, t = 1 if h(1) <= 0; otherwise scan
+// the pieces in order; the first piece whose right value is > 0 holds it, found by linear
+// interpolation between the piece's end values hL < 0 < hR, t = tL + (tR - tL) (-hL)/(hR - hL).
+// The divisor hR - hL > |hL| > 0: no division by a vanishing determinant anywhere, however close to
+// parallel the segments are. Then s = s*(t).
 // Accuracy: h is evaluated at every break point with the interior formula. Its rounding noise is
 // about eps L |d2| sin(angle), the same factor as its slope |n|^2/|d1|^2 = |d2|^2 sin^2(angle), so
 // near-parallel input gets t within about eps L / (|d2| sin(angle)) of the minimiser, where g is
