@@ -172,7 +172,10 @@ public:
         return out;
     }
 
-    /// Primitives whose x-extent contains x, and their y break points at that x.
+    /// Primitives whose x-extent contains x, and their y break points at that x: the exact
+    /// end points of each primitive's silhouette slice, so that every primitive's contribution
+    /// starts and ends on panel boundaries (a thin sliver inside one panel could otherwise slip
+    /// between all its nodes unseen by the error estimate).
     void select(Real x, std::vector<int>& active, std::vector<Real>& yBreaks) const {
         active.clear();
         yBreaks.clear();
@@ -180,15 +183,38 @@ public:
             const Box& b = boxes_[i];
             if (x < b.xmin || x > b.xmax) continue;
             active.push_back(static_cast<int>(i));
-            if (b.kind == Kind::Ball) {  // exact silhouette: the chord's square-root end points
-                const Ball& s = balls_[b.index];
-                const Real dx = x - s.c.x();
-                const Real h = std::sqrt(std::max(Real(0), R_ * R_ - dx * dx));
-                yBreaks.push_back(s.c.y() - h);
-                yBreaks.push_back(s.c.y() + h);
-            } else {
-                yBreaks.push_back(b.ymin);
-                yBreaks.push_back(b.ymax);
+            Real lo = std::numeric_limits<Real>::infinity(), hi = -lo;
+            switch (b.kind) {
+                case Kind::Ball: discSlice(balls_[b.index].c.x(), balls_[b.index].c.y(), x, lo, hi); break;
+                case Kind::Cylinder: {
+                    // the capsule's silhouette: the projected segment ⊕ disc R (a stadium)
+                    const Cylinder& c = cylinders_[b.index];
+                    const Vec3<Real> q = c.p + c.L * c.d;
+                    discSlice(c.p.x(), c.p.y(), x, lo, hi);
+                    discSlice(q.x(), q.y(), x, lo, hi);
+                    const Real ex = q.x() - c.p.x(), ey = q.y() - c.p.y(), el = std::hypot(ex, ey);
+                    if (el > 0) {
+                        const Real nx = -ey / el * R_, ny = ex / el * R_;
+                        const std::array<Real, 8> corners{c.p.x() + nx, c.p.y() + ny, c.p.x() - nx, c.p.y() - ny,
+                                                          q.x() + nx,   q.y() + ny,   q.x() - nx,   q.y() - ny};
+                        hullSlice(corners.data(), 4, x, lo, hi);
+                    }
+                    break;
+                }
+                case Kind::Slab: {
+                    const auto& pts = slabs_[b.index].projected;
+                    hullSlice(pts.data(), pts.size() / 2, x, lo, hi);
+                    break;
+                }
+                case Kind::SolidFace: {
+                    const auto& pts = solidFaces_[b.index].projected;
+                    hullSlice(pts.data(), pts.size() / 2, x, lo, hi);
+                    break;
+                }
+            }
+            if (hi >= lo) {
+                yBreaks.push_back(lo);
+                yBreaks.push_back(hi);
             }
         }
     }
@@ -258,6 +284,7 @@ private:
         Real offset;
         std::vector<Vec3<Real>> side;
         std::vector<Real> sideOffset;
+        std::vector<Real> projected;  // x, y of the prism's vertices v ± R n
     };
     struct ProjectedEdge {  // canonical end points (lower vertex index first) and direction sign
         Real ax, ay, bx, by;
@@ -267,7 +294,36 @@ private:
         Vec3<Real> n;
         Real offset, zmin, zmax;
         std::vector<ProjectedEdge> edges;
+        std::vector<Real> projected;  // x, y of the face's vertices
     };
+
+    /// y-range of the disc of radius R about (cx, cy) on the vertical line at x, merged into [lo, hi].
+    void discSlice(Real cx, Real cy, Real x, Real& lo, Real& hi) const {
+        const Real dx = x - cx;
+        if (std::abs(dx) > R_) return;
+        const Real h = std::sqrt(std::max(Real(0), R_ * R_ - dx * dx));
+        lo = std::min(lo, cy - h);
+        hi = std::max(hi, cy + h);
+    }
+
+    /// y-range of the convex hull of n points (x₀,y₀,x₁,y₁,…) on the vertical line at x, merged
+    /// into [lo, hi]: the hull's boundary is among the segments between pairs of points.
+    static void hullSlice(const Real* pts, std::size_t n, Real x, Real& lo, Real& hi) {
+        for (std::size_t i = 0; i < n; ++i) {
+            const Real xi = pts[2 * i], yi = pts[2 * i + 1];
+            if (xi == x) {
+                lo = std::min(lo, yi);
+                hi = std::max(hi, yi);
+            }
+            for (std::size_t j = i + 1; j < n; ++j) {
+                const Real xj = pts[2 * j], yj = pts[2 * j + 1];
+                if ((xi - x) * (xj - x) >= 0) continue;  // both on one side (ties handled above)
+                const Real y = yi + (x - xi) * (yj - yi) / (xj - xi);
+                lo = std::min(lo, y);
+                hi = std::max(hi, y);
+            }
+        }
+    }
 
     void addBox(Kind kind, int index, Real xmin, Real xmax, Real ymin, Real ymax) {
         boxes_.push_back(Box{kind, index, xmin, xmax, ymin, ymax});
@@ -305,6 +361,8 @@ private:
             }
             for (Real sign : {Real(-1), Real(1)}) {
                 const Vec3<Real> v = a + sign * R_ * n;
+                s.projected.push_back(v.x());
+                s.projected.push_back(v.y());
                 xmin = std::min(xmin, v.x());
                 xmax = std::max(xmax, v.x());
                 ymin = std::min(ymin, v.y());
@@ -332,6 +390,8 @@ private:
             s.edges.push_back(ProjectedEdge{lowIndex.x(), lowIndex.y(), highIndex.x(), highIndex.y(),
                                             ia < ib ? 1 : -1});
             const Vec3<Real>& a = points[ia];
+            s.projected.push_back(a.x());
+            s.projected.push_back(a.y());
             s.zmin = std::min(s.zmin, a.z());
             s.zmax = std::max(s.zmax, a.z());
             xmin = std::min(xmin, a.x());
@@ -476,11 +536,23 @@ template <class Real> struct NestedResult {
 /// Nested adaptive integration of the ten moments of `body`. `weight` scales each component
 /// (1/expected magnitude); the outer loop stops when max weight·error ≤ tol, the inner
 /// integrals are each held to tol·innerShare/(x range) so that they use at most that share.
+/// Break points replaced by `n` equal panels over their range (a cheap magnitude estimate).
+template <class Real> std::vector<Real> uniformBreaks(const std::vector<Real>& b, int n) {
+    std::vector<Real> out;
+    if (b.size() < 2) return out;
+    for (int i = 0; i <= n; ++i) out.push_back(b.front() + (b.back() - b.front()) * Real(i) / Real(n));
+    out.back() = b.back();
+    return out;
+}
+
+/// `uniformPanels` > 0: ignore the break points and use that many equal panels per level,
+/// without refinement (the coarse pass that sets the error scales).
 template <class Real>
 NestedResult<Real> integrateNested(const DilatedUnion<Real>& body, const MomentVector<Real>& weight, Real tol,
-                                   Real gap, int maxOuterPanels, int maxInnerPanels) {
+                                   Real gap, int maxOuterPanels, int maxInnerPanels, int uniformPanels = 0) {
     NestedResult<Real> out;
-    const std::vector<Real> xb = cleanBreaks(body.xBreaks(), gap);
+    std::vector<Real> xb = cleanBreaks(body.xBreaks(), gap);
+    if (uniformPanels > 0) xb = uniformBreaks(xb, uniformPanels);
     if (xb.size() < 2) return out;
     const Real innerShare = Real(0.25);
     const Real innerTol = std::isfinite(tol) ? tol * innerShare / (xb.back() - xb.front())
@@ -492,7 +564,8 @@ NestedResult<Real> integrateNested(const DilatedUnion<Real>& body, const MomentV
         ValueWithError<Real> r;
         body.select(x, active, yb);
         if (active.empty()) return r;
-        const std::vector<Real> ybClean = cleanBreaks(yb, gap);
+        std::vector<Real> ybClean = cleanBreaks(yb, gap);
+        if (uniformPanels > 0) ybClean = uniformBreaks(ybClean, uniformPanels);
         auto inner = [&](Real y) {
             ValueWithError<Real> v;
             v.value = body.line(x, y, active);

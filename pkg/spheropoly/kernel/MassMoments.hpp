@@ -136,7 +136,8 @@ template <class Real> struct SphericalPolygonIntegrals {
 
 /// Spherical polygon given by its vertices aₖ (unit), the unit normal mₖ of the great circle of
 /// arc aₖ → aₖ₊₁ pointing into the polygon, and the arc lengths θₖ ∈ [0, π]. The polygon is
-/// traversed counter-clockwise seen from outside, so mₖ ∝ aₖ × aₖ₊₁ when θₖ ∈ (0, π).
+/// traversed counter-clockwise seen from outside, so mₖ ∝ aₖ × aₖ₊₁ when θₖ ∈ (0, π). It must be
+/// convex (every turning angle in [0, π]), as the normal cone of a convex polytope's vertex is.
 /// Passing mₖ explicitly keeps arcs of length 0 (flat edges) and π (plate vertices) well defined.
 ///  * Gauss–Bonnet: |Ω| = 2π − Σ ψₖ, ψₖ the turning angle at aₖ between mₖ₋₁ and mₖ (atan2).
 ///  * Divergence theorem on the unit cone C over Ω, with ∇·(constant) = 0 and ∇xᵢ = eᵢ:
@@ -152,7 +153,11 @@ SphericalPolygonIntegrals<Real> sphericalPolygon(const std::vector<Vec3<Real>>& 
     Real turning = 0;
     for (std::size_t k = 0; k < K; ++k) {
         const Vec3<Real>& mPrev = m[(k + K - 1) % K];
-        turning += std::atan2(mPrev.cross(m[k]).dot(a[k]), mPrev.dot(m[k]));
+        Real psi = std::atan2(mPrev.cross(m[k]).dot(a[k]), mPrev.dot(m[k]));
+        // The polygons here are convex (normal cones), so ψ ∈ [0, π]: a value near −π is a
+        // turn of π whose sine rounded (or was a signed zero) below 0, e.g. a lune of angle 0.
+        if (psi < -pi<Real>() / Real(2)) psi += Real(2) * pi<Real>();
+        turning += psi;
     }
     out.solidAngle = Real(2) * pi<Real>() - turning;
     Mat3<Real> sides = Mat3<Real>::Zero();

@@ -444,10 +444,10 @@ template <class Real> MassProperties<Real> adaptiveMass(const Core<Real>& core, 
     const Real gap = Real(1e-12) * core.size;
     const int maxPanels = 20000;
     long long evaluations = 0;
-    // Pass 1: one K15 panel per break interval, for the magnitudes that scale the error norm.
+    // Pass 1: 8 × 8 equal K15 panels, for the magnitudes that scale the error norm.
     MomentVector<Real> weight = MomentVector<Real>::Ones();
     const NestedResult<Real> coarse =
-        integrateNested(body, weight, std::numeric_limits<Real>::infinity(), gap, 0, 0);
+        integrateNested(body, weight, std::numeric_limits<Real>::infinity(), gap, 0, 0, 8);
     evaluations += coarse.evaluations;
     const Moments<Real> m = momentsFromVector(coarse.value);
     const Real volume = std::max(m.m0, Real(4) / Real(3) * pi<Real>() * core.R * core.R * core.R);
