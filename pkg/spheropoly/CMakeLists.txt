@@ -8,7 +8,7 @@ add_library(spheropoly SHARED
   SpheroPolyPhys.cpp
   Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.cpp)
 target_include_directories(spheropoly PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(spheropoly PRIVATE yade_abi)
+target_link_libraries(spheropoly PRIVATE spheropoly_kernel yade_abi)
 set_target_properties(spheropoly PROPERTIES PREFIX "lib" OUTPUT_NAME "spheropoly")
 install(TARGETS spheropoly LIBRARY DESTINATION "${YADE_PLUGIN_DIR}")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/py/spheropoly DESTINATION "${YADE_PY_DIR}"

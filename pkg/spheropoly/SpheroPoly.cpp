@@ -3,7 +3,7 @@
 #include <core/Body.hpp>
 #include <core/Scene.hpp>
 #include <core/State.hpp>
-#include <pkg/spheropoly/kernel/MassProperties.hpp>
+#include <spheropoly/kernel/MassProperties.hpp>
 
 #include <boost/python.hpp>
 

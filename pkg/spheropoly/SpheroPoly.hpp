@@ -8,7 +8,7 @@
 #include <core/Shape.hpp>
 #include <core/Aabb.hpp>
 
-#include <pkg/spheropoly/kernel/Polytope.hpp>
+#include <spheropoly/kernel/Polytope.hpp>
 
 #include <memory>
 

@@ -12,7 +12,7 @@
 #include <pkg/common/Wall.hpp>
 #include <pkg/spheropoly/SpheroPoly.hpp>
 
-#include <pkg/spheropoly/kernel/FeatureContacts.hpp>
+#include <spheropoly/kernel/FeatureContacts.hpp>
 
 #include <atomic>
 

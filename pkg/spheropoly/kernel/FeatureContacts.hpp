@@ -111,18 +111,16 @@ public:
 		// Candidate features: those within reach of the other body's bounding sphere.
 		candidates(a, a.vertices.data(), cB, b.boundingRadius, aVertices, aEdges, aFaces);
 		candidates(b, vB.data(), Vec3::Zero(), a.boundingRadius, bVertices, bEdges, bFaces);
-		if (!aVertices.empty() && !bVertices.empty()) {
-			for (int f : bFaces)
-				for (int v : aVertices)
-					vertexFace(Side::A, v, f, out);
-			for (int f : aFaces)
-				for (int v : bVertices)
-					vertexFace(Side::B, v, f, out);
-			edgeEdge(out);
-			vertexFreeEdge(Side::A, out);
-			vertexFreeEdge(Side::B, out);
-			isolatedPairs(out);
-		}
+		for (int f : bFaces)
+			for (int v : aVertices)
+				vertexFace(Side::A, v, f, out);
+		for (int f : aFaces)
+			for (int v : bVertices)
+				vertexFace(Side::B, v, f, out);
+		edgeEdge(out);
+		vertexFreeEdge(Side::A, out);
+		vertexFreeEdge(Side::B, out);
+		isolatedPairs(out);
 		if (set_ == ContactSet::Unique) deduplicate(out, start);
 		return int(out.size() - start);
 	}

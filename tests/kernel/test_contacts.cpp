@@ -1,0 +1,265 @@
+// Feature contacts between spheropolytopes (kernel/FeatureContacts.hpp) and polytope validation
+// (kernel/Polytope.hpp): contact counts of resting shapes, analytic probes at faces, edges and
+// vertices, continuity across a convex edge, degenerate stacks, and capsule distances.
+#include <spheropoly/kernel/FeatureContacts.hpp>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <random>
+
+using namespace spheropoly;
+using V3    = Eigen::Vector3d;
+using Mat3  = Eigen::Matrix3d;
+using Poly  = Polytope<double>;
+using Edges = std::vector<std::array<int, 2>>;
+using Faces = std::vector<std::vector<int>>;
+
+namespace {
+
+Poly box(double a, double b, double c, double R)
+{
+	const double x = a / 2, y = b / 2, z = c / 2;
+	return Poly::build({ { -x, -y, -z }, { x, -y, -z }, { x, y, -z }, { -x, y, -z }, { -x, -y, z }, { x, -y, z }, { x, y, z }, { -x, y, z } },
+	                   {},
+	                   { { 0, 3, 2, 1 }, { 4, 5, 6, 7 }, { 0, 1, 5, 4 }, { 1, 2, 6, 5 }, { 2, 3, 7, 6 }, { 3, 0, 4, 7 } },
+	                   R);
+}
+Poly tetra(double edge, double R)
+{
+	const double a = edge / (2 * std::sqrt(2.0));
+	return Poly::build({ { a, a, a }, { a, -a, -a }, { -a, a, -a }, { -a, -a, a } }, {}, { { 0, 1, 2 }, { 0, 3, 1 }, { 0, 2, 3 }, { 1, 3, 2 } }, R);
+}
+Poly plate(double size, double R)
+{
+	const double h = size / 2;
+	return Poly::build({ { -h, -h, 0 }, { h, -h, 0 }, { h, h, 0 }, { -h, h, 0 } }, {}, { { 0, 1, 2, 3 } }, R);
+}
+Poly rice(double length, double R) { return Poly::build({ { -length / 2, 0, 0 }, { length / 2, 0, 0 } }, { { 0, 1 } }, {}, R); }
+Poly point(double R) { return Poly::build({ V3::Zero() }, {}, {}, R); }
+
+std::vector<FeatureContact<double>> contacts(const Poly& A, const Poly& B, const Mat3& R, const V3& t, ContactSet s = ContactSet::Unique)
+{
+	return featureContacts<double>(A, B, R, t, s);
+}
+V3 totalForce(const std::vector<FeatureContact<double>>& cs)
+{
+	V3 f = V3::Zero();
+	for (const auto& c : cs)
+		f += c.depth * c.normal;
+	return f;
+}
+Mat3 rot(double angle, V3 axis) { return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix(); }
+
+} // namespace
+
+// ---------------------------------------------------------------- polytope validation
+TEST(Polytope, RejectsInvalidInputWithNamedErrors)
+{
+	auto expectError = [](auto fn, const std::string& words) {
+		try {
+			fn();
+			FAIL() << "no error, expected: " << words;
+		} catch (const std::invalid_argument& e) {
+			EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+		}
+	};
+	const std::vector<V3> sq { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } };
+	expectError([&] { Poly::build(sq, {}, { { 0, 1, 5 } }, 0.1); }, "out of range");
+	expectError([&] { Poly::build(sq, { { 0, 0 } }, {}, 0.1); }, "itself");
+	expectError([&] { Poly::build({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0.1 }, { 0, 1, 0 } }, {}, { { 0, 1, 2, 3 } }, 0.1); }, "not planar");
+	expectError([&] { Poly::build({ { 0, 0, 0 }, { 2, 0, 0 }, { 1, 0.3, 0 }, { 1, 2, 0 } }, {}, { { 0, 1, 2, 3 } }, 0.1); }, "not convex");
+	expectError([&] { Poly::build(sq, {}, {}, 0.0); }, "radius");
+	expectError([&] { Poly::build(sq, {}, {}, std::nan("")); }, "radius");
+	expectError([&] { Poly::build({ { 0, 0, std::nan("") } }, {}, {}, 0.1); }, "non-finite");
+	expectError([&] { Poly::build({ { 0, 0, 0 }, { 0, 0, 0 } }, { { 0, 1 } }, {}, 0.1); }, "zero length");
+	expectError([&] { Poly::build(sq, {}, { { 0, 1, 2 }, { 0, 1, 3 } }, 0.1); }, "same direction");
+	// A closed mesh oriented inwards.
+	expectError(
+	        [&] {
+		        const double a = 1 / (2 * std::sqrt(2.0));
+		        Poly::build({ { a, a, a }, { a, -a, -a }, { -a, a, -a }, { -a, -a, a } }, {}, { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 } }, 0.1);
+	        },
+	        "inwards");
+}
+
+TEST(Polytope, TopologyOfStandardShapes)
+{
+	const Poly c = box(1, 1, 1, 0.1);
+	EXPECT_EQ(c.edges.size(), 12u);
+	EXPECT_TRUE(c.closed);
+	for (auto k : c.edgeKinds)
+		EXPECT_EQ(k, EdgeKind::Convex);
+	const Poly p = plate(2, 0.1);
+	EXPECT_FALSE(p.closed);
+	for (auto k : p.edgeKinds)
+		EXPECT_EQ(k, EdgeKind::Boundary);
+	const Poly r = rice(1, 0.1);
+	EXPECT_EQ(r.freeEdges.size(), 1u);
+	EXPECT_EQ(point(0.3).isolatedVertices.size(), 1u);
+	// Validation is scale-free: the same shape in micrometres validates identically.
+	EXPECT_NO_THROW(box(1e-6, 2e-6, 3e-6, 1e-7));
+	// A reflex edge: an L-shaped prism (non-convex mesh of convex faces).
+	const std::vector<V3> L { { 0, 0, 0 }, { 2, 0, 0 }, { 2, 1, 0 }, { 1, 1, 0 }, { 1, 2, 0 }, { 0, 2, 0 },
+		                    { 0, 0, 1 }, { 2, 0, 1 }, { 2, 1, 1 }, { 1, 1, 1 }, { 1, 2, 1 }, { 0, 2, 1 } };
+	const Faces lf { { 0, 3, 2, 1 }, { 0, 5, 4, 3 }, { 6, 7, 8, 9 }, { 6, 9, 10, 11 }, { 0, 1, 7, 6 }, { 1, 2, 8, 7 }, { 2, 3, 9, 8 },
+		         { 3, 4, 10, 9 }, { 4, 5, 11, 10 }, { 5, 0, 6, 11 } };
+	const Poly lp = Poly::build(L, {}, lf, 0.1);
+	int        reflex = 0;
+	for (auto k : lp.edgeKinds)
+		reflex += k == EdgeKind::Reflex;
+	EXPECT_EQ(reflex, 1); // the inner vertical edge (3,9); the bottom/top diagonals (0,3),(6,9) are flat
+}
+
+// ---------------------------------------------------------------- resting counts
+// A body resting on a large plate with a small overlap: the unique set's contact count is the
+// number of core vertices touching (sphere 1, rice lying 2, tetra on a face 3, cube on a face 4),
+// in any frame, and the overlap of each is the same.
+TEST(Contacts, RestingCountsOnPlate)
+{
+	const double Rp = 0.05, d = 1e-3;
+	const Poly   pl = plate(10, Rp);
+	struct Case {
+		Poly   body;
+		double lowest; // core height of the lowest vertices below the body origin
+		int    expected;
+	};
+	// Tetra resting on its face (1,3,2): rotate so that face normal points down.
+	const Poly t = tetra(1.0, 0.1);
+	const V3 nf = t.faceNormals[3];
+	const Mat3 Rt = Eigen::Quaterniond::FromTwoVectors(nf, V3(0, 0, -1)).toRotationMatrix();
+	const double tLow = -(Rt * t.vertices[1]).z();
+	for (const Mat3& spin : { Mat3(Mat3::Identity()), rot(0.7, V3(0, 0, 1)) }) {
+		const std::vector<Case> cs { { point(0.2), 0, 1 }, { rice(1.0, 0.1), 0, 2 }, { box(1, 1, 1, 0.1), 0.5, 4 } };
+		for (const auto& c : cs) {
+			const V3 pos(0.3, -0.2, c.lowest + c.body.radius + Rp - d);
+			const auto r = contacts(pl, c.body, spin, pos);
+			EXPECT_EQ(int(r.size()), c.expected);
+			for (const auto& x : r) {
+				EXPECT_NEAR(x.depth, d, 1e-12);
+				EXPECT_NEAR(x.normal.z(), 1.0, 1e-12);
+			}
+			// The paper's sum counts more (vertex-face fallbacks and edge-edge duplicates) or the same.
+			EXPECT_GE(int(contacts(pl, c.body, spin, pos, ContactSet::Paper).size()), c.expected);
+		}
+		const V3 pos(0.1, 0.2, tLow + 0.1 + Rp - d);
+		const auto r = contacts(pl, t, spin * Rt, pos);
+		EXPECT_EQ(r.size(), 3u);
+		EXPECT_NEAR(totalForce(r).z(), 3 * d, 1e-9);
+	}
+}
+
+// ---------------------------------------------------------------- probes
+// A sphere probe at a face, an edge and a vertex of a rounded cube, at gaps above, at and below
+// contact, in two frames: depth and normal analytic.
+TEST(Contacts, SphereProbeAtFaceEdgeVertex)
+{
+	const double R = 0.1, r = 0.2;
+	const Poly   cube = box(1, 1, 1, R);
+	const Poly   probe = point(r);
+	const V3   dirs[3] = { V3(0, 0, 1), V3(1, 0, 1).normalized(), V3(1, 1, 1).normalized() };
+	const V3   feet[3] = { V3(0.1, -0.2, 0.5), V3(0.5, 0.3, 0.5), V3(0.5, 0.5, 0.5) };
+	for (const Mat3& frame : { Mat3(Mat3::Identity()), rot(1.1, V3(1, 2, 3)) })
+		for (int k = 0; k < 3; ++k)
+			for (double gap : { 0.05, 0.0, -0.01, -0.05 }) {
+				const V3 local = feet[k] + dirs[k] * (R + r + gap);
+				// Probe posed in the cube's frame rotated by `frame` (the cube is A, at the origin).
+				const auto cs = contacts(cube, probe, Mat3::Identity(), local);
+				if (gap >= 0) {
+					EXPECT_TRUE(cs.empty()) << "k=" << k << " gap=" << gap;
+					continue;
+				}
+				ASSERT_EQ(cs.size(), 1u) << "k=" << k << " gap=" << gap;
+				EXPECT_NEAR(cs[0].depth, -gap, 1e-12);
+				EXPECT_LT((cs[0].normal - dirs[k]).norm(), 1e-12);
+				// The same in a rotated frame: the probe is A, the cube B posed by `frame`.
+				const auto cs2 = contacts(probe, cube, frame, -frame * local);
+				ASSERT_EQ(cs2.size(), 1u);
+				EXPECT_NEAR(cs2[0].depth, -gap, 1e-12);
+				EXPECT_LT((cs2[0].normal + frame * dirs[k]).norm(), 1e-12);
+			}
+}
+
+// ---------------------------------------------------------------- continuity
+// A vertex slid across a convex edge from one face to the next: the total force (sum of depth x
+// normal over contacts) changes continuously in the unique set; the paper's sum is continuous too
+// but counts the vertex twice near the edge.
+TEST(Contacts, VertexSlidingOverConvexEdgeIsContinuous)
+{
+	const double R = 0.1, r = 0.1, delta = 0.01;
+	const Poly   cube = box(1, 1, 1, R);
+	const Poly   probe = point(r);
+	V3         last = V3::Zero();
+	double       maxJump = 0;
+	const int    n       = 4001;
+	int          maxCount = 0;
+	for (int i = 0; i < n; ++i) {
+		// Angle around the edge x = 0.5, z = 0.5 from the top face (0) to the side face (pi/2),
+		// with the probe beyond each face's plane on the far ends.
+		const double s   = -0.2 + 0.4 * i / (n - 1);
+		V3         pos;
+		const double h = R + r - delta;
+		if (s < 0) pos = V3(0.5 + s, 0, 0.5 + h);
+		else if (s > 0.2)
+			pos = V3(0.5 + h, 0, 0.5 - (s - 0.2));
+		else {
+			const double a = (s / 0.2) * M_PI / 2;
+			pos            = V3(0.5 + h * std::sin(a), 0, 0.5 + h * std::cos(a));
+		}
+		const auto cs = contacts(cube, probe, Mat3::Identity(), pos);
+		maxCount      = std::max(maxCount, int(cs.size()));
+		const V3 f  = totalForce(cs);
+		EXPECT_NEAR(f.norm(), delta, 1e-9) << "s=" << s;
+		if (i > 0) maxJump = std::max(maxJump, (f - last).norm());
+		last = f;
+	}
+	EXPECT_EQ(maxCount, 1);
+	// Between samples the force direction turns by at most (pi/2)/(n/2): no jump beyond that.
+	EXPECT_LT(maxJump, delta * M_PI / (n - 1) * 1.5);
+}
+
+// A cube resting exactly aligned on a cube of the same size, and slightly offset: the contact
+// patch is represented by its 4 corners either way.
+TEST(Contacts, AlignedFaceOnFaceStack)
+{
+	const double R = 0.1, d = 1e-3;
+	const Poly   c = box(1, 1, 1, R);
+	for (const V3& off : { V3(0, 0, 0), V3(1e-3, 0, 0), V3(1e-3, 2e-3, 0), V3(1e-12, 0, 0), V3(0.3, 0.2, 0) }) {
+		const auto cs = contacts(c, c, Mat3::Identity(), V3(off.x(), off.y(), 1 + 2 * R - d));
+		EXPECT_EQ(cs.size(), 4u) << off.transpose();
+		EXPECT_NEAR(totalForce(cs).z(), 4 * d, 1e-9) << off.transpose();
+	}
+}
+
+// Two capsules: the single contact's depth is R1 + R2 minus the analytic segment distance.
+TEST(Contacts, CapsuleCapsuleMatchesAnalyticDistance)
+{
+	std::mt19937                           rng(7);
+	std::uniform_real_distribution<double> u(-1, 1);
+	const Poly                             a = rice(1.0, 0.3), b = rice(0.8, 0.25);
+	int                                    checked = 0;
+	for (int k = 0; k < 2000; ++k) {
+		const Mat3 R = rot(M_PI * u(rng), V3(u(rng), u(rng), u(rng)));
+		const V3 t(0.6 * u(rng), 0.6 * u(rng), 0.6 * u(rng));
+		const auto cs = contacts(a, b, R, t);
+		// Analytic: minimise |P(s) - Q(t)| over the unit square by dense sampling + refinement.
+		const V3 p0 = a.vertices[0], p1 = a.vertices[1], q0 = R * b.vertices[0] + t, q1 = R * b.vertices[1] + t;
+		double     best = 1e9;
+		for (int i = 0; i <= 200; ++i)
+			for (int j = 0; j <= 200; ++j)
+				best = std::min(best, ((p0 + (p1 - p0) * (i / 200.0)) - (q0 + (q1 - q0) * (j / 200.0))).norm());
+		const double depth = 0.55 - best;
+		if (depth > 0.01) {
+			ASSERT_GE(cs.size(), 1u);
+			double deepest = 0;
+			for (const auto& c : cs)
+				deepest = std::max(deepest, c.depth);
+			EXPECT_NEAR(deepest, depth, 2e-3); // the sampled minimum is within ~grid/2 of the true one
+			++checked;
+		} else if (depth < -0.01) {
+			EXPECT_TRUE(cs.empty());
+		}
+	}
+	EXPECT_GT(checked, 200);
+}
