@@ -116,7 +116,7 @@ double seconds(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-TEST(MassAdaptive, TricylinderOracleReproducesItsKnownVolume) {
+TEST(massAdaptive, TricylinderOracleReproducesItsKnownVolume) {
     // Sanity of the test's own oracle: the same slicing with f = 1 gives 8(2 − √2) R³;
     // and I = (2/3)∫r² of a ball is (2/5) m R², checked through the yermis limit below.
     const double R = 1.3;
@@ -135,7 +135,7 @@ TEST(MassAdaptive, TricylinderOracleReproducesItsKnownVolume) {
     EXPECT_NEAR(V, 8 * (2 - std::sqrt(2.0)) * R * R * R, 1e-12 * V);
 }
 
-TEST(MassAdaptive, YermisErrorEstimateBoundsTheTrueErrorAtEveryTolerance) {
+TEST(massAdaptive, YermisErrorEstimateBoundsTheTrueErrorAtEveryTolerance) {
     for (double alpha : {0.1, 0.3, 0.5}) {  // α = R/(R + l/2); l/2 ≥ R needs α ≤ 1/2
         const double l = 2.0, R = alpha * (l / 2) / (1 - alpha);
         const Yermis y = yermis(l);
@@ -157,7 +157,7 @@ TEST(MassAdaptive, YermisErrorEstimateBoundsTheTrueErrorAtEveryTolerance) {
     }
 }
 
-TEST(MassAdaptive, YermisAtDefaultToleranceIsFast) {
+TEST(massAdaptive, YermisAtDefaultToleranceIsFast) {
     const Yermis y = yermis(2.0);
     const double R = 0.3 * 1.0 / 0.7;  // α = 0.3
     const auto t0 = std::chrono::steady_clock::now();
@@ -169,7 +169,7 @@ TEST(MassAdaptive, YermisAtDefaultToleranceIsFast) {
     EXPECT_LT(s, 2.0);  // ~0.1 s in Release on the development machine; loose for slow CI
 }
 
-TEST(MassAdaptive, TwoCapsulesAtARightAngleJoint) {
+TEST(massAdaptive, TwoCapsulesAtARightAngleJoint) {
     // Union = two cylinders (overlap: a quarter bicylinder, 4R³/3) + the two outer hemispheres
     // + the quarter of the joint ball outside both cylinders (πR³/3), for a, b ≥ R.
     const double a = 1.5, b = 0.8, R = 0.4;
@@ -184,7 +184,7 @@ TEST(MassAdaptive, TwoCapsulesAtARightAngleJoint) {
     }
 }
 
-TEST(MassAdaptive, ConvexBodiesForcedThroughTheAdaptiveMethodMatchTheExactPath) {
+TEST(massAdaptive, ConvexBodiesForcedThroughTheAdaptiveMethodMatchTheExactPath) {
     // A box (solid interior far from the surface, axis-aligned faces: line/edge ties) and a
     // tilted tetrahedron; the exact path is the reference.
     std::vector<std::pair<std::vector<Vec>, Faces>> shapes;
@@ -204,7 +204,7 @@ TEST(MassAdaptive, ConvexBodiesForcedThroughTheAdaptiveMethodMatchTheExactPath) 
         }
 }
 
-TEST(MassAdaptive, LShapedClosedMeshAgainstTighterRunAndMonteCarlo) {
+TEST(massAdaptive, LShapedClosedMeshAgainstTighterRunAndMonteCarlo) {
     const double h = 1.0, R = 0.2;
     const Mesh m = lShape(h);
     const auto t0 = std::chrono::steady_clock::now();
@@ -240,7 +240,7 @@ TEST(MassAdaptive, LShapedClosedMeshAgainstTighterRunAndMonteCarlo) {
     EXPECT_GT(ref.volume, 3.0 * h);
 }
 
-TEST(MassAdaptive, OpenSurfaceAndStrayVertexAreUnionsWithoutSolid) {
+TEST(massAdaptive, OpenSurfaceAndStrayVertexAreUnionsWithoutSolid) {
     // A single square face plus an asperity edge sticking out of it (not convex: adaptive).
     // Its volume lies between the plate's and plate + capsule (exact convex parts).
     const double R = 0.1;

@@ -154,7 +154,7 @@ Mat randomRotation(std::mt19937& rng) {
 
 }  // namespace
 
-TEST(MassExact, SphereFromOnePointAndFromCoincidentPoints) {
+TEST(massExact, SphereFromOnePointAndFromCoincidentPoints) {
     const double R = 0.7;
     const Vec c(1, -2, 3);
     for (const auto& verts : {std::vector<Vec>{c}, std::vector<Vec>{c, c, c}}) {
@@ -170,7 +170,7 @@ TEST(MassExact, SphereFromOnePointAndFromCoincidentPoints) {
     }
 }
 
-TEST(MassExact, SpherocylinderClosedForms) {
+TEST(massExact, SpherocylinderClosedForms) {
     std::mt19937 rng(7);
     for (double l : {0.01, 1.0, 5.0})
         for (double R : {0.05, 0.5, 2.0}) {
@@ -193,7 +193,7 @@ TEST(MassExact, SpherocylinderClosedForms) {
         }
 }
 
-TEST(MassExact, RoundedBoxAgainstPieceByPieceClosedForm) {
+TEST(massExact, RoundedBoxAgainstPieceByPieceClosedForm) {
     for (const Vec& abc : {Vec(1, 2, 3), Vec(0.1, 5, 0.7), Vec(1, 1, 1)})
         for (double R : {0.01, 0.3, 4.0}) {
             Mesh m = box(abc[0], abc[1], abc[2]);
@@ -209,7 +209,7 @@ TEST(MassExact, RoundedBoxAgainstPieceByPieceClosedForm) {
         }
 }
 
-TEST(MassExact, PlateOneSidedTwoSidedAndWithEdgesIsARoundedBoxOfZeroThickness) {
+TEST(massExact, PlateOneSidedTwoSidedAndWithEdgesIsARoundedBoxOfZeroThickness) {
     const double a = 2, b = 0.5, R = 0.25;
     const std::vector<Vec> v{{0, 0, 0}, {a, 0, 0}, {a, b, 0}, {0, b, 0}};
     const BoxMoments want = roundedBox(a, b, 0, R);
@@ -233,7 +233,7 @@ TEST(MassExact, PlateOneSidedTwoSidedAndWithEdgesIsARoundedBoxOfZeroThickness) {
     EXPECT_NEAR(tri.volume, V, 1e-14 * V);
 }
 
-TEST(MassExact, SteinerVolumeOnKnownPolyhedra) {
+TEST(massExact, SteinerVolumeOnKnownPolyhedra) {
     std::vector<Mesh> shapes;
     shapes.push_back(box(1, 1, 1));
     shapes.push_back({{{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}}, {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}}});
@@ -250,7 +250,7 @@ TEST(MassExact, SteinerVolumeOnKnownPolyhedra) {
         }
 }
 
-TEST(MassExact, SteinerVolumeOnRandomConvexHullsAndInsideVertices) {
+TEST(massExact, SteinerVolumeOnRandomConvexHullsAndInsideVertices) {
     std::mt19937 rng(12345);
     std::uniform_real_distribution<double> u(-1, 1);
     for (int trial = 0; trial < 20; ++trial) {
@@ -267,7 +267,7 @@ TEST(MassExact, SteinerVolumeOnRandomConvexHullsAndInsideVertices) {
     }
 }
 
-TEST(MassExact, ConvexInertiaMatchesTheAdaptiveMethodOnRandomHulls) {
+TEST(massExact, ConvexInertiaMatchesTheAdaptiveMethodOnRandomHulls) {
     std::mt19937 rng(99);
     std::uniform_real_distribution<double> u(-1, 1);
     for (int trial = 0; trial < 3; ++trial) {
@@ -286,7 +286,7 @@ TEST(MassExact, ConvexInertiaMatchesTheAdaptiveMethodOnRandomHulls) {
     }
 }
 
-TEST(MassExact, ZeroRadiusLimitGivesThePolyhedron) {
+TEST(massExact, ZeroRadiusLimitGivesThePolyhedron) {
     const double s = 1.7, R = 1e-12;
     Mesh cube = box(s, s, s);
     const auto c = massProperties<double>(cube.v, {}, cube.f, R);
@@ -303,7 +303,7 @@ TEST(MassExact, ZeroRadiusLimitGivesThePolyhedron) {
     EXPECT_LT(relMatrixError(tet.inertia, Vt * a * a / 20 * Mat::Identity()), 1e-10);
 }
 
-TEST(MassExact, InertiaSymmetricPositiveAndPrincipalFrameRightHanded) {
+TEST(massExact, InertiaSymmetricPositiveAndPrincipalFrameRightHanded) {
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(-1, 1);
     for (int trial = 0; trial < 10; ++trial) {
@@ -328,7 +328,7 @@ TEST(MassExact, InertiaSymmetricPositiveAndPrincipalFrameRightHanded) {
     EXPECT_LT((c.principalAxes.transpose() * c.principalAxes - Mat::Identity()).norm(), 1e-13);
 }
 
-TEST(MassExact, InvariantUnderRigidMotions) {
+TEST(massExact, InvariantUnderRigidMotions) {
     std::mt19937 rng(31);
     std::uniform_real_distribution<double> u(-1, 1);
     Mesh m;
@@ -349,7 +349,7 @@ TEST(MassExact, InvariantUnderRigidMotions) {
     }
 }
 
-TEST(MassExact, InwardWoundMeshIsReorientedAndCollinearPolylineIsACapsule) {
+TEST(massExact, InwardWoundMeshIsReorientedAndCollinearPolylineIsACapsule) {
     Mesh m = box(1, 2, 3);
     Mesh flipped = m;
     for (auto& loop : flipped.f) std::reverse(loop.begin(), loop.end());
@@ -367,7 +367,7 @@ TEST(MassExact, InwardWoundMeshIsReorientedAndCollinearPolylineIsACapsule) {
     EXPECT_FALSE(gap.exact);
 }
 
-TEST(MassExact, ConvexPathIsFastOnAFewHundredFaces) {
+TEST(massExact, ConvexPathIsFastOnAFewHundredFaces) {
     // geodesic-like convex polyhedron: hull of 152 points on an ellipsoid → 300 triangles
     std::mt19937 rng(2);
     std::normal_distribution<double> g;
@@ -388,7 +388,7 @@ TEST(MassExact, ConvexPathIsFastOnAFewHundredFaces) {
     EXPECT_LT(seconds, 0.5);
 }
 
-TEST(MassExact, BadInputThrowsNamingTheProblem) {
+TEST(massExact, BadInputThrowsNamingTheProblem) {
     const std::vector<Vec> v{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
     auto message = [](auto&& call) {
         try {
