@@ -22,7 +22,7 @@
 // Accuracy: h is evaluated at every break point with the interior formula. Its rounding noise is
 // about eps L |d2| sin(angle), the same factor as its slope |n|^2/|d1|^2 = |d2|^2 sin^2(angle), so
 // near-parallel input gets t within about eps L / (|d2| sin(angle)) of the minimiser, where g is
-// within about (eps L)^2 of its minimum: the distance stays within a few eps L (measured: <= 1.2
+// within about (eps L)^2 of its minimum: the distance stays within a few eps L (measured: <= 1.6
 // eps L, doc/kernel.md), where the plain clamp-and-resolve routine (Ericson §5.1.9) loses up to
 // about sqrt(eps) L. (The clamped formulas' noise, eps L |d2|, would swamp h's tiny value at a break
 // point lying in the flat valley of g, which is why they are used only at t = 0 and t = 1.)
@@ -211,7 +211,13 @@ SegmentSegmentResult<Real> distSegmentSegment(const Vec3<Real>& a0, const Vec3<R
     // from A's ends, so it is snapped only if l <= 2 featureRel L (then it moves by <= featureRel L).
     res.featureA = detail::snapSegmentParameter(s, a, snapSq);
     res.featureB = detail::snapSegmentParameter(t, e, snapSq);
-    if (!res.overlap) res.sLo = res.sHi = s;  // the interval is the representative alone
+    if (res.overlap) {
+        // keep sLo <= s <= sHi should the midpoint of a very short overlap have been snapped
+        res.sLo = std::min(res.sLo, s);
+        res.sHi = std::max(res.sHi, s);
+    } else {
+        res.sLo = res.sHi = s;  // the interval is the representative alone
+    }
     res.s = s;
     res.t = t;
     // Residual in local coordinates: s = 0 or 1 gives A's vertex exactly (0 or d1), t = 0 gives b0
