@@ -77,7 +77,10 @@ bool Ig2_SpheroPoly_Base::collide(
 	const Vector3r xP   = swap ? pos2 : pos1;
 	const Vector3r xQ   = swap ? pos1 : pos2;
 	g.scratch.clear();
-	spheropoly::FeatureContactFinder<Real>(P, Q, RP.transpose() * RQ, RP.transpose() * (xQ - xP), set()).find(g.scratch);
+	g.cache.margin = candidateMargin * reach;
+	if (!cullFeatures) g.cache.margin = std::numeric_limits<Real>::infinity(); // every feature is a candidate, selected once
+	spheropoly::FeatureContactFinder<Real>(P, Q, RP.transpose() * RQ, RP.transpose() * (xQ - xP), set(), candidateMargin > 0 || !cullFeatures ? &g.cache : nullptr)
+	        .find(g.scratch);
 
 	g.clear();
 	g.deepContacts      = 0;

@@ -33,6 +33,9 @@ public:
 	std::shared_ptr<const SpheroPoly::Core> proxy;
 	Real                                    proxyRadius = -1;
 	std::vector<spheropoly::FeatureContact<Real>> scratch; // reused buffer of the narrow phase
+	spheropoly::CandidateCache<Real>              cache;   // candidate features, reused while the pair moves less than its margin
+	long                                          cacheRefreshes() const { return cache.refresh; }
+	long                                          cacheReuses() const { return cache.reuse; }
 
 	// clang-format off
 	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(SpheroPolyGeom,IGeom,
@@ -48,6 +51,8 @@ public:
 		((int,deepContacts,0,Attr::readonly,"Contacts of this step whose depth reached the smaller spheroradius (the cores may pass through each other: reduce the time step).")),
 		/*ctor*/ createIndex();,
 		/*py*/ .add_property("nContacts",&SpheroPolyGeom::size,"Number of feature contacts.")
+		.add_property("cacheRefreshes",&SpheroPolyGeom::cacheRefreshes,"How many steps selected the candidate features anew (see :yref:`Ig2_SpheroPoly_Base.candidateMargin`).")
+		.add_property("cacheReuses",&SpheroPolyGeom::cacheReuses,"How many steps reused the candidate features.")
 	);
 	// clang-format on
 	REGISTER_CLASS_INDEX(SpheroPolyGeom, IGeom);
@@ -92,7 +97,9 @@ public:
 	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(Ig2_SpheroPoly_Base,IGeomFunctor,"Common base of the spheropolytope Ig2 functors (not used directly).",
 		((string,contactSet,"unique",Attr::triggerPostLoad,"Which feature contacts are summed: ``'unique'`` (default): each physical contact counted once, the total force continuous as a vertex slides from a face over a convex edge to the next face; ``'paper'``: the published sum of every edge-edge, vertex-face and face-vertex pair (with vertex-edge and vertex-vertex pairs for shapes without faces), duplicates included, as in [GalindoTorres2009]_. See doc/contact-model.md."))
 		((bool,paperSet,false,(Attr::readonly | Attr::noSave),"True when :yref:`contactSet<Ig2_SpheroPoly_Base.contactSet>` is ``'paper'``."))
-		((bool,warnDeep,true,,"Log a warning (once per functor) when a contact's depth reaches the smaller spheroradius.")),
+		((bool,warnDeep,true,,"Log a warning (once per functor) when a contact's depth reaches the smaller spheroradius."))
+		((Real,candidateMargin,1.0,,"Candidate features of a pair are selected with a margin of candidateMargin x (R1 + R2) and reused, Verlet-style, until some point of one body has moved (translation and rotation) by the margin relative to the other. 0 selects them anew at every step."))
+		((bool,cullFeatures,true,,"Reject features outside the other body's bounding sphere before any distance query (False: test every feature pair; for benchmarks).")),
 		/*ctor*/,
 		/*py*/ .add_property("deepOverlaps",&Ig2_SpheroPoly_Base::getDeep,"Number of contacts, summed over steps, whose depth reached the smaller spheroradius (risk of tunnelling).")
 		.def("resetDeepOverlaps",&Ig2_SpheroPoly_Base::resetDeep,"Set :yref:`deepOverlaps<Ig2_SpheroPoly_Base.deepOverlaps>` to 0.")

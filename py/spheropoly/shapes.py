@@ -129,7 +129,8 @@ def fromCore(vertices, edges=(), faces=(), radius=None, center=(0, 0, 0), orient
     b.shape = shape
     utils._commonBodySetup(b, mp['volume'], moments, material, pos=center, fixed=fixed)
     b.state.ori = orientation
-    b.aspherical = True
+    # Isotropic inertia (sphere, cube, regular tetrahedron) needs no gyroscopic integration.
+    b.aspherical = max(moments) - min(moments) > 1e-12 * max(moments)
     b.shape.color = Vector3(*color) if color is not None else utils.randomColor()
     b.mask = int(mask)
     return b

@@ -263,3 +263,42 @@ TEST(Contacts, CapsuleCapsuleMatchesAnalyticDistance)
 	}
 	EXPECT_GT(checked, 200);
 }
+
+// The candidate cache (Verlet-style) changes no contact: a cube tumbling over a rough plate gives
+// bit-identical contacts with the cache and without it, and the cache is reused most steps.
+TEST(Contacts, CandidateCacheChangesNothing)
+{
+	std::mt19937                           rng(3);
+	std::uniform_real_distribution<double> u(-1, 1);
+	// A rough plate: one face and 60 asperity edges sticking out of it.
+	std::vector<V3> v { { -2, -2, 0 }, { 2, -2, 0 }, { 2, 2, 0 }, { -2, 2, 0 } };
+	Edges           e;
+	for (int k = 0; k < 60; ++k) {
+		const V3 base(1.8 * u(rng), 1.8 * u(rng), 0);
+		v.push_back(base);
+		v.push_back(base + V3(0.05 * u(rng), 0.05 * u(rng), 0.2));
+		e.push_back({ int(v.size()) - 2, int(v.size()) - 1 });
+	}
+	const Poly                 rough = Poly::build(v, e, { { 0, 1, 2, 3 } }, 0.05);
+	const Poly                 c     = box(0.5, 0.5, 0.5, 0.05);
+	CandidateCache<double>     cache;
+	cache.margin = 0.1;
+	V3   pos(-1.5, -1.2, 0.45);
+	Mat3 R = Mat3::Identity();
+	int  total = 0;
+	for (int step = 0; step < 3000; ++step) {
+		pos += V3(0.001, 0.0008, 0.0002 * std::sin(step * 0.01));
+		R = rot(0.002, V3(1, 2, 0.5)) * R;
+		std::vector<FeatureContact<double>> with, without;
+		FeatureContactFinder<double>(rough, c, R, pos, ContactSet::Unique, &cache).find(with);
+		FeatureContactFinder<double>(rough, c, R, pos, ContactSet::Unique).find(without);
+		ASSERT_EQ(with.size(), without.size()) << step;
+		for (std::size_t k = 0; k < with.size(); ++k) {
+			EXPECT_EQ(with[k].key, without[k].key);
+			EXPECT_EQ(with[k].depth, without[k].depth);
+		}
+		total += int(with.size());
+	}
+	EXPECT_GT(total, 100);                       // the cube did touch asperities
+	EXPECT_GT(cache.reuse, 5 * cache.refresh); // and the candidates were mostly reused
+}

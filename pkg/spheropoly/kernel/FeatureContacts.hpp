@@ -84,20 +84,44 @@ struct ContactTolerances {
 	static constexpr double coreTouch = 1e-12;
 };
 
+// Candidate features of a body pair, kept between steps (Verlet-style): the features of each body
+// within reach + margin of the other's bounding sphere, selected at one relative pose. They stay a
+// superset of the features that can touch while every point of B has moved, relative to A, by
+// less than the margin: |posB - pose's posB| + (rotation angle) * B.boundingRadius <= margin.
+template <class Real> struct CandidateCache {
+	std::vector<int>          aVertices, aEdges, aFaces, bVertices, bEdges, bFaces;
+	Eigen::Matrix<Real, 3, 3> rotB = Eigen::Matrix<Real, 3, 3>::Identity();
+	Eigen::Matrix<Real, 3, 1> posB = Eigen::Matrix<Real, 3, 1>::Zero();
+	Real                      margin  = 0;
+	bool                      valid   = false;
+	long                      refresh = 0; // how many times the candidates were selected
+	long                      reuse   = 0; // how many times they were reused
+};
+
 template <class Real> class FeatureContactFinder {
 public:
 	using Vec3 = Eigen::Matrix<Real, 3, 1>;
 	using Mat3 = Eigen::Matrix<Real, 3, 3>;
 
-	// Pose of B in A's frame: x_A = rotB * x_B + posB. `margin` widens the culling only.
-	FeatureContactFinder(const Polytope<Real>& A, const Polytope<Real>& B, const Mat3& rotB, const Vec3& posB, ContactSet set, Real margin = 0)
+	// Pose of B in A's frame: x_A = rotB * x_B + posB. With a cache, candidates are reused while
+	// the pose stays within cache->margin (the cache's margin widens the selection).
+	FeatureContactFinder(
+	        const Polytope<Real>& A, const Polytope<Real>& B, const Mat3& rotB, const Vec3& posB, ContactSet set, CandidateCache<Real>* cache = nullptr)
 	        : a(A)
 	        , b(B)
 	        , set_(set)
 	        , rotB_(rotB)
 	        , cB(posB)
 	        , touchRadius(A.radius + B.radius)
-	        , reach(A.radius + B.radius + margin)
+	        , reach(A.radius + B.radius + (cache ? cache->margin : Real(0)))
+	        , pairReach(std::isinf(double(reach)) ? reach : touchRadius)
+	        , cc(cache ? cache : &own_)
+	        , aVertices(cc->aVertices)
+	        , aEdges(cc->aEdges)
+	        , aFaces(cc->aFaces)
+	        , bVertices(cc->bVertices)
+	        , bEdges(cc->bEdges)
+	        , bFaces(cc->bFaces)
 	{
 		vB.resize(B.vertices.size());
 		for (std::size_t i = 0; i < B.vertices.size(); ++i)
@@ -109,8 +133,15 @@ public:
 	{
 		const std::size_t start = out.size();
 		// Candidate features: those within reach of the other body's bounding sphere.
-		candidates(a, a.vertices.data(), cB, b.boundingRadius, aVertices, aEdges, aFaces);
-		candidates(b, vB.data(), Vec3::Zero(), a.boundingRadius, bVertices, bEdges, bFaces);
+		if (cc == &own_ || !cacheStillValid()) {
+			candidates(a, a.vertices.data(), cB, b.boundingRadius, aVertices, aEdges, aFaces);
+			candidates(b, vB.data(), Vec3::Zero(), a.boundingRadius, bVertices, bEdges, bFaces);
+			cc->rotB  = rotB_;
+			cc->posB  = cB;
+			cc->valid = true;
+			++cc->refresh;
+		} else
+			++cc->reuse;
 		for (int f : bFaces)
 			for (int v : aVertices)
 				vertexFace(Side::A, v, f, out);
@@ -135,9 +166,26 @@ private:
 	Mat3                  rotB_;
 	Vec3                  cB;          // B's frame origin in A's frame
 	Real                  touchRadius; // R_A + R_B: terms closer than this overlap
-	Real                  reach;       // touchRadius + margin: culling radius
+	Real                  reach;       // touchRadius + margin: radius of the candidate selection
+	Real                  pairReach;   // radius of the feature-pair sphere test (infinite: no culling)
 	std::vector<Vec3>     vB;          // B's vertices in A's frame
-	std::vector<int>      aVertices, aEdges, aFaces, bVertices, bEdges, bFaces;
+	CandidateCache<Real>  own_;        // used when the caller keeps no cache
+	CandidateCache<Real>* cc;
+	std::vector<int>&     aVertices;   // candidate features (in *cc)
+	std::vector<int>&     aEdges;
+	std::vector<int>&     aFaces;
+	std::vector<int>&     bVertices;
+	std::vector<int>&     bEdges;
+	std::vector<int>&     bFaces;
+
+	// Has every point of B moved, relative to A, by less than the margin since the selection?
+	bool cacheStillValid() const
+	{
+		if (!cc->valid) return false;
+		const Real cosA  = std::min(Real(1), std::max(Real(-1), ((cc->rotB.transpose() * rotB_).trace() - 1) / 2));
+		const Real angle = std::acos(cosA);
+		return (cB - cc->posB).norm() + angle * b.boundingRadius <= cc->margin;
+	}
 
 	static Real sqr(Real x) { return x * x; }
 	const Polytope<Real>& body(Side s) const { return s == Side::A ? a : b; }
@@ -239,7 +287,7 @@ private:
 		const Vec3*           fv = verts(fs);
 		const Vec3&           x  = verts(vs)[v];
 		const Vec3            nf = fs == Side::A ? fp.faceNormals[f] : Vec3(rotB_ * fp.faceNormals[f]);
-		if ((x - faceCentre(fp, fv, f)).norm() > reach + fp.featureRadius[fp.faceSphere(f)]) return;
+		if ((x - faceCentre(fp, fv, f)).norm() > pairReach + fp.featureRadius[fp.faceSphere(f)]) return;
 		const std::vector<int>&        loop = fp.faces[f];
 		const PointPolygonResult<Real> r    = distPointPolygon<Real>(x, fv, loop.data(), int(loop.size()), nf);
 		if (!(r.sqrDistance < sqr(touchRadius))) return;
@@ -278,7 +326,7 @@ private:
 			const Vec3  mb = (b0 + b1) / 2;
 			const Real  rb = b.featureRadius[b.edgeSphere(eb)];
 			for (int ea : aEdges) {
-				if ((a.featureCentre[a.edgeSphere(ea)] - mb).norm() > reach + rb + a.featureRadius[a.edgeSphere(ea)]) continue;
+				if ((a.featureCentre[a.edgeSphere(ea)] - mb).norm() > pairReach + rb + a.featureRadius[a.edgeSphere(ea)]) continue;
 				const Vec3&                      a0 = a.vertices[a.edges[ea][0]];
 				const Vec3&                      a1 = a.vertices[a.edges[ea][1]];
 				const SegmentSegmentResult<Real> r  = distSegmentSegment<Real>(a0, a1, b0, b1);

@@ -1,0 +1,243 @@
+"""Multi-feature contacts in YADE's engine loop: resting counts and forces, equivalence with YADE's
+spheres, restitution, energy and momentum, friction on an incline, save/load with friction history."""
+import math
+import unittest
+
+from common import O, reset, tmpfile, spheropoly, utils, Vector3, Quaternion, plate
+from yade.wrapper import (FrictMat, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator, Bo1_Sphere_Aabb,
+                          Ig2_Sphere_Sphere_ScGeom, Ip2_FrictMat_FrictMat_FrictPhys, Law2_ScGeom_FrictPhys_CundallStrack,
+                          SpheroPoly)
+
+G = 10.0
+
+
+def faceDown(body):
+    """Orientation putting the body's face whose normal is closest to -z exactly onto -z."""
+    normals = body.shape.topology()['faceNormals']
+    R = body.state.ori.toRotationMatrix()
+    n = min(normals, key=lambda m: (R * m)[2])
+    q = Quaternion()
+    q.setFromTwoVectors(R * n, Vector3(0, 0, -1))
+    return q * body.state.ori
+
+
+def settle(body, kn=1e4, steps=6000):
+    reset()
+    O.materials.append(FrictMat(density=1.0, frictionAngle=0.5))
+    O.bodies.append(plate(size=10, radius=0.05))
+    O.bodies.append(body)
+    O.engines = spheropoly.engines(gravity=(0, 0, -G), kn=kn, en=0.05, damping=0.3)
+    O.dt = spheropoly.timeStep(safety=0.1)
+    O.run(steps, True)
+    return O.interactions[0, 1]
+
+
+class TestResting(unittest.TestCase):
+
+    def check(self, body, n):
+        kn = 1e4
+        i = settle(body, kn)
+        self.assertEqual(i.geom.nContacts, n)
+        w = body.state.mass * G
+        self.assertAlmostEqual(O.forces.f(0)[2] / w, -1.0, delta=1e-4)  # total force on the plate = weight
+        self.assertAlmostEqual(i.phys.normalForce[2] / w, 1.0, delta=1e-4)
+        for d in i.geom.depths:
+            self.assertAlmostEqual(d / (w / (n * kn)), 1.0, delta=0.02)  # overlap = mg / (N kn), each
+        self.assertLess(body.state.vel.norm(), 1e-3)
+
+    def test_sphere(self):
+        self.check(spheropoly.sphere(0.3, center=(0, 0, 0.4)), 1)
+
+    def test_rice_lying(self):
+        self.check(spheropoly.rice(length=1.0, radius=0.15, center=(0, 0, 0.3)), 2)
+
+    def test_tetra_on_face(self):
+        b = spheropoly.tetra(edge=1.0, radius=0.1, center=(0, 0, 0.5))
+        b.state.ori = faceDown(b)
+        self.check(b, 3)
+
+    def test_cube_on_face(self):
+        b = spheropoly.cube(edge=0.8, radius=0.1, center=(0, 0, 0.6))
+        b.state.ori = faceDown(b)
+        self.check(b, 4)
+
+
+class TestYadeSphereTwin(unittest.TestCase):
+    """One-vertex spheropolytopes against YADE spheres under the equivalent YADE law
+    (Ig2_Sphere_Sphere_ScGeom without ratcheting correction + Law2_ScGeom_FrictPhys_CundallStrack):
+    the same force and shear history, step by step."""
+
+    def history(self, spheres):
+        r = 0.1
+        O.reset()
+        O.materials.append(FrictMat(density=1000, young=1e7, poisson=0.3, frictionAngle=0.4))
+        if spheres:
+            a, b = utils.sphere((0, 0, 0), r), utils.sphere((0.195, 0.03, 0.01), r)
+            engines = [
+                ForceResetter(),
+                InsertionSortCollider([Bo1_Sphere_Aabb()], verletDist=0.01),
+                InteractionLoop([Ig2_Sphere_Sphere_ScGeom(avoidGranularRatcheting=False)], [Ip2_FrictMat_FrictMat_FrictPhys()],
+                                [Law2_ScGeom_FrictPhys_CundallStrack(sphericalBodies=False)]),
+                NewtonIntegrator(gravity=(0, 0, 0), exactAsphericalRot=True)
+            ]
+        else:
+            a, b = spheropoly.sphere(r, center=(0, 0, 0)), spheropoly.sphere(r, center=(0.195, 0.03, 0.01))
+            engines = None
+        O.bodies.append([a, b])
+        O.engines = engines if spheres else spheropoly.engines(gravity=(0, 0, 0), verletDist=0.01)
+        O.dt = 1e-5
+        a.state.vel, a.state.angVel = Vector3(0.5, 0.2, -0.1), Vector3(3, -2, 5)
+        b.state.vel, b.state.angVel = Vector3(-0.4, 0.3, 0.2), Vector3(-1, 4, 2)
+        out = []
+        for k in range(300):
+            O.step()
+            i = O.interactions[0, 1] if O.interactions.has(0, 1) else None
+            real = i is not None and i.isReal
+            out.append((Vector3(O.forces.f(0)), Vector3(O.forces.t(0)), Vector3(i.phys.shearForce) if real else Vector3.Zero))
+        return out
+
+    def test_same_force_and_shear_history(self):
+        ys, sp = self.history(True), self.history(False)
+        scale = max(f.norm() for f, t, s in ys)
+        self.assertGreater(scale, 0)
+        self.assertGreater(max(s.norm() for f, t, s in ys), 0.05 * scale)  # friction was active
+        for (f1, t1, s1), (f2, t2, s2) in zip(ys, sp):
+            self.assertLess((f1 - f2).norm(), 1e-9 * scale)
+            self.assertLess((s1 - s2).norm(), 1e-9 * scale)
+            self.assertLess((t1 - t2).norm(), 1e-9 * scale * 0.1)
+
+
+class TestRestitution(unittest.TestCase):
+
+    def test_normal_impact(self):
+        for en in (0.9, 0.5, 0.2):
+            reset()
+            O.materials.append(FrictMat(density=1.0, frictionAngle=0))
+            O.bodies.append(plate(size=4, radius=0.05))
+            ball = spheropoly.sphere(0.2, center=(0, 0, 0.5))
+            O.bodies.append(ball)
+            v0 = -1.0
+            ball.state.vel = Vector3(0, 0, v0)
+            O.engines = spheropoly.engines(gravity=(0, 0, 0), kn=1e4, en=en)
+            # The formula assumes the damped force may pull at the end of the contact.
+            O.engines[2].lawDispatcher.functors[0].allowAttraction = True
+            O.dt = 0.01 * math.sqrt(ball.state.mass / 1e4)
+            O.run(int(0.6 / abs(v0) / O.dt), True)
+            self.assertEqual(len([i for i in O.interactions if i.isReal]), 0)
+            self.assertAlmostEqual(ball.state.vel[2] / -v0, en, delta=0.01 * en + 2e-3)
+
+
+class TestConservation(unittest.TestCase):
+    """Elastic frictionless collisions of two tetrahedra at several orientations: momentum exact,
+    energy error small and shrinking at second order as dt halves."""
+
+    def collide(self, k, dt):
+        reset(dt)
+        O.materials.append(FrictMat(density=1.0, frictionAngle=0))
+        a = spheropoly.tetra(edge=1.0, radius=0.1, center=(0, 0, 0))
+        b = spheropoly.cube(edge=0.6, radius=0.1, center=(1.2, 0.15 * k - 0.2, 0.1 * k))
+        a.state.ori = Quaternion(Vector3(1, k, 2).normalized(), 0.4 + k)
+        b.state.ori = Quaternion(Vector3(k, 1, -1).normalized(), 1.3 * k)
+        O.bodies.append([a, b])
+        a.state.vel, b.state.vel = Vector3(0.5, 0, 0), Vector3(-0.5, 0.05, 0)
+        a.state.angVel = Vector3(0.3, -0.2, 0.1)
+        O.engines = spheropoly.engines(gravity=(0, 0, 0), kn=1e3, verletDist=0.02)
+        O.trackEnergy = True
+
+        def state():
+            P = a.state.mass * a.state.vel + b.state.mass * b.state.vel
+            L = Vector3.Zero
+            Ek = 0
+            for x in (a, b):
+                R = x.state.ori.toRotationMatrix()
+                w = R.transpose() * x.state.angVel
+                I = x.state.inertia
+                Lb = R * Vector3(I[0] * w[0], I[1] * w[1], I[2] * w[2])
+                L += Lb + x.state.pos.cross(x.state.mass * x.state.vel)
+                Ek += 0.5 * x.state.mass * x.state.vel.squaredNorm() + 0.5 * (I[0] * w[0]**2 + I[1] * w[1]**2 + I[2] * w[2]**2)
+            return P, L, Ek
+
+        P0, L0, E0 = state()
+        touched = False
+        for _ in range(int(2.0 / dt)):
+            O.step()
+            touched = touched or any(i.isReal for i in O.interactions)
+        P1, L1, E1 = state()
+        self.assertTrue(touched)
+        self.assertEqual(len([i for i in O.interactions if i.isReal]), 0)  # separated again
+        # Momenta relative to |P| and to |P| x 1 m (the bodies' size): rounding level expected.
+        return (P1 - P0).norm() / P0.norm(), (L1 - L0).norm() / P0.norm(), abs(E1 - E0) / E0, E0
+
+    def test_energy_and_momentum(self):
+        for k in range(3):
+            errs = []
+            for dt in (4e-4, 2e-4, 1e-4):
+                dP, dL, dE, E0 = self.collide(k, dt)
+                self.assertLess(dP, 1e-10)
+                self.assertLess(dL, 1e-8)
+                errs.append(dE)
+            self.assertLess(errs[0], 0.02, errs)
+            # Second order: each halving divides the error by about 4 (at least 2.5 here).
+            self.assertGreater(errs[0] / max(errs[2], 1e-15), 2.5**2, errs)
+
+
+class TestIncline(unittest.TestCase):
+
+    def slide(self, theta, mu=0.5):
+        reset()
+        O.materials.append(FrictMat(density=1.0, frictionAngle=math.atan(mu)))
+        p = plate(size=20, radius=0.05)
+        q = Quaternion(Vector3(0, 1, 0), theta)
+        p.state.ori = q
+        O.bodies.append(p)
+        b = spheropoly.cube(edge=0.5, radius=0.05, center=q * Vector3(0, 0, 0.25 + 0.1 - 1e-4))
+        b.state.ori = q
+        O.bodies.append(b)
+        O.engines = spheropoly.engines(gravity=(0, 0, -G), kn=1e5, en=0.3)
+        O.dt = spheropoly.timeStep(safety=0.1)
+        x0 = Vector3(b.state.pos)
+        O.run(int(1.0 / O.dt), True)
+        return (b.state.pos - x0).norm()
+
+    def test_sticks_below_and_slides_above(self):
+        stick = self.slide(math.atan(0.5) - 0.1)
+        slide = self.slide(math.atan(0.5) + 0.1)
+        self.assertLess(stick, 1e-3)
+        # Sliding: a = g (sin - mu cos) along the slope, over 1 s.
+        th = math.atan(0.5) + 0.1
+        expected = 0.5 * G * (math.sin(th) - 0.5 * math.cos(th))
+        self.assertAlmostEqual(slide / expected, 1.0, delta=0.05)
+
+
+class TestSaveLoadHistory(unittest.TestCase):
+
+    def scene(self):
+        reset()
+        O.materials.append(FrictMat(density=1.0, frictionAngle=0.6))
+        O.bodies.append(plate(size=10, radius=0.05))
+        for k in range(4):
+            b = spheropoly.tetra(edge=0.8, radius=0.08, center=(0.9 * k - 1.3, 0.1 * k, 0.6 + 0.5 * k))
+            b.state.ori = Quaternion(Vector3(1, k, 1).normalized(), 0.5 * k)
+            b.state.vel = Vector3(0.6, 0, 0)
+            O.bodies.append(b)
+        O.engines = spheropoly.engines(gravity=(0, 0, -G), kn=1e4, en=0.5)
+        O.dt = spheropoly.timeStep(safety=0.1)
+
+    def test_continues_exactly(self):
+        self.scene()
+        O.run(1500, True)
+        path = tmpfile('.bin.gz')
+        O.save(path)
+        O.run(1500, True)
+        ref = [(Vector3(b.state.pos), Quaternion(b.state.ori)) for b in O.bodies]
+        springs = sum(len(i.phys.springs) for i in O.interactions if i.isReal)
+        self.assertGreater(springs, 0)
+        O.load(path)
+        O.run(1500, True)
+        for b, (p, q) in zip(O.bodies, ref):
+            self.assertEqual(b.state.pos, p)
+            self.assertEqual(b.state.ori, q)
+
+
+if __name__ == '__main__':
+    unittest.main()
