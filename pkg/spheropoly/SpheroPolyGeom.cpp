@@ -99,15 +99,19 @@ bool Ig2_SpheroPoly_Base::collide(
 		g.keys.push_back(key);
 		if (c.depth >= deepFrom || c.coreContact) ++g.deepContacts;
 	}
-	if (g.deepContacts > 0) {
-		deepCount += g.deepContacts;
-		if (warnDeep && !warned.exchange(true)) { // once per functor: the counter keeps the tally
-			LOG_WARN("spheropoly: a contact depth reached the spheroradius (" << g.deepContacts
-			                                                                   << " contacts this step): the cores may pass through each other; reduce O.dt. "
-			                                                                      "Further cases are counted in Ig2 deepOverlaps.");
-		}
-	}
+	reportDeep(g);
 	return force || !g.depths.empty();
+}
+
+void Ig2_SpheroPoly_Base::reportDeep(const SpheroPolyGeom& g)
+{
+	if (g.deepContacts == 0) return;
+	deepCount += g.deepContacts;
+	if (warnDeep && !warned.exchange(true)) { // once per functor: the counter keeps the tally
+		LOG_WARN("spheropoly: a contact depth reached the spheroradius (" << g.deepContacts
+		                                                                   << " contacts this step): the cores may pass through each other; reduce O.dt. "
+		                                                                      "Further cases are counted in Ig2 deepOverlaps.");
+	}
 }
 
 namespace {
@@ -191,12 +195,7 @@ bool Ig2_Wall_SpheroPoly_SpheroPolyGeom::go(
 		g.keys.push_back(Vector2i(int(spheropoly::FeatureId::pack(spheropoly::FeatureType::Face, 0)), int(spheropoly::FeatureId::pack(spheropoly::FeatureType::Vertex, v))));
 		if (depth >= B.radius) ++g.deepContacts;
 	}
-	if (g.deepContacts > 0) {
-		deepCount += g.deepContacts;
-		if (warnDeep && !warned.exchange(true)) {
-			LOG_WARN("spheropoly: a vertex reached the wall plane (" << g.deepContacts << " contacts this step): reduce O.dt. Further cases are counted in Ig2 deepOverlaps.");
-		}
-	}
+	reportDeep(g);
 	return force || !g.depths.empty();
 }
 

@@ -91,6 +91,8 @@ protected:
 	        const Quaternionr&      ori2,
 	        SpheroPolyGeom&         g,
 	        bool                    force);
+	// Count this step's deep contacts of g; warn once per functor.
+	void reportDeep(const SpheroPolyGeom& g);
 
 public:
 	// clang-format off

@@ -7,6 +7,8 @@ foreach(src ${kernel_tests})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE spheropoly_kernel GTest::gtest GTest::gtest_main Boost::boost)
-  target_compile_options(${name} PRIVATE -Wall -Wextra -Wshadow -Wfloat-conversion -Werror)
+  # The warnings of YADE's own build (the kernel is compiled into the plugin with them).
+  target_compile_options(${name} PRIVATE -Wall -Wextra -Wshadow -Wfloat-conversion -Wswitch-default -Wcast-align
+    -Wpointer-arith -Wnarrowing -Wnon-virtual-dtor -Wsuggest-override -Wformat-security -Werror)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS kernel)
 endforeach()

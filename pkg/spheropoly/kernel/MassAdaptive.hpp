@@ -211,6 +211,7 @@ public:
                     hullSlice(pts.data(), pts.size() / 2, x, lo, hi);
                     break;
                 }
+                default: break; // every enumerator is handled above
             }
             if (hi >= lo) {
                 yBreaks.push_back(lo);
@@ -233,6 +234,7 @@ public:
                 case Kind::Cylinder: hit = chordCylinder(cylinders_[b.index], x, y, t0, t1); break;
                 case Kind::Slab: hit = chordSlab(slabs_[b.index], x, y, t0, t1); break;
                 case Kind::SolidFace: crossSolidFace(solidFaces_[b.index], x, y); break;
+                default: break; // every enumerator is handled above
             }
             if (hit && t1 > t0) intervals_.emplace_back(t0, t1);
         }

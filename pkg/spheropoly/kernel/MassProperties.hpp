@@ -501,6 +501,7 @@ MassProperties<Real> massProperties(const std::vector<Eigen::Matrix<Real, 3, 1>>
             return finish(convexPolyhedronMoments(core.p, cls.faces, cls.normals, radius), core.origin, Real(0),
                           true, 0);
         case CoreShape::General: break;
+        default: break; // every enumerator is handled above
     }
     return adaptiveMass(core, relTol);
 }

@@ -1,0 +1,117 @@
+# encoding: utf-8
+"""First timing of the contact code, measured side by side in one run (issue: multi-feature contacts).
+
+    build/bin/yade -j1 -n -x benchmarks/contact_cost.py [--bodies=216] [--steps=400] [--out=benchmarks/results]
+
+Scenes (the same packing of N bodies dropped into a box of walls, measured over a window of steps
+after the pile has formed):
+  * YADE spheres with YADE's own sphere-sphere contact (the peer, the floor of the engine loop);
+  * one-vertex spheropolytopes of the same radius (our code on the same contacts);
+  * rounded cubes, with each pruning stage on and off: bounding-sphere/feature culling and the
+    candidate cache.
+Reports time per step and per feature contact, and the ratio to the peer; writes CSV and JSON.
+"""
+import argparse
+import json
+import math
+import os
+import sys
+import time
+
+from yade import utils, spheropoly
+from yade.wrapper import (Omega, FrictMat, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator, Bo1_Sphere_Aabb,
+                          Bo1_Wall_Aabb, Ig2_Sphere_Sphere_ScGeom, Ig2_Wall_Sphere_ScGeom, Ip2_FrictMat_FrictMat_FrictPhys,
+                          Law2_ScGeom_FrictPhys_CundallStrack, InteractionLoop)
+
+O = Omega()
+
+
+def args():
+    ap = argparse.ArgumentParser()
+    ap.add_argument('--bodies', type=int, default=216)
+    ap.add_argument('--steps', type=int, default=400)
+    ap.add_argument('--settle', type=int, default=3000)
+    ap.add_argument('--out', default=os.path.join('benchmarks', 'results'))
+    return ap.parse_args([a for a in sys.argv[1:] if a.startswith('--')])
+
+
+def build(kind, n, cull=True, margin=1.0):
+    O.reset()
+    O.materials.append(FrictMat(density=1.0, young=1e6, poisson=0.3, frictionAngle=0.4))
+    side = int(round(n**(1.0 / 3.0)))
+    L = side * 1.0
+    for axis in range(3):
+        O.bodies.append(utils.wall(0, axis=axis, sense=1))
+        if axis < 2:
+            O.bodies.append(utils.wall(L, axis=axis, sense=-1))
+    k = 0
+    for i in range(side):
+        for j in range(side):
+            for l in range(side):
+                c = (0.5 + i, 0.5 + j, 0.5 + 1.05 * l)
+                if kind == 'yade-sphere':
+                    O.bodies.append(utils.sphere(c, 0.4))
+                elif kind == 'one-vertex':
+                    O.bodies.append(spheropoly.sphere(0.4, center=c))
+                else:
+                    O.bodies.append(spheropoly.cube(0.5, 0.15, center=c))
+                k += 1
+    if kind == 'yade-sphere':
+        O.engines = [
+            ForceResetter(),
+            InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()], verletDist=0.04),
+            InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
+                            [Law2_ScGeom_FrictPhys_CundallStrack()]),
+            NewtonIntegrator(gravity=(0, 0, -10), damping=0.3)
+        ]
+    else:
+        O.engines = spheropoly.engines(gravity=(0, 0, -10), damping=0.3, verletDist=0.04, withSpheres=False)
+        for f in O.engines[2].geomDispatcher.functors:
+            f.cullFeatures = cull
+            f.candidateMargin = margin
+    O.dt = 2e-4
+
+
+def contacts():
+    n = 0
+    for i in O.interactions:
+        if not i.isReal:
+            continue
+        n += i.geom.nContacts if hasattr(i.geom, 'nContacts') else 1
+    return n
+
+
+def measure(kind, a, **kw):
+    build(kind, a.bodies, **kw)
+    O.run(a.settle, True)
+    c0 = contacts()
+    t0 = time.perf_counter()
+    O.run(a.steps, True)
+    dt = (time.perf_counter() - t0) / a.steps
+    c = 0.5 * (c0 + contacts())
+    return dict(scene=kind, bodies=a.bodies, steps=a.steps, secondsPerStep=dt, contacts=c, secondsPerContactStep=dt / max(c, 1), **kw)
+
+
+def main():
+    a = args()
+    os.makedirs(a.out, exist_ok=True)
+    rows = [measure('yade-sphere', a), measure('one-vertex', a)]
+    for cull, margin in ((True, 1.0), (True, 0.0), (False, 0.0)):
+        rows.append(measure('cube', a, cull=cull, margin=margin))
+    peer = rows[0]['secondsPerContactStep']
+    for r in rows:
+        r['ratioToYadeSpheres'] = r['secondsPerContactStep'] / peer
+        print('%-12s cull=%-5s margin=%-4s %8.2f us/step %7.0f contacts %8.3f us/contact/step  x%.2f of YADE spheres' %
+              (r['scene'], r.get('cull', '-'), r.get('margin', '-'), 1e6 * r['secondsPerStep'], r['contacts'],
+               1e6 * r['secondsPerContactStep'], r['ratioToYadeSpheres']))
+    stamp = time.strftime('%Y-%m-%d')
+    with open(os.path.join(a.out, 'contact_cost_%s.json' % stamp), 'w') as f:
+        json.dump(dict(date=stamp, threads=os.environ.get('OMP_NUM_THREADS', ''), rows=rows), f, indent=1)
+    with open(os.path.join(a.out, 'contact_cost_%s.csv' % stamp), 'w') as f:
+        keys = ['scene', 'cull', 'margin', 'bodies', 'steps', 'contacts', 'secondsPerStep', 'secondsPerContactStep', 'ratioToYadeSpheres']
+        f.write(','.join(keys) + '\n')
+        for r in rows:
+            f.write(','.join(str(r.get(k, '')) for k in keys) + '\n')
+
+
+main()
