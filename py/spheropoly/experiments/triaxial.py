@@ -1,0 +1,391 @@
+# encoding: utf-8
+"""True triaxial test of yermis grains between six servo-controlled walls (Galindo-Torres et al.
+2009, Fig. 4).
+
+The walls are spheroplanes: large fixed ``polygon`` plates that the script moves kinematically (by
+their velocity; NewtonIntegrator moves non-dynamic bodies with it). Each wall is servo-controlled
+to a target stress: its inward speed is ``gain x (sigma_target - sigma) A / (K dt)``, with A the
+wall's current loaded area and K = kn x (feature contacts on the wall), the stiffness the wall
+meets, capped at ``wallSpeed``. Phases:
+
+1. consolidation: all six walls at the confining pressure until every stress is within
+   ``tolerance`` of it and the grains are quiet;
+2. shear: the top wall moves at constant strain rate (down: compression, up: extension), the
+   bottom wall stands, the four lateral walls keep the confining pressure (the drained
+   conventional path).
+
+Sign conventions (doc/experiments/triaxial.md): strains are compression-positive,
+eps_i = -ln(L_i/L_i0); the volumetric strain is dilation-positive, eps_v = ln(V/V0);
+eps_d = 2/3 |eps_z - (eps_x + eps_y)/2|; q = sigma_z - (sigma_x + sigma_y)/2, p = mean stress.
+Drucker-Prager matched to Mohr-Coulomb: compression M = 6 sin(phi)/(3 - sin(phi)), extension
+M = 6 sin(phi)/(3 + sin(phi)) with M the peak |q|/p; the dilatancy ratio D = d eps_v / d eps_d
+after the minimum of eps_v gives psi by the same relations (sin(psi) = 3D/(6 + D) in compression,
+which is Bolton's sin(psi) = -(d eps_v/d eps_1)/(2 - d eps_v/d eps_1) rewritten).
+"""
+import math
+import os
+
+from yade.wrapper import Omega, FrictMat
+from yade.minieigenHP import Vector3
+
+from yade import spheropoly
+from . import common
+
+O = Omega()
+
+PATHS = ('compression', 'extension')
+
+
+class Triaxial(object):
+    """One true triaxial test.
+
+    :param aspect: yermis aspect ratio α = R/(R + l/2).
+    :param n: number of grains (on an nx x ny x nz grid, nx = ny = floor(n^(1/3))).
+    :param volume: grain volume (the authors': 0.3).
+    :param pressure: confining pressure (the authors': 100).
+    :param path: ``'compression'`` or ``'extension'``.
+    :param strainRate: axial strain rate of the shear phase [1/s] (the authors': 1e-3).
+    :param maxStrain: axial strain at which the shear phase ends.
+    :param kn, ks, mu, en: contact stiffnesses per feature contact [N/m] (the authors': 1e4, 8e3),
+        Cundall friction coefficient (0.25) and restitution (viscous normal damping).
+    :param density: grain density (the authors': 1).
+    :param damping: YADE's numerical damping (both phases).
+    :param gain: servo gain (fraction of the force error corrected per step, 0 < gain <= 1).
+    :param wallSpeed: largest wall speed of the servo.
+    :param tolerance: relative stress error accepted at the end of the consolidation.
+    :param consolidationTime: longest consolidation.
+    :param servoPeriod: steps between servo updates (and records).
+    :param wallRadius: spheroradius of the wall plates.
+    :param safety: time-step safety factor (:func:`spheropoly.timeStep`); ``dt`` > 0 overrides.
+    :param seed: seed of the random grain orientations.
+    """
+
+    def __init__(self, aspect=0.3, n=64, volume=0.3, pressure=100.0, path='compression', strainRate=0.2, maxStrain=0.15, kn=1e4, ks=8e3,
+                 mu=0.25, en=0.3, density=1.0, damping=0.2, gain=0.1, wallSpeed=1.0, tolerance=0.02, consolidationTime=4.0, servoPeriod=5,
+                 wallRadius=0.05, safety=0.15, dt=0.0, seed=1, contactSet='unique', quiet=False):
+        self.aspect = common.inRange(aspect, 'aspect', 0, 1, loOpen=True)
+        self.n = common.count(n, 'n', minimum=8)
+        self.volume = common.positive(volume, 'volume')
+        self.pressure = common.positive(pressure, 'pressure')
+        self.path = common.choice(path, 'path', PATHS)
+        self.strainRate = common.positive(strainRate, 'strainRate')
+        self.maxStrain = common.inRange(maxStrain, 'maxStrain', 0, 0.9, loOpen=True)
+        self.kn = common.positive(kn, 'kn')
+        self.ks = common.nonNegative(ks, 'ks')
+        self.mu = common.nonNegative(mu, 'mu')
+        self.en = common.inRange(en, 'en', 0, 1, loOpen=True)
+        self.density = common.positive(density, 'density')
+        self.damping = common.inRange(damping, 'damping', 0, 1, hiOpen=True)
+        self.gain = common.inRange(gain, 'gain', 0, 1, loOpen=True)
+        self.wallSpeed = common.positive(wallSpeed, 'wallSpeed')
+        self.tolerance = common.positive(tolerance, 'tolerance')
+        self.consolidationTime = common.positive(consolidationTime, 'consolidationTime')
+        self.servoPeriod = common.count(servoPeriod, 'servoPeriod')
+        self.wallRadius = common.positive(wallRadius, 'wallRadius')
+        self.safety = common.inRange(safety, 'safety', 0, 1, loOpen=True)
+        self.dt = common.nonNegative(dt, 'dt')
+        self.seed = common.count(seed, 'seed', minimum=0)
+        self.contactSet = common.choice(contactSet, 'contactSet', ('unique', 'paper'))
+        self.quiet = bool(quiet)
+        self.built = False
+        self.records = []
+
+    # ------------------------------------------------------------ scene
+    def build(self):
+        """Reset the scene; grains on a loose grid with random orientations, six wall plates
+        around it; engines, servo and time step."""
+        O.reset()
+        self.records = []
+        mat = FrictMat(density=self.density, frictionAngle=math.atan(self.mu), label='grain')
+        O.materials.append(mat)
+        probe = spheropoly.yermisFromAspect(self.aspect, self.volume)
+        self.span = 2 * probe.shape.boundingRadius
+        self.grainMass = probe.state.mass
+        nx = max(2, int(math.floor(self.n**(1.0 / 3.0) + 1e-9)))
+        nz = int(math.ceil(self.n / float(nx * nx)))
+        pitch = 1.02 * self.span
+        half = [nx * pitch / 2, nx * pitch / 2, nz * pitch / 2]
+        masks, grainMask = common.boundaryMasks(6)
+        rnd = common.rng(self.seed)
+        self.grainIds = []
+        k = 0
+        for l in range(nz):
+            for i in range(nx):
+                for j in range(nx):
+                    if k == self.n:
+                        break
+                    c = (-half[0] + pitch * (i + 0.5), -half[1] + pitch * (j + 0.5), -half[2] + pitch * (l + 0.5))
+                    g = spheropoly.yermisFromAspect(self.aspect, self.volume, center=c, orientation=common.randomOrientation(rnd), mask=grainMask,
+                                                    material=mat)
+                    self.grainIds.append(O.bodies.append(g))
+                    k += 1
+        r = self.wallRadius
+        size = 3 * max(half)
+        self.walls = []  # (id, axis, side)
+        for axis in range(3):
+            for side in (-1, 1):
+                u, v = (axis + 1) % 3, (axis + 2) % 3
+                pts = []
+                for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+                    p = [0.0, 0.0, 0.0]
+                    p[u], p[v] = a * size, b * size
+                    pts.append(tuple(p))
+                center = [0.0, 0.0, 0.0]
+                center[axis] = side * (half[axis] + r)
+                w = spheropoly.polygon(pts, r, center=center, fixed=True, mask=masks[len(self.walls)], material=mat, color=(0.5, 0.5, 0.6))
+                self.walls.append((O.bodies.append(w), axis, side))
+        O.engines = spheropoly.engines(gravity=(0, 0, 0), damping=self.damping, contactSet=self.contactSet, kn=self.kn, ks=self.ks, mu=self.mu,
+                                       en=self.en)
+        common.insertBeforeNewton(common.callback(self._servo, self.servoPeriod, label='triaxialServo'))
+        O.dt = self.dt if self.dt > 0 else spheropoly.timeStep(safety=self.safety)
+        self.targets = [self.pressure] * 6
+        self.axialWall = None  # index in self.walls of the strain-controlled wall
+        self.axialSpeed = 0.0
+        self.recording = False
+        self.built = True
+        return self
+
+    # ------------------------------------------------------------ measurement
+    def dimensions(self):
+        """Sample lengths along x, y, z between the wall surfaces."""
+        pos = {(a, s): O.bodies[i].state.pos[a] for i, a, s in self.walls}
+        r = self.wallRadius
+        return [pos[(a, 1)] - pos[(a, -1)] - 2 * r for a in range(3)]
+
+    def wallStresses(self):
+        """Compressive stress on each wall (order of ``self.walls``) and its feature-contact count."""
+        L = self.dimensions()
+        out = []
+        for i, a, s in self.walls:
+            area = L[(a + 1) % 3] * L[(a + 2) % 3]
+            f = O.forces.f(i)[a] * s
+            nc = 0
+            for inter in O.bodies[i].intrs():
+                if inter.isReal:
+                    nc += inter.geom.nContacts
+            out.append((f / area, nc, area))
+        return out
+
+    def stresses(self):
+        """Mean stress of each axis (average of its two walls)."""
+        w = self.wallStresses()
+        return [0.5 * (w[2 * a][0] + w[2 * a + 1][0]) for a in range(3)]
+
+    def _servo(self):
+        w = self.wallStresses()
+        for k, (i, a, s) in enumerate(self.walls):
+            b = O.bodies[i]
+            if k == self.axialWall:
+                b.state.vel = Vector3(0, 0, 0)
+                b.state.vel[a] = self.axialSpeed * self.dimensions()[a]
+                continue
+            if self.axialWall is not None and k == self.axialWall - 1:
+                b.state.vel = Vector3(0, 0, 0)  # the bottom wall stands during the shear
+                continue
+            sigma, nc, area = w[k]
+            K = self.kn * max(nc, 1)
+            speed = self.gain * (self.targets[k] - sigma) * area / (K * O.dt)
+            speed = max(-self.wallSpeed, min(self.wallSpeed, speed))
+            v = Vector3(0, 0, 0)
+            v[a] = -s * speed  # positive speed: inwards
+            b.state.vel = v
+        if self.recording:
+            self._record(w)
+
+    def _record(self, w):
+        L = self.dimensions()
+        sig = [0.5 * (w[2 * a][0] + w[2 * a + 1][0]) for a in range(3)]
+        self.records.append([O.time] + L + sig + [sum(x[1] for x in w)])
+
+    # ------------------------------------------------------------ phases
+    def _quiet(self):
+        ek = sum(0.5 * O.bodies[i].state.mass * O.bodies[i].state.vel.squaredNorm() for i in self.grainIds)
+        # against the elastic energy of one contact carrying the force p span^2
+        scale = (self.pressure * self.span**2)**2 / (2 * self.kn)
+        return ek, ek < 1e-3 * scale * len(self.grainIds)
+
+    def consolidate(self):
+        """Servo all six walls to the confining pressure until every stress is within tolerance and
+        the grains are quiet (or consolidationTime). Records the reference lengths L0."""
+        if not self.built:
+            raise RuntimeError('Triaxial: call build() first')
+        self.recording = False
+        prog = common.Progress('triaxial consolidation', quiet=self.quiet)
+        chunk = max(self.servoPeriod, int(0.02 / O.dt) // self.servoPeriod * self.servoPeriod)
+        t0 = O.time
+        redone = False
+        while True:
+            O.run(chunk, True)
+            w = self.wallStresses()
+            err = max(abs(x[0] / self.pressure - 1) for x in w)
+            ek, quiet = self._quiet()
+            prog((O.time - t0) / self.consolidationTime, 'max stress error %.1f %%, kinetic %.3g' % (100 * err, ek))
+            if not redone and O.time - t0 > 0.3 * self.consolidationTime:
+                O.dt = self.dt if self.dt > 0 else spheropoly.timeStep(safety=self.safety)  # dense now: count the contacts
+                redone = True
+            if (err < self.tolerance and quiet) or O.time - t0 > self.consolidationTime:
+                break
+        self.consolidated = err < self.tolerance
+        self.consolidationError = err
+        if self.dt <= 0:
+            O.dt = spheropoly.timeStep(safety=self.safety)
+        self.L0 = self.dimensions()
+        self.porosity0 = 1 - self.volume * len(self.grainIds) / (self.L0[0] * self.L0[1] * self.L0[2])
+        prog(1, 'done: stress error %.1f %%, porosity %.3f, dt %.3g' % (100 * err, self.porosity0, O.dt), force=True)
+
+    def shear(self):
+        """Move the top wall at constant strain rate (down for compression, up for extension) with
+        the four lateral walls at the confining pressure, until |axial strain| = maxStrain."""
+        self.axialWall = 5  # (axis 2, side +1); index 4 is the bottom wall
+        self.axialSpeed = -self.strainRate if self.path == 'compression' else self.strainRate
+        self.recording = True
+        self.records = []
+        self._record(self.wallStresses())
+        prog = common.Progress('triaxial %s a=%.2f p=%g' % (self.path, self.aspect, self.pressure), quiet=self.quiet)
+        chunk = max(self.servoPeriod, int(0.02 / O.dt) // self.servoPeriod * self.servoPeriod)
+        while True:
+            O.run(chunk, True)
+            ez = abs(math.log(self.dimensions()[2] / self.L0[2]))
+            row = self.analysis(last=True)
+            prog(ez / self.maxStrain, 'axial strain %.4f  q/p %.3f  eps_v %.4f' % (ez, row['eta'], row['epsV']))
+            if ez >= self.maxStrain:
+                break
+        self.recording = False
+        prog(1, 'done', force=True)
+
+    # ------------------------------------------------------------ analysis
+    def curves(self):
+        """numpy arrays of the shear phase: time, eps (3 axes, compression positive), eps_v
+        (dilation positive), eps_d, sigma (3 axes), p, q, eta = |q|/p, wall contacts."""
+        import numpy as np
+        r = np.array(self.records)
+        t, L, sig = r[:, 0], r[:, 1:4], r[:, 4:7]
+        eps = -np.log(L / np.array(self.L0))
+        epsV = -eps.sum(axis=1)
+        epsD = 2.0 / 3.0 * np.abs(eps[:, 2] - 0.5 * (eps[:, 0] + eps[:, 1]))
+        p = sig.mean(axis=1)
+        q = sig[:, 2] - 0.5 * (sig[:, 0] + sig[:, 1])
+        return dict(time=t, eps=eps, epsV=epsV, epsD=epsD, sigma=sig, p=p, q=q, eta=np.abs(q) / p, contacts=r[:, 7])
+
+    def analysis(self, last=False):
+        """Key numbers. With ``last``: the latest eta and eps_v only. Otherwise: peak eta (M) and
+        the friction angle phi from it, the critical-state eta (mean over the last 20 % of the
+        strain), the dilatancy ratio D (slope of eps_v against eps_d from the minimum of eps_v over
+        the next ``0.05`` of eps_d, least squares) and psi, the lateral-stress error of the servo."""
+        import numpy as np
+        c = self.curves()
+        if last:
+            return dict(eta=float(c['eta'][-1]), epsV=float(c['epsV'][-1]))
+        eta, epsD, epsV = c['eta'], c['epsD'], c['epsV']
+        k = int(np.argmax(eta))
+        M = float(eta[k])
+        ext = self.path == 'extension'
+        sinPhi = 3 * M / (6 - M) if ext else 3 * M / (6 + M)
+        phi = math.degrees(math.asin(min(1.0, sinPhi)))
+        late = epsD >= 0.8 * epsD[-1]
+        etaCrit = float(eta[late].mean())
+        m = int(np.argmin(epsV))
+        sel = (epsD >= epsD[m]) & (epsD <= epsD[m] + 0.05)
+        D = float(np.polyfit(epsD[sel], epsV[sel], 1)[0]) if sel.sum() >= 3 and np.ptp(epsD[sel]) > 0 else float('nan')
+        if math.isnan(D):
+            psi = float('nan')
+        else:
+            s = 3 * D / (6 - D) if ext else 3 * D / (6 + D)
+            psi = math.degrees(math.asin(max(-1.0, min(1.0, s))))
+        lateral = c['sigma'][:, :2]
+        servoError = float(np.max(np.abs(lateral[len(lateral) // 10:] / self.pressure - 1)))
+        return dict(aspect=self.aspect, pressure=self.pressure, path=self.path, n=len(self.grainIds), porosity0=self.porosity0, peakEta=M,
+                    epsDAtPeak=float(epsD[k]), phi=phi, criticalEta=etaCrit, dilatancy=D, psi=psi, epsVMin=float(epsV[m]), epsVEnd=float(epsV[-1]),
+                    lateralStressError=servoError, meanLateralStressError=float(np.mean(np.abs(lateral[len(lateral) // 10:] / self.pressure - 1))),
+                    consolidationError=self.consolidationError, dt=O.dt, strainRate=self.strainRate)
+
+    def tag(self):
+        return '%s_a%.2f_p%g' % (self.path, self.aspect, self.pressure)
+
+    def write(self, folder):
+        """Write <folder>/triaxial_<tag>.csv (the shear-phase curves) and return its path."""
+        c = self.curves()
+        rows = []
+        for k in range(len(c['time'])):
+            rows.append([c['time'][k]] + list(c['eps'][k]) + [c['epsV'][k], c['epsD'][k]] + list(c['sigma'][k]) +
+                        [c['p'][k], c['q'][k], c['eta'][k], int(c['contacts'][k])])
+        path = os.path.join(folder, 'triaxial_%s.csv' % self.tag())
+        common.writeCSV(path, ['time', 'eps_x', 'eps_y', 'eps_z', 'eps_v', 'eps_d', 'sigma_x', 'sigma_y', 'sigma_z', 'p', 'q', 'q_over_p', 'wall_contacts'],
+                        rows)
+        return path
+
+
+def plotFigure4(runs, summary, path, aspect=None):
+    """A figure like the paper's Fig. 4: q/p and eps_v against eps_d for the runs at ``aspect``
+    (default: the first run's), and the friction and dilatancy angles against the aspect ratio
+    (mean over the confining pressures, error bars: their spread, min to max)."""
+    import numpy as np
+    plt = common.pyplot()
+    fig, ax = plt.subplots(2, 2, figsize=(10, 8))
+    if aspect is None and runs:
+        aspect = runs[0][0]['aspect']
+    for res, c in runs:
+        if abs(res['aspect'] - aspect) > 1e-9:
+            continue
+        label = '%s p=%g' % (res['path'][:4], res['pressure'])
+        style = '-' if res['path'] == 'compression' else '--'
+        ax[0, 0].plot(c['epsD'], c['eta'], style, label=label)
+        ax[0, 1].plot(c['epsD'], c['epsV'], style, label=label)
+    ax[0, 0].set_xlabel('deviatoric strain $\\epsilon_d$')
+    ax[0, 0].set_ylabel('$|q|/p$')
+    ax[0, 0].set_title('yermis, aspect ratio %.2f' % aspect)
+    ax[0, 1].set_xlabel('deviatoric strain $\\epsilon_d$')
+    ax[0, 1].set_ylabel('volumetric strain $\\epsilon_v$ (dilation > 0)')
+    for a in ax[0]:
+        a.grid(alpha=0.3)
+        a.legend(fontsize=8)
+    for col, key, name in ((0, 'phi', 'friction angle $\\phi$ [deg]'), (1, 'psi', 'dilatancy angle $\\psi$ [deg]')):
+        for pathName, marker in (('compression', 'o-'), ('extension', 's--')):
+            rows = [r for r in summary if r['path'] == pathName and not math.isnan(r[key])]
+            alphas = sorted(set(r['aspect'] for r in rows))
+            if not alphas:
+                continue
+            mean = [np.mean([r[key] for r in rows if r['aspect'] == a]) for a in alphas]
+            lo = [m - min(r[key] for r in rows if r['aspect'] == a) for a, m in zip(alphas, mean)]
+            hi = [max(r[key] for r in rows if r['aspect'] == a) - m for a, m in zip(alphas, mean)]
+            ax[1, col].errorbar(alphas, mean, yerr=[lo, hi], fmt=marker, capsize=3, label=pathName)
+        ax[1, col].set_xlabel('aspect ratio $\\alpha$')
+        ax[1, col].set_ylabel(name)
+        ax[1, col].grid(alpha=0.3)
+        ax[1, col].legend(fontsize=8)
+    ax[1, 0].set_title('Drucker-Prager friction angle (peak)')
+    ax[1, 1].set_title('dilatancy angle (after the minimum of $\\epsilon_v$)')
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def run(out='', aspects=(0.3, ), pressures=(100.0, ), paths=PATHS, **kw):
+    """One test per (aspect, pressure, path) with the parameters ``kw`` of :class:`Triaxial`; writes
+    each run's CSV, triaxial_summary.csv (one line per run: :meth:`Triaxial.analysis`) and
+    triaxial.png (like Fig. 4) into ``out`` (default out/triaxial-<date>). Returns the summary."""
+    aspects = common.numbers(aspects, 'aspects', check=lambda v, n: common.inRange(v, n, 0, 1, loOpen=True))
+    pressures = common.numbers(pressures, 'pressures')
+    if isinstance(paths, str):
+        paths = tuple(s for s in paths.split(',') if s)
+    for p in paths:
+        common.choice(p, 'paths', PATHS)
+    folder = common.outputDir('triaxial', out)
+    runs, summary = [], []
+    for a in aspects:
+        for p in pressures:
+            for path in paths:
+                t = Triaxial(aspect=a, pressure=p, path=path, **kw)
+                t.build()
+                t.consolidate()
+                t.shear()
+                t.write(folder)
+                res = t.analysis()
+                summary.append(res)
+                runs.append((res, t.curves()))
+                print('triaxial: %s a=%.2f p=%g: peak q/p %.3f (phi %.1f deg), critical q/p %.3f, D %.3f (psi %.1f deg), lateral stress error %.1f %%' %
+                      (path, a, p, res['peakEta'], res['phi'], res['criticalEta'], res['dilatancy'], res['psi'], 100 * res['lateralStressError']))
+    keys = sorted(summary[0])
+    common.writeCSV(os.path.join(folder, 'triaxial_summary.csv'), keys, [[r[k] for k in keys] for r in summary])
+    plotFigure4(runs, summary, os.path.join(folder, 'triaxial.png'), aspect=aspects[0])
+    return summary

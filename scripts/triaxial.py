@@ -1,0 +1,62 @@
+# encoding: utf-8
+"""True triaxial test of yermis grains between six servo-controlled walls (Galindo-Torres et al.
+2009, Fig. 4): consolidation at a confining pressure, then constant strain rate on the top wall
+(compression or extension) with the lateral stresses held.
+
+    yade scripts/triaxial.py                      (interactive)
+    yade -n -x scripts/triaxial.py                (batch; small default, about 2 minutes)
+    yade -n -x scripts/triaxial.py --paper        (288 grains, 5 aspect ratios x 3 pressures)
+    yade -n -x scripts/triaxial.py --aspects=0.3,0.5 --pressures=50,100,200 --paths=compression
+
+Parameters: command line (--name=value; lists comma-separated) or a yade-batch table column;
+--help lists them. Writes into the output folder (default out/triaxial-<date>):
+triaxial_<path>_a<aspect>_p<pressure>.csv per test (strains, stresses, q/p), triaxial_summary.csv
+(peak and critical q/p, friction angle, dilatancy ratio and angle, servo error per test) and
+triaxial.png (like Fig. 4).
+"""
+import os
+import sys
+
+from yade import spheropoly
+
+
+def experiments():
+    """The experiments package, from this source tree when there is one."""
+    src = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..', 'py', 'spheropoly'))
+    if os.path.isdir(os.path.join(src, 'experiments')) and src not in spheropoly.__path__:
+        spheropoly.__path__.insert(0, src)
+    from yade.spheropoly import experiments as e
+    return e
+
+
+ex = experiments()
+SMALL = dict(aspects=(0.3, ), pressures=(100.0, ), paths=('compression', 'extension'), n=64, volume=0.3, strainRate=0.2, maxStrain=0.15, kn=1e4,
+             ks=8e3, mu=0.25, en=0.3, density=1.0, damping=0.2, gain=0.1, wallSpeed=1.0, consolidationTime=4.0, safety=0.15, dt=0.0, seed=1,
+             contactSet='unique')
+PAPER = dict(aspects=(0.2, 0.3, 0.4, 0.5, 0.6), pressures=(50.0, 100.0, 200.0), n=288, strainRate=0.01, maxStrain=0.2, consolidationTime=10.0)
+HELP = dict(aspects='yermis aspect ratios', pressures='confining pressures', paths='compression and/or extension', n='grains per test',
+            volume='grain volume', strainRate='axial strain rate [1/s] (authors: 1e-3)', maxStrain='axial strain at the end', kn='normal stiffness',
+            ks='tangential stiffness', mu='Cundall friction coefficient', en='restitution', density='grain density', damping='numerical damping',
+            gain='servo gain', wallSpeed='largest servo wall speed', consolidationTime='longest consolidation', safety='time-step safety factor',
+            dt='time step (0: from safety)', seed='random seed', contactSet='unique or paper', paper='paper-sized preset',
+            out='output folder (default out/triaxial-<date>)')
+
+
+def main():
+    a = ex.common.scriptParams(__doc__, SMALL, PAPER, help=HELP)
+    kw = dict(n=a.n, volume=a.volume, strainRate=a.strainRate, maxStrain=a.maxStrain, kn=a.kn, ks=a.ks, mu=a.mu, en=a.en, density=a.density,
+              damping=a.damping, gain=a.gain, wallSpeed=a.wallSpeed, consolidationTime=a.consolidationTime, safety=a.safety, dt=a.dt, seed=a.seed,
+              contactSet=a.contactSet)
+    print('triaxial: aspects %s, pressures %s, paths %s; %d grains, strain rate %g, mu %g%s' %
+          (a.aspects, a.pressures, a.paths, a.n, a.strainRate, a.mu, ' (paper-sized)' if a.paper else ''))
+    summary = ex.triaxial.run(out=a.out, aspects=a.aspects, pressures=a.pressures, paths=a.paths, **kw)
+    for path in ('compression', 'extension'):
+        rows = [r for r in summary if r['path'] == path]
+        for al in sorted(set(r['aspect'] for r in rows)):
+            phis = [r['phi'] for r in rows if r['aspect'] == al]
+            psis = [r['psi'] for r in rows if r['aspect'] == al]
+            print('triaxial: %s, aspect %.2f: phi = %.1f deg (%.1f..%.1f over %d pressures), psi = %.1f deg' %
+                  (path, al, sum(phis) / len(phis), min(phis), max(phis), len(phis), sum(psis) / len(psis)))
+
+
+main()
