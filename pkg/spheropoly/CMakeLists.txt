@@ -12,7 +12,7 @@ target_link_libraries(spheropoly PRIVATE spheropoly_kernel yade_abi)
 set_target_properties(spheropoly PROPERTIES PREFIX "lib" OUTPUT_NAME "spheropoly")
 install(TARGETS spheropoly LIBRARY DESTINATION "${YADE_PLUGIN_DIR}")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/py/spheropoly DESTINATION "${YADE_PY_DIR}"
-  FILES_MATCHING PATTERN "*.py")
+  FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
 
 # Launchers: build/bin/yade and build/bin/yade-batch start the YADE this plugin was built for.
 foreach(tool yade yade-batch)

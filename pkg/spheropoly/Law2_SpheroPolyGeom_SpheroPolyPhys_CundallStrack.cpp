@@ -32,6 +32,7 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 	const Vector3r  shiftVel = scene->isPeriodic ? scene->cell->intrShiftVel(I->cellDist) : Vector3r::Zero();
 	const Vector3r  x1 = s1.pos, x2 = s2.pos + shift2;
 	const int       n  = g.size();
+	if (n == 0) return false; // every contact of the pair has separated: YADE erases the interaction
 
 	// ---- match this step's contacts to last step's springs ----
 	std::vector<Vector3r> xi(n, Vector3r::Zero()), nOld(g.normals);

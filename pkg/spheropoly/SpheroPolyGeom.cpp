@@ -135,7 +135,7 @@ bool Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom::go(
 	const auto& B = static_cast<const SpheroPoly&>(*s2).poly();
 	const Vector3r pos2 = state2.pos + shift2;
 	if (!I->geom && (pos2 - state1.pos).norm() > A.boundingRadius + B.boundingRadius + A.radius + B.radius) return force;
-	return collide(A, B, state1.pos, state1.ori, pos2, state2.ori, geomOf(I), force);
+	return collide(A, B, state1.pos, state1.ori, pos2, state2.ori, geomOf(I), force || I->isReal()); // a real interaction is ended by the Law2
 }
 
 bool Ig2_Sphere_SpheroPoly_SpheroPolyGeom::go(
@@ -156,7 +156,7 @@ bool Ig2_Sphere_SpheroPoly_SpheroPolyGeom::go(
 		g.proxy       = std::make_shared<const SpheroPoly::Core>(SpheroPoly::Core::build({ Vector3r::Zero() }, {}, {}, r));
 		g.proxyRadius = r;
 	}
-	return collide(*g.proxy, B, state1.pos, state1.ori, pos2, state2.ori, g, force);
+	return collide(*g.proxy, B, state1.pos, state1.ori, pos2, state2.ori, g, force || I->isReal()); // a real interaction is ended by the Law2
 }
 
 bool Ig2_Wall_SpheroPoly_SpheroPolyGeom::go(
@@ -196,7 +196,7 @@ bool Ig2_Wall_SpheroPoly_SpheroPolyGeom::go(
 		if (depth >= B.radius) ++g.deepContacts;
 	}
 	reportDeep(g);
-	return force || !g.depths.empty();
+	return force || !g.depths.empty() || I->isReal(); // a real interaction is ended by the Law2
 }
 
 bool Ig2_Facet_SpheroPoly_SpheroPolyGeom::go(
@@ -216,7 +216,7 @@ bool Ig2_Facet_SpheroPoly_SpheroPolyGeom::go(
 		std::vector<Vector3r> v(f.vertices.begin(), f.vertices.end());
 		g.proxy = std::make_shared<const SpheroPoly::Core>(SpheroPoly::Core::build(v, {}, { { 0, 1, 2 } }, 0, /*allowZeroRadius=*/true));
 	}
-	return collide(*g.proxy, B, state1.pos, state1.ori, pos2, state2.ori, g, force);
+	return collide(*g.proxy, B, state1.pos, state1.ori, pos2, state2.ori, g, force || I->isReal()); // a real interaction is ended by the Law2
 }
 
 } // namespace yade

@@ -2,6 +2,8 @@
 """Engines and time step of a spheropolytope scene."""
 import math
 
+from yade.minieigenHP import Vector3
+
 from yade.wrapper import (Omega, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator,
                           Bo1_SpheroPoly_Aabb, Bo1_Sphere_Aabb, Bo1_Wall_Aabb, Bo1_Facet_Aabb,
                           Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom, Ig2_Sphere_SpheroPoly_SpheroPolyGeom,
@@ -81,11 +83,11 @@ def _ip2():
 def timeStep(safety=0.1, contacts=None):
     """A stable time step for the spheropolytope bodies in ``O.bodies``::
 
-        dt = safety * min over dynamic bodies of min( sqrt(m / (N k_n)), sqrt(I_min / (N k_n r^2)) )
+        dt = safety * min over dynamic bodies of min( sqrt(m / (N k_n)), min_i sqrt(I_i / (N k_n r_i^2)) )
 
-    with m, I_min the mass and smallest principal moment, r the bounding radius (the largest lever
-    arm), k_n the normal stiffness per feature contact and N the number of simultaneous feature
-    contacts the body can carry. The paper's rule, dt = 0.1 sqrt(m/k_n), ignores N: with N
+    with m the mass, I_i the principal moments, r_i the largest lever arm about principal axis i
+    (farthest surface point from the axis), k_n the normal stiffness per feature contact and N the
+    number of simultaneous feature contacts the body can carry. The paper's rule, dt = 0.1 sqrt(m/k_n), ignores N: with N
     contacts the contact frequency is sqrt(N k_n / m), and the rotational one sqrt(N k_n r^2 / I).
 
     :param safety: fraction of the critical step (the leap-frog bound is 2/omega; 0.1 keeps the
@@ -113,16 +115,18 @@ def timeStep(safety=0.1, contacts=None):
             kn = ip2.kn
         else:
             kn = b.mat.young * R  # a contact with an equal body: harmonic mean = own stiffness
-        if isinstance(b.shape, SpheroPoly):
-            nv, r = b.shape.nVertices(), b.shape.boundingRadius
-        else:
-            nv, r = 1, R
-        N = contacts if contacts is not None else max(counts.get(b.id, 0), min(nv, 8), 1)
+        verts = list(b.shape.vertices) if isinstance(b.shape, SpheroPoly) else [Vector3(0, 0, 0)]
+        N = contacts if contacts is not None else max(counts.get(b.id, 0), min(len(verts), 8), 1)
         m = b.state.mass
-        I = min(b.state.inertia)
         w2 = N * kn / m
-        if I > 0:
-            w2 = max(w2, N * kn * r * r / I)
+        for axis in range(3):
+            # Lever arm about principal axis `axis`: the farthest surface point from that axis
+            # (vertices are stored in the principal frame).
+            j, k = (axis + 1) % 3, (axis + 2) % 3
+            r = max(math.hypot(v[j], v[k]) for v in verts) + R
+            I = b.state.inertia[axis]
+            if I > 0:
+                w2 = max(w2, N * kn * r * r / I)
         best = min(best, 1 / math.sqrt(w2))
     if best == math.inf:
         raise RuntimeError('timeStep: no dynamic SpheroPoly or Sphere body in the scene')

@@ -21,7 +21,7 @@ from yade.wrapper import Body, SpheroPoly
 from yade.minieigenHP import Vector3, Quaternion, Matrix3
 from yade import utils
 
-_IDENTITY = Quaternion((1, 0, 0, 0))
+_IDENTITY = Quaternion.Identity
 _shapeCache = {}
 
 

@@ -21,14 +21,14 @@ def faceDown(body):
     return q * body.state.ori
 
 
-def settle(body, kn=1e4, steps=6000):
+def settle(body, kn=1e4, duration=1.5):
     reset()
     O.materials.append(FrictMat(density=1.0, frictionAngle=0.5))
     O.bodies.append(plate(size=10, radius=0.05))
     O.bodies.append(body)
     O.engines = spheropoly.engines(gravity=(0, 0, -G), kn=kn, en=0.05, damping=0.3)
     O.dt = spheropoly.timeStep(safety=0.1)
-    O.run(steps, True)
+    O.run(int(duration / O.dt), True)
     return O.interactions[0, 1]
 
 
@@ -78,7 +78,7 @@ class TestYadeSphereTwin(unittest.TestCase):
                 InsertionSortCollider([Bo1_Sphere_Aabb()], verletDist=0.01),
                 InteractionLoop([Ig2_Sphere_Sphere_ScGeom(avoidGranularRatcheting=False)], [Ip2_FrictMat_FrictMat_FrictPhys()],
                                 [Law2_ScGeom_FrictPhys_CundallStrack(sphericalBodies=False)]),
-                NewtonIntegrator(gravity=(0, 0, 0), exactAsphericalRot=True)
+                NewtonIntegrator(gravity=(0, 0, 0), damping=0, exactAsphericalRot=True)
             ]
         else:
             a, b = spheropoly.sphere(r, center=(0, 0, 0)), spheropoly.sphere(r, center=(0.195, 0.03, 0.01))
@@ -169,16 +169,24 @@ class TestConservation(unittest.TestCase):
         return (P1 - P0).norm() / P0.norm(), (L1 - L0).norm() / P0.norm(), abs(E1 - E0) / E0, E0
 
     def test_energy_and_momentum(self):
+        dts = (4e-4, 2e-4, 1e-4, 5e-5)
         for k in range(3):
             errs = []
-            for dt in (4e-4, 2e-4, 1e-4):
+            for dt in dts:
                 dP, dL, dE, E0 = self.collide(k, dt)
                 self.assertLess(dP, 1e-10)
                 self.assertLess(dL, 1e-8)
                 errs.append(dE)
-            self.assertLess(errs[0], 0.02, errs)
-            # Second order: each halving divides the error by about 4 (at least 2.5 here).
-            self.assertGreater(errs[0] / max(errs[2], 1e-15), 2.5**2, errs)
+            self.assertLess(errs[0], 1e-3, errs)
+            self.assertLess(errs[-1], 1e-5, errs)
+            # Convergence order: least-squares slope of log(error) against log(dt). Leap-frog is
+            # second order for smooth forces; the contact's start and end fall between steps, so
+            # single halvings scatter (measured fitted orders 1.2 to 2.4): require more than 1.
+            x = [math.log(dt) for dt in dts]
+            y = [math.log(max(e, 1e-300)) for e in errs]
+            mx, my = sum(x) / len(x), sum(y) / len(y)
+            order = sum((a - mx) * (b - my) for a, b in zip(x, y)) / sum((a - mx)**2 for a in x)
+            self.assertGreater(order, 1.0, (order, errs))
 
 
 class TestIncline(unittest.TestCase):
@@ -190,7 +198,10 @@ class TestIncline(unittest.TestCase):
         q = Quaternion(Vector3(0, 1, 0), theta)
         p.state.ori = q
         O.bodies.append(p)
-        b = spheropoly.cube(edge=0.5, radius=0.05, center=q * Vector3(0, 0, 0.25 + 0.1 - 1e-4))
+        b = spheropoly.cube(edge=0.5, radius=0.05, center=(0, 0, 0))
+        # Start at the static overlap (4 contacts carrying m g cos(theta)), so that it does not hop.
+        d0 = b.state.mass * G * math.cos(theta) / (4 * 1e5)
+        b.state.pos = q * Vector3(0, 0, 0.25 + 0.1 - d0)
         b.state.ori = q
         O.bodies.append(b)
         O.engines = spheropoly.engines(gravity=(0, 0, -G), kn=1e5, en=0.3)
@@ -225,15 +236,16 @@ class TestSaveLoadHistory(unittest.TestCase):
 
     def test_continues_exactly(self):
         self.scene()
-        O.run(1500, True)
+        n = int(0.6 / O.dt)  # the tetras have landed and slide with friction by then
+        O.run(n, True)
         path = tmpfile('.bin.gz')
         O.save(path)
-        O.run(1500, True)
+        O.run(n, True)
         ref = [(Vector3(b.state.pos), Quaternion(b.state.ori)) for b in O.bodies]
         springs = sum(len(i.phys.springs) for i in O.interactions if i.isReal)
         self.assertGreater(springs, 0)
         O.load(path)
-        O.run(1500, True)
+        O.run(n, True)
         for b, (p, q) in zip(O.bodies, ref):
             self.assertEqual(b.state.pos, p)
             self.assertEqual(b.state.ori, q)

@@ -21,7 +21,7 @@ def ballisticScene(dt=1e-3):
         InsertionSortCollider([Bo1_SpheroPoly_Aabb()], verletDist=0.01),
         InteractionLoop([Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom()], [Ip2_FrictMat_FrictMat_SpheroPolyPhys()],
                         [Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack()]),
-        NewtonIntegrator(gravity=(0, 0, -9.81), exactAsphericalRot=True),
+        NewtonIntegrator(gravity=(0, 0, -9.81), damping=0, exactAsphericalRot=True),
     ]
     return b
 
@@ -62,7 +62,7 @@ class TestFoundation(unittest.TestCase):
         b = spheropoly.box(extents=(1.0, 0.6, 0.3), radius=0.05, center=(0, 0, 0))
         O.bodies.append(b)
         b.state.angVel = Vector3(0.2, 3.0, 0.1)  # near the unstable intermediate axis
-        O.engines = [ForceResetter(), NewtonIntegrator(gravity=(0, 0, 0), exactAsphericalRot=True)]
+        O.engines = [ForceResetter(), NewtonIntegrator(gravity=(0, 0, 0), damping=0, exactAsphericalRot=True)]
 
         def L():
             R = b.state.ori.toRotationMatrix()
@@ -78,7 +78,7 @@ class TestFoundation(unittest.TestCase):
         b = ballisticScene()
         other = spheropoly.tetra(edge=1.0, radius=0.1, center=(5, 0, 10))  # shares b's shape
         O.bodies.append(other)
-        self.assertIs(other.shape, b.shape)
+        self.assertEqual(repr(other.shape), repr(b.shape))  # one C++ object (the repr shows its address)
         O.run(100, True)
         path = tmpfile('.yade.gz')
         O.save(path)
@@ -94,7 +94,7 @@ class TestFoundation(unittest.TestCase):
             self.assertEqual(x.state.ori, q)
         s = O.bodies[0].shape
         self.assertEqual((list(s.vertices), list(s.edges), [list(f) for f in s.faces], s.radius), shape)
-        self.assertIs(O.bodies[0].shape, O.bodies[1].shape)  # still shared after loading
+        self.assertEqual(repr(O.bodies[0].shape), repr(O.bodies[1].shape))  # still shared after loading
         O.run(50, True)
         for x, (p, q) in zip(O.bodies, after):
             self.assertEqual(x.state.pos, p)

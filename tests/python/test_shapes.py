@@ -75,7 +75,7 @@ class TestMass(unittest.TestCase):
         for alpha in (0.15, 0.27, 0.4, 0.6):
             y = spheropoly.yermisFromAspect(alpha, volume=0.3)
             self.assertRel(y.state.mass, 0.3, 2e-6)
-            L = max(v.norm() for v in y.shape.vertices) * 2
+            L = (y.shape.vertices[1] - y.shape.vertices[2]).norm()  # tip to tip of one arm pair
             self.assertAlmostEqual(spheropoly.aspectRatio(L, y.shape.radius), alpha, 12)
             r = spheropoly.riceFromAspect(alpha, volume=0.3)
             self.assertRel(r.state.mass, 0.3, 1e-12)
@@ -129,7 +129,7 @@ class TestMass(unittest.TestCase):
     def test_shared_shapes_and_timing(self):
         a = spheropoly.tetra(edge=1.0, radius=0.1)
         b = spheropoly.tetra(edge=1.0, radius=0.1, center=(3, 0, 0))
-        self.assertIs(a.shape, b.shape)
+        self.assertEqual(repr(a.shape), repr(b.shape))  # one C++ object (the repr shows its address)
         # Timing of each factory (reported, not asserted: speed is measured in benchmarks).
         rnd = random.Random(1)
         sphere = [Vector3(rnd.gauss(0, 1), rnd.gauss(0, 1), rnd.gauss(0, 1)).normalized() for _ in range(160)]
