@@ -20,7 +20,7 @@ def pair(periodic, dx):
     b = spheropoly.tetra(edge=0.8, radius=0.1, center=(0.3 + dx, 2.1, 2.05))
     a.state.ori = Quaternion(Vector3(1, 1, 0).normalized(), 0.3)
     b.state.ori = Quaternion(Vector3(0, 1, 1).normalized(), 0.7)
-    a.state.vel, b.state.vel = Vector3(0.2, 0, 0), Vector3(-0.2, 0.05, 0)
+    a.state.vel, b.state.vel = Vector3(-0.2, 0, 0), Vector3(0.2, 0.05, 0)  # B is on the -x side of A: they approach
     O.bodies.append([a, b])
     O.engines = spheropoly.engines(gravity=(0, 0, 0), kn=1e4, verletDist=0.05)
     return a, b
@@ -31,7 +31,7 @@ class TestPeriodic(unittest.TestCase):
     def test_contact_across_the_boundary(self):
         # B sits across the cell boundary from A (its image at dx - 4 touches A): the same
         # history as the non-periodic pair at dx - 4.
-        sep = -0.85
+        sep = -0.775  # just apart: they touch within a few steps and collide
         hist = []
         for periodic, dx in ((True, sep + 4.0), (False, sep)):
             a, b = pair(periodic, dx)
