@@ -30,7 +30,7 @@ def args():
     ap = argparse.ArgumentParser()
     ap.add_argument('--bodies', type=int, default=216)
     ap.add_argument('--steps', type=int, default=400)
-    ap.add_argument('--settle', type=int, default=3000)
+    ap.add_argument('--settle', type=int, default=10000)
     ap.add_argument('--out', default=os.path.join('benchmarks', 'results'))
     return ap.parse_args([a for a in sys.argv[1:] if a.startswith('--')])
 
@@ -66,6 +66,9 @@ def build(kind, n, cull=True, margin=1.0):
         ]
     else:
         O.engines = spheropoly.engines(gravity=(0, 0, -10), damping=0.3, verletDist=0.04, withSpheres=False)
+        # All pairs here are small: the threshold would switch the cache off, so force it as asked.
+        for f in O.engines[2].geomDispatcher.functors:
+            f.cacheMinFeatures = 0
         for f in O.engines[2].geomDispatcher.functors:
             f.cullFeatures = cull
             f.candidateMargin = margin
@@ -96,7 +99,7 @@ def main():
     a = args()
     os.makedirs(a.out, exist_ok=True)
     rows = [measure('yade-sphere', a), measure('one-vertex', a)]
-    for cull, margin in ((True, 1.0), (True, 0.0), (False, 0.0)):
+    for cull, margin in ((True, 1.0), (True, 0.2), (True, 0.0), (False, 0.0)):
         rows.append(measure('cube', a, cull=cull, margin=margin))
     peer = rows[0]['secondsPerContactStep']
     for r in rows:

@@ -77,10 +77,12 @@ bool Ig2_SpheroPoly_Base::collide(
 	const Vector3r xP   = swap ? pos2 : pos1;
 	const Vector3r xQ   = swap ? pos1 : pos2;
 	g.scratch.clear();
-	g.cache.margin = candidateMargin * reach;
-	if (!cullFeatures) g.cache.margin = std::numeric_limits<Real>::infinity(); // every feature is a candidate, selected once
-	spheropoly::FeatureContactFinder<Real>(P, Q, RP.transpose() * RQ, RP.transpose() * (xQ - xP), set(), candidateMargin > 0 || !cullFeatures ? &g.cache : nullptr)
-	        .find(g.scratch);
+	// The cache pays off for bodies with many features (hoppers, rough plates); for small ones
+	// selecting the candidates anew is cheaper than testing the wider cached set.
+	const auto features = [](const SpheroPoly::Core& c) { return int(c.vertices.size() + c.edges.size() + c.faces.size()); };
+	const bool cached   = !cullFeatures || (candidateMargin > 0 && features(A) + features(B) >= cacheMinFeatures);
+	g.cache.margin      = cullFeatures ? candidateMargin * reach : std::numeric_limits<Real>::infinity(); // infinite: every feature, selected once
+	spheropoly::FeatureContactFinder<Real>(P, Q, RP.transpose() * RQ, RP.transpose() * (xQ - xP), set(), cached ? &g.cache : nullptr).find(g.scratch);
 
 	g.clear();
 	g.deepContacts      = 0;

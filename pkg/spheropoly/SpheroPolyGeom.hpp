@@ -101,6 +101,7 @@ public:
 		((bool,paperSet,false,(Attr::readonly | Attr::noSave),"True when :yref:`contactSet<Ig2_SpheroPoly_Base.contactSet>` is ``'paper'``."))
 		((bool,warnDeep,true,,"Log a warning (once per functor) when a contact's depth reaches the smaller spheroradius."))
 		((Real,candidateMargin,1.0,,"Candidate features of a pair are selected with a margin of candidateMargin x (R1 + R2) and reused, Verlet-style, until some point of one body has moved (translation and rotation) by the margin relative to the other. 0 selects them anew at every step."))
+		((int,cacheMinFeatures,64,,"The candidate cache is used when the two bodies have together at least this many features (vertices + edges + faces); smaller pairs select their candidates anew at every step, which is cheaper than testing the wider cached set."))
 		((bool,cullFeatures,true,,"Reject features outside the other body's bounding sphere before any distance query (False: test every feature pair; for benchmarks).")),
 		/*ctor*/,
 		/*py*/ .add_property("deepOverlaps",&Ig2_SpheroPoly_Base::getDeep,"Number of contacts, summed over steps, whose depth reached the smaller spheroradius (risk of tunnelling).")
