@@ -86,7 +86,8 @@ bool Ig2_SpheroPoly_Base::collide(
 
 	g.clear();
 	g.deepContacts      = 0;
-	const Real deepFrom = math::min(A.radius, B.radius);
+	// Deep: the depth reached the smaller spheroradius (a zero-thickness Facet does not count).
+	const Real deepFrom = A.radius > 0 && B.radius > 0 ? math::min(A.radius, B.radius) : math::max(A.radius, B.radius);
 	for (const auto& c : g.scratch) {
 		Vector3r x1 = xP + RP * c.pointA, x2 = xP + RP * c.pointB, n = RP * c.normal;
 		Vector2i key(int(c.key.a), int(c.key.b));

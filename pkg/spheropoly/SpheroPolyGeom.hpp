@@ -42,7 +42,7 @@ public:
 		"All feature contacts between two bodies, at least one a :yref:`SpheroPoly`: one entry per contact in each list. "
 		"The normal points from body 1 to body 2; the depth is $\\delta=R_1+R_2-d$ with $d$ the distance of the closest points of the cores; "
 		"the point lies on the radical plane of the two spheres centred at the closest points [GalindoTorres2009]_. "
-		"Each key names the feature pair: ``(id1, id2)`` with ``id >> 30`` the feature type (0 vertex, 1 edge, 2 face) and ``id & 0x3fffffff`` its index in the shape; "
+		"Each key names the feature pair: ``(id1, id2)`` with ``id >> 29`` the feature type (0 vertex, 1 edge, 2 face) and ``id & 0x1fffffff`` its index in the shape; "
 		"it persists while the contact stays on the same features and carries the tangential spring.",
 		((vector<Vector3r>,points,,Attr::readonly,"Contact points (world frame) [m]."))
 		((vector<Vector3r>,normals,,Attr::readonly,"Unit normals, from body 1 to body 2."))

@@ -44,11 +44,12 @@ namespace spheropoly {
 
 enum class ContactSet : std::uint8_t { Unique = 0, Paper = 1 };
 
-// A feature of one body, packed in 32 bits: 2 bits of type (FeatureType), 30 of index.
+// A feature of one body, packed in 31 bits (so that it stays a positive int in YADE's Vector2i):
+// 2 bits of type (FeatureType) above 29 bits of index.
 struct FeatureId {
-	static constexpr std::uint32_t pack(FeatureType t, int index) { return (std::uint32_t(t) << 30) | std::uint32_t(index); }
-	static constexpr FeatureType   type(std::uint32_t id) { return FeatureType(id >> 30); }
-	static constexpr int           index(std::uint32_t id) { return int(id & 0x3fffffffu); }
+	static constexpr std::uint32_t pack(FeatureType t, int index) { return (std::uint32_t(t) << 29) | std::uint32_t(index); }
+	static constexpr FeatureType   type(std::uint32_t id) { return FeatureType(id >> 29); }
+	static constexpr int           index(std::uint32_t id) { return int(id & 0x1fffffffu); }
 };
 
 // Which pair of features a contact belongs to: persistent from one step to the next while the
