@@ -142,3 +142,39 @@ class TestDeepOverlap(unittest.TestCase):
 
 if __name__ == '__main__':
     unittest.main()
+
+
+class TestStaleSprings(unittest.TestCase):
+    """resetSprings: Cundall resets the spring of a contact that separates; the authors' code keeps
+    it per feature pair and reuses it, stale, when the pair touches again."""
+
+    def springsAfterLiftOff(self, reset_):
+        reset(1e-4)
+        O.materials.append(FrictMat(density=1.0, frictionAngle=math.atan(10.0)))
+        O.bodies.append(plate(size=6, radius=0.05))
+        c = spheropoly.cube(edge=0.8, radius=0.05, center=(0, 0, 0.5 - 1e-3), fixed=True)  # kinematic
+        O.bodies.append(c)
+        O.engines = spheropoly.engines(gravity=(0, 0, 0), kn=1e4, verletDist=0.02, resetSprings=reset_)
+        c.state.vel = Vector3(0.1, 0, 0)  # drag: all four springs grow
+        O.run(20, True)
+        c.state.vel = Vector3(0, 0, 0)
+        keys0 = [tuple(k) for k in O.interactions[0, 1].geom.keys]
+        self.assertEqual(len(keys0), 4)
+        q0 = Quaternion(c.state.ori)
+        c.state.ori = Quaternion(Vector3(0, 1, 0), 0.01) * q0  # tilt: two vertices lift off
+        O.run(5, True)
+        self.assertEqual(O.interactions[0, 1].geom.nContacts, 2)
+        c.state.ori = q0  # back down: the two touch again
+        O.step()
+        ph = O.interactions[0, 1].phys
+        return [ph.springs[j].norm() for j in range(len(ph.springKeys)) if tuple(ph.springKeys[j]) in keys0]
+
+    def test_reset_and_stale(self):
+        cundall = self.springsAfterLiftOff(True)
+        paper = self.springsAfterLiftOff(False)
+        self.assertEqual(len(cundall), 4)
+        self.assertEqual(len(paper), 4)
+        # Drag 0.1 m/s x 20 steps x 1e-4 s = 2e-4 of spring. Cundall: the two that separated restart
+        # from (almost) nothing; paper: all four keep theirs.
+        self.assertEqual(sum(1 for x in cundall if x < 1e-4), 2, cundall)
+        self.assertTrue(all(x > 1.5e-4 for x in paper), paper)
