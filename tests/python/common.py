@@ -27,3 +27,13 @@ def plate(size=10.0, radius=0.05, z=0.0, material=-1):
     h = size / 2
     return spheropoly.polygon([(-h, -h, 0), (h, -h, 0), (h, h, 0), (-h, h, 0)], radius, center=(0, 0, z), fixed=True,
                               material=material)
+
+
+def faceDown(body):
+    """Orientation putting the body's face whose normal is closest to -z exactly onto -z."""
+    normals = body.shape.topology()['faceNormals']
+    R = body.state.ori.toRotationMatrix()
+    n = min(normals, key=lambda m: (R * m)[2])
+    q = Quaternion()
+    q.setFromTwoVectors(R * n, Vector3(0, 0, -1))
+    return q * body.state.ori

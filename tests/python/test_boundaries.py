@@ -3,7 +3,7 @@ feature pairs, the deep-overlap report, and the paper's contact set in the engin
 import math
 import unittest
 
-from common import O, reset, spheropoly, utils, Vector3, Quaternion, plate
+from common import O, reset, spheropoly, utils, Vector3, Quaternion, plate, faceDown
 from yade import geom
 from yade.wrapper import FrictMat
 
@@ -20,15 +20,6 @@ def restOn(boundary, body, kn=1e4, duration=1.0, contactSet='unique'):
     O.engines = spheropoly.engines(gravity=(0, 0, -G), kn=kn, en=0.05, damping=0.3, contactSet=contactSet)
     O.dt = spheropoly.timeStep(safety=0.1)
     O.run(int(duration / O.dt), True)
-
-
-def faceDown(body):
-    normals = body.shape.topology()['faceNormals']
-    R = body.state.ori.toRotationMatrix()
-    n = min(normals, key=lambda m: (R * m)[2])
-    q = Quaternion()
-    q.setFromTwoVectors(R * n, Vector3(0, 0, -1))
-    return q * body.state.ori
 
 
 class TestBoundaries(unittest.TestCase):

@@ -3,22 +3,12 @@ spheres, restitution, energy and momentum, friction on an incline, save/load wit
 import math
 import unittest
 
-from common import O, reset, tmpfile, spheropoly, utils, Vector3, Quaternion, plate
+from common import O, reset, tmpfile, spheropoly, utils, Vector3, Quaternion, plate, faceDown
 from yade.wrapper import (FrictMat, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator, Bo1_Sphere_Aabb,
                           Ig2_Sphere_Sphere_ScGeom, Ip2_FrictMat_FrictMat_FrictPhys, Law2_ScGeom_FrictPhys_CundallStrack,
                           SpheroPoly)
 
 G = 10.0
-
-
-def faceDown(body):
-    """Orientation putting the body's face whose normal is closest to -z exactly onto -z."""
-    normals = body.shape.topology()['faceNormals']
-    R = body.state.ori.toRotationMatrix()
-    n = min(normals, key=lambda m: (R * m)[2])
-    q = Quaternion()
-    q.setFromTwoVectors(R * n, Vector3(0, 0, -1))
-    return q * body.state.ori
 
 
 def settle(body, kn=1e4, duration=1.5):
