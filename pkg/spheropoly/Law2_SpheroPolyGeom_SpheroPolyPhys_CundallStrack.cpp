@@ -50,7 +50,8 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 		if (from[i] >= 0) continue;
 		Real best = follow;
 		for (std::size_t j = 0; j < ph.springKeys.size(); ++j) {
-			// Only springs whose contact vanished this step (stale ones are not in springPoints' step).
+			// A spring no key matched: its contact vanished this step (or earlier, when stale
+			// springs are kept). The nearest one with a similar normal is this contact's.
 			if (used[j] || ph.springNormals[j].dot(g.normals[i]) < 0.5) continue;
 			const Real d = (ph.springPoints[j] - g.points[i]).norm();
 			if (d <= best) {
