@@ -83,6 +83,16 @@ def massProperties(shape, density=1.0, relTol=1e-6):
     return shape.massProperties(float(density), float(relTol))
 
 
+def _checkMaterial(mat):
+    """Density finite and > 0; friction angle (FrictMat) in [0, pi/2)."""
+    rho = mat.density
+    if not (math.isfinite(rho) and rho > 0):
+        raise ValueError('material %r: density must be finite and > 0 (got %r)' % (mat.label, rho))
+    phi = getattr(mat, 'frictionAngle', None)
+    if phi is not None and not (math.isfinite(phi) and 0 <= phi < math.pi / 2):
+        raise ValueError('material %r: frictionAngle must be in [0, pi/2) rad (got %r)' % (mat.label, phi))
+
+
 def fromCore(vertices, edges=(), faces=(), radius=None, center=(0, 0, 0), orientation=None, material=-1, fixed=False,
              color=None, mask=1, relTol=1e-6, principalFrame=None):
     """A body from an explicit core: ``vertices`` (design frame), ``edges`` (index pairs),
@@ -128,6 +138,7 @@ def fromCore(vertices, edges=(), faces=(), radius=None, center=(0, 0, 0), orient
     b = Body()
     b.shape = shape
     utils._commonBodySetup(b, mp['volume'], moments, material, pos=center, fixed=fixed)
+    _checkMaterial(b.mat)
     b.state.ori = orientation
     # Isotropic inertia (sphere, cube, regular tetrahedron) needs no gyroscopic integration.
     b.aspherical = max(moments) - min(moments) > 1e-12 * max(moments)
