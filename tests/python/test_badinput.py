@@ -235,6 +235,24 @@ class TestFunctors(SceneKept):
     def ip2(self):
         return O.engines[2].physDispatcher.functors[0]
 
+    def test_ip2_assignment_keeps_old_value(self):
+        for ip2 in (self.ip2(), Ip2_FrictMat_FrictMat_SpheroPolyPhys(), Ip2_FrictMat_FrictMat_SpheroPolyPhys(kn=1e4, mu=0.2, en=0.9)):
+            for attr, value, words in self.IP2_BAD:
+                old = [getattr(ip2, a) for a in ('kn', 'ks', 'mu', 'en', 'gammaN', 'gammaT')]
+                with self.subTest(ip2=ip2, attr=attr, value=value):
+                    self.bad(ValueError, words, setattr, ip2, attr, value)
+                    now = [getattr(ip2, a) for a in ('kn', 'ks', 'mu', 'en', 'gammaN', 'gammaT')]
+                    self.assertEqual([repr(x) for x in now], [repr(x) for x in old])
+            # Still usable: a valid assignment afterwards works and the next error names its own attribute.
+            ip2.mu = 0.3
+            self.assertEqual(ip2.mu, 0.3)
+
+    def test_ip2_en_and_gammaN(self):
+        ip2 = self.ip2()
+        self.bad(ValueError, 'en or gammaN', setattr, ip2, 'gammaN', 1.0)
+        self.assertTrue(math.isnan(ip2.gammaN))
+        self.assertEqual(ip2.en, 0.5)
+
     def test_ip2_constructor(self):
         for attr, value, words in self.IP2_BAD:
             with self.subTest(attr=attr, value=value):
