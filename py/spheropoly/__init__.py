@@ -13,7 +13,8 @@ The C++ classes (:yref:`SpheroPoly`, :yref:`Bo1_SpheroPoly_Aabb`, :yref:`SpheroP
   :func:`polyline`, :func:`polygon`, :func:`polyhedron`, :func:`convexHull`; each computes the
   exact mass properties (:func:`massProperties`) and stores the vertices in the principal frame;
 * :func:`engines`, the engine list of a spheropolytope scene;
-* :func:`timeStep`, a stable time step that counts simultaneous contacts.
+* :func:`timeStep`, a stable time step that counts simultaneous contacts, and
+  :func:`checkTimeStep`, which warns when ``O.dt`` exceeds the stable estimate.
 
 Example::
 
@@ -26,9 +27,9 @@ Example::
 """
 from .shapes import (sphere, rice, tetra, cube, box, yermis, riceFromAspect, yermisFromAspect, polyline, polygon,
                      polyhedron, convexHull, massProperties, fromCore, aspectRatio)
-from .scene import engines, timeStep, contactsOf
+from .scene import engines, timeStep, checkTimeStep, TimeStepWarning, contactsOf
 
 __all__ = [
     'sphere', 'rice', 'tetra', 'cube', 'box', 'yermis', 'riceFromAspect', 'yermisFromAspect', 'polyline', 'polygon',
-    'polyhedron', 'convexHull', 'massProperties', 'fromCore', 'aspectRatio', 'engines', 'timeStep', 'contactsOf'
+    'polyhedron', 'convexHull', 'massProperties', 'fromCore', 'aspectRatio', 'engines', 'timeStep', 'checkTimeStep', 'TimeStepWarning', 'contactsOf'
 ]

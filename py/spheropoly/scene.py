@@ -1,6 +1,7 @@
 # encoding: utf-8
 """Engines and time step of a spheropolytope scene."""
 import math
+import warnings
 
 from yade.minieigenHP import Vector3
 
@@ -40,6 +41,9 @@ def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks
         the bodies already in the scene (so add bodies first, or give it).
     :param withSpheres: also dispatch YADE's own spheres against each other (Ig2_Sphere_Sphere_ScGeom
         with the FrictPhys law) when True.
+
+    The engines do not know the time step: set ``O.dt = spheropoly.timeStep()`` and, for a
+    time step chosen by hand, call :func:`checkTimeStep` (it warns above the stable estimate).
     """
     if contactSet not in _CONTACT_SETS:
         raise ValueError("contactSet must be one of %s (got %r)" % (_CONTACT_SETS, contactSet))
@@ -131,6 +135,29 @@ def timeStep(safety=0.1, contacts=None):
     if best == math.inf:
         raise RuntimeError('timeStep: no dynamic SpheroPoly or Sphere body in the scene')
     return safety * best
+
+
+class TimeStepWarning(UserWarning):
+    """O.dt is above the stable estimate of :func:`timeStep` (``safety=1``)."""
+
+
+def checkTimeStep(dt=None):
+    """Compare ``dt`` (default: ``O.dt``) with the critical step ``timeStep(safety=1)`` of the
+    bodies and contacts now in the scene; warn (:class:`TimeStepWarning`) when it is larger, since
+    the integration is then unstable (energy grows, bodies pass through each other). Call it after
+    setting ``O.dt`` and whenever bodies, materials or ``kn`` change: :func:`engines` cannot check,
+    as it does not know the time step. Returns ``dt / timeStep(safety=1)`` (above 1: unstable;
+    :func:`timeStep`'s default ``safety=0.1`` gives 0.1).
+    """
+    if dt is None:
+        dt = O.dt
+    if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
+        raise ValueError('dt must be finite and > 0 (got %r)' % (dt, ))
+    ratio = dt / timeStep(safety=1)
+    if ratio > 1:
+        warnings.warn('time step %g is %.3g x the stable estimate spheropoly.timeStep(safety=1) = %g: the integration is unstable; '
+                      'use O.dt = spheropoly.timeStep()' % (dt, ratio, dt / ratio), TimeStepWarning, stacklevel=2)
+    return ratio
 
 
 def contactsOf(interaction):

@@ -281,6 +281,38 @@ class TestFunctors(SceneKept):
             self.bad(ValueError, 'safety', spheropoly.timeStep, safety=s)
 
 
+class TestTimeStep(SceneKept):
+
+    def test_warns_above_the_stable_estimate(self):
+        crit = spheropoly.timeStep(safety=1)
+        with warnings.catch_warnings(record=True) as w:
+            warnings.simplefilter('always')
+            self.assertAlmostEqual(spheropoly.checkTimeStep(), 0.1, 12)  # O.dt = timeStep(): safety 0.1
+            self.assertEqual(len(w), 0)
+            ratio = spheropoly.checkTimeStep(2 * crit)
+            self.assertAlmostEqual(ratio, 2.0, 12)
+        self.assertEqual(len(w), 1)
+        self.assertTrue(issubclass(w[0].category, spheropoly.TimeStepWarning))
+        self.assertIn('unstable', str(w[0].message))
+        with self.assertWarns(spheropoly.TimeStepWarning):
+            saved = O.dt
+            try:
+                O.dt = 1.5 * crit
+                spheropoly.checkTimeStep()
+            finally:
+                O.dt = saved
+        for dt in (0.0, -1.0, NAN, INF):
+            self.bad(ValueError, 'dt', spheropoly.checkTimeStep, dt)
+
+    def test_no_engines(self):
+        engines = O.engines
+        O.engines = []
+        try:
+            self.bad(RuntimeError, 'Ip2', spheropoly.checkTimeStep, 1e-4)
+        finally:
+            O.engines = engines
+
+
 class TestFiles(SceneKept):
     """O.load of a file that does not parse raises. YADE's O.load replaces the scene by an empty
     one before it parses (Omega::loadSimulation, YADE core), so a failed load does NOT leave the
