@@ -34,7 +34,7 @@ def experiments():
 
 
 ex = experiments()
-SMALL = dict(shapes=('rice', 'tetra', 'yermis'), n=100, aspect=0.3, riceAspect=0.5, volume=0.3, opening=3.5, top=8.0, angle=35.0, kn=1e4, en=0.3,
+SMALL = dict(shapes=('rice', 'tetra', 'yermis'), n=100, aspect=0.2, riceAspect=0.5, volume=0.3, opening=2.5, top=8.0, angle=35.0, kn=1e4, en=0.3,
              mu=0.0, gravity=9.81, fillTime=3.0, maxTime=10.0, jamTime=1.5, safety=0.15, seed=1, contactSet='unique')
 PAPER = dict(n=500, top=12.0, maxTime=30.0, fillTime=6.0)
 HELP = dict(shapes='grain shapes to discharge, of rice, tetra, yermis', n='grains per run', aspect='yermis aspect ratio R/(R+l/2)',

@@ -29,7 +29,7 @@ def experiments():
 
 
 ex = experiments()
-SMALL = dict(speeds=(0.05, 2.0), size=3.0, asperities=60, length=0.2, radius=0.05, tilt=10.0, load=400.0, mass=1.0, k=100.0, travel=1.0, kn=1e4,
+SMALL = dict(speeds=(0.1, 3.0), size=3.0, asperities=200, length=0.2, radius=0.05, tilt=10.0, load=400.0, mass=1.0, k=100.0, travel=2.0, kn=1e4,
              ks=5e3, mu=0.0, en=0.5, dt=1e-3, settleTime=0.5, stuckSpeed=0.1, dropThreshold=0.05, seed=1, contactSet='unique')
 PAPER = dict(speeds=(1e-4, 1e-2), asperities=200)
 HELP = dict(speeds='spring-tip speeds', size='block side', asperities='asperity edges on the block', length='asperity length',

@@ -30,13 +30,13 @@ def experiments():
 
 
 ex = experiments()
-SMALL = dict(aspects=(0.3, ), pressures=(100.0, ), paths=('compression', 'extension'), n=64, volume=0.3, strainRate=0.2, maxStrain=0.15, kn=1e4,
-             ks=8e3, mu=0.25, en=0.3, density=1.0, damping=0.2, gain=0.1, wallSpeed=1.0, consolidationTime=4.0, safety=0.15, dt=0.0, seed=1,
+SMALL = dict(aspects=(0.3, ), pressures=(100.0, ), paths=('compression', 'extension'), n=64, volume=0.3, strainRate=0.05, maxStrain=0.15, kn=1e4,
+             ks=8e3, mu=0.25, consolidationMu=0.0, en=0.3, density=1.0, damping=0.2, gain=0.5, wallSpeed=0.5, consolidationTime=4.0, safety=0.15, dt=0.0, seed=1,
              contactSet='unique')
 PAPER = dict(aspects=(0.2, 0.3, 0.4, 0.5, 0.6), pressures=(50.0, 100.0, 200.0), n=288, strainRate=0.01, maxStrain=0.2, consolidationTime=10.0)
 HELP = dict(aspects='yermis aspect ratios', pressures='confining pressures', paths='compression and/or extension', n='grains per test',
             volume='grain volume', strainRate='axial strain rate [1/s] (authors: 1e-3)', maxStrain='axial strain at the end', kn='normal stiffness',
-            ks='tangential stiffness', mu='Cundall friction coefficient', en='restitution', density='grain density', damping='numerical damping',
+            ks='tangential stiffness', mu='Cundall friction coefficient of the shear', consolidationMu='friction during the consolidation', en='restitution', density='grain density', damping='numerical damping',
             gain='servo gain', wallSpeed='largest servo wall speed', consolidationTime='longest consolidation', safety='time-step safety factor',
             dt='time step (0: from safety)', seed='random seed', contactSet='unique or paper', paper='paper-sized preset',
             out='output folder (default out/triaxial-<date>)')
@@ -44,7 +44,7 @@ HELP = dict(aspects='yermis aspect ratios', pressures='confining pressures', pat
 
 def main():
     a = ex.common.scriptParams(__doc__, SMALL, PAPER, help=HELP)
-    kw = dict(n=a.n, volume=a.volume, strainRate=a.strainRate, maxStrain=a.maxStrain, kn=a.kn, ks=a.ks, mu=a.mu, en=a.en, density=a.density,
+    kw = dict(n=a.n, volume=a.volume, strainRate=a.strainRate, maxStrain=a.maxStrain, kn=a.kn, ks=a.ks, mu=a.mu, consolidationMu=a.consolidationMu, en=a.en, density=a.density,
               damping=a.damping, gain=a.gain, wallSpeed=a.wallSpeed, consolidationTime=a.consolidationTime, safety=a.safety, dt=a.dt, seed=a.seed,
               contactSet=a.contactSet)
     print('triaxial: aspects %s, pressures %s, paths %s; %d grains, strain rate %g, mu %g%s' %

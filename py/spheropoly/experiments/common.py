@@ -127,8 +127,7 @@ def scriptParams(doc, small, paper, argv=None, help=None):
     utils.readParamsFromTable(noTableOk=True, **defaults)
     from yade.params import table
     fromTable = set()
-    tags = O.tags['params'] if 'params' in O.tags.keys() else ''
-    for item in tags.split(','):
+    for item in O.tags['params'].split(','):  # readParamsFromTable sets it: the names the table gave
         if '=' in item:
             fromTable.add(item.split('=', 1)[0])
     ap = argparse.ArgumentParser(description=doc.strip().splitlines()[0], prog=os.path.basename(sys.argv[0]) if sys.argv else None)
@@ -299,3 +298,15 @@ def atDesign(body, points):
     body.state.pos = vec(points[0]) - body.shape.vertices[0]
     body.state.refPos = body.state.pos
     return body
+
+
+def quietSeparation():
+    """Silence InteractionLoop's warning "IGeomFunctor returned false on existing interaction!",
+    which the SpheroPoly-SpheroPoly Ig2 of this build triggers each time two grains separate (the
+    interaction is erased as it should be; only the log line is noise). Other InteractionLoop
+    errors still show."""
+    try:
+        from yade import log
+        log.setLevel('InteractionLoop', log.ERROR)
+    except (ImportError, AttributeError, RuntimeError):
+        pass

@@ -56,7 +56,7 @@ class Hopper(object):
     :param contactSet: ``'unique'`` or ``'paper'`` (see doc/contact-model.md).
     """
 
-    def __init__(self, shape='rice', n=120, volume=0.3, aspect=None, tetraRadius=0.2, opening=3.5, top=8.0, angle=35.0, wallRadius=0.05,
+    def __init__(self, shape='rice', n=120, volume=0.3, aspect=None, tetraRadius=0.2, opening=2.5, top=8.0, angle=35.0, wallRadius=0.05,
                  kn=1e4, en=0.3, mu=0.0, density=1.0, gravity=9.81, fillDamping=0.3, fillTime=3.0, settleEnergy=1e-3, maxTime=12.0,
                  jamTime=1.5, safety=0.15, seed=1, contactSet='unique', quiet=False):
         self.shape = common.choice(shape, 'shape', SHAPES)
@@ -106,6 +106,7 @@ class Hopper(object):
         """Reset the scene; add the hopper, the container, the closing plate and the grains on a grid
         above the hopper (random orientations, no overlap); set engines and time step."""
         O.reset()
+        common.quietSeparation()
         self.history, self.fillLog = [], []
         mat = FrictMat(density=self.density, frictionAngle=math.atan(self.mu), label='grain')
         O.materials.append(mat)

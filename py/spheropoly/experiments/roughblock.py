@@ -113,6 +113,7 @@ class RoughBlock(object):
         """Reset the scene; the fixed base (asperities up) and the block (asperities down) just out of
         contact above it; engines with the spring callback; time step ``dt``."""
         O.reset()
+        common.quietSeparation()
         self.records = []
         mat = FrictMat(density=1.0, frictionAngle=math.atan(self.mu), label='rough')
         O.materials.append(mat)
@@ -185,21 +186,27 @@ class RoughBlock(object):
         prog(1, 'done', force=True)
 
     def analysis(self):
-        """Stick-slip measures of the pulling phase: stuck fraction, force drops (count, mean and
-        largest amplitude, mean drop / mean force), mean and largest spring force, apparent friction
+        """Stick-slip measures of the sliding regime (from the first time the block moves as fast as
+        the tip, ``slidingFrom`` in tip travel): stuck fraction, force drops (count, mean and largest
+        amplitude, mean drop / mean force), mean and largest spring force, apparent friction
         coefficient (mean force / load), mean block speed / tip speed."""
         import numpy as np
         r = np.array(self.records)
         t, F, v = r[:, 0], r[:, 5], r[:, 3]
-        # skip the first loading ramp: from the first time the force reaches its mean
-        mean = float(np.mean(F[len(F) // 5:]))
+        # the sliding regime: from the first time the block moves as fast as the tip (the first slip,
+        # or the end of the loading ramp of a smooth slide); the initial ramp is not stick-slip
+        fast = np.nonzero(v >= self.speed)[0]
+        k0 = int(fast[0]) if len(fast) else 0
+        t, F, v = t[k0:], F[k0:], v[k0:]
+        mean = float(np.mean(F))
         stuck = float(np.mean(np.abs(v) < self.stuckSpeed * self.speed))
         drops = forceDrops(F, self.dropThreshold * max(abs(mean), 1e-12))
         amps = [d[2] for d in drops]
         return dict(speed=self.speed, asperities=self.asperities, baseAsperities=self.nBase, meanForce=mean, maxForce=float(F.max()),
                     apparentFriction=mean / self.load, stuckFraction=stuck, drops=len(drops), meanDrop=float(np.mean(amps)) if amps else 0.0,
                     maxDrop=float(max(amps)) if amps else 0.0, relativeDrop=(float(np.mean(amps)) / mean) if amps and mean > 0 else 0.0,
-                    meanSpeedRatio=float(np.mean(v) / self.speed), duration=float(t[-1]), dt=O.dt, stableDt=self.stable)
+                    meanSpeedRatio=float(np.mean(v) / self.speed), slidingFrom=float(r[k0, 1]), duration=float(r[-1, 0]), dt=O.dt,
+                    stableDt=self.stable)
 
     def write(self, folder):
         """Write <folder>/roughblock_v<speed>.csv and return its path."""

@@ -4,9 +4,10 @@
 
 The walls are spheroplanes: large fixed ``polygon`` plates that the script moves kinematically (by
 their velocity; NewtonIntegrator moves non-dynamic bodies with it). Each wall is servo-controlled
-to a target stress: its inward speed is ``gain x (sigma_target - sigma) A / (K dt)``, with A the
-wall's current loaded area and K = kn x (feature contacts on the wall), the stiffness the wall
-meets, capped at ``wallSpeed``. Phases:
+to a target stress: its inward speed is ``gain x (sigma_target - sigma) A / (K dt + Gamma)``, with
+A the wall's current loaded area, K = kn x (feature contacts on the wall) the stiffness and Gamma
+the summed viscous damping coefficient of those contacts (the measured force includes the viscous
+part, Gamma v: without it in the gain the loop oscillates), capped at ``wallSpeed``. Phases:
 
 1. consolidation: all six walls at the confining pressure until every stress is within
    ``tolerance`` of it and the grains are quiet;
@@ -47,7 +48,10 @@ class Triaxial(object):
     :param strainRate: axial strain rate of the shear phase [1/s] (the authors': 1e-3).
     :param maxStrain: axial strain at which the shear phase ends.
     :param kn, ks, mu, en: contact stiffnesses per feature contact [N/m] (the authors': 1e4, 8e3),
-        Cundall friction coefficient (0.25) and restitution (viscous normal damping).
+        Cundall friction coefficient of the shear phase (0.25) and restitution (viscous normal
+        damping).
+    :param consolidationMu: friction coefficient during the consolidation (0: a dense sample, the
+        usual way to prepare one; ``mu``: a looser one).
     :param density: grain density (the authors': 1).
     :param damping: YADE's numerical damping (both phases).
     :param gain: servo gain (fraction of the force error corrected per step, 0 < gain <= 1).
@@ -60,8 +64,8 @@ class Triaxial(object):
     :param seed: seed of the random grain orientations.
     """
 
-    def __init__(self, aspect=0.3, n=64, volume=0.3, pressure=100.0, path='compression', strainRate=0.2, maxStrain=0.15, kn=1e4, ks=8e3,
-                 mu=0.25, en=0.3, density=1.0, damping=0.2, gain=0.1, wallSpeed=1.0, tolerance=0.02, consolidationTime=4.0, servoPeriod=5,
+    def __init__(self, aspect=0.3, n=64, volume=0.3, pressure=100.0, path='compression', strainRate=0.05, maxStrain=0.15, kn=1e4, ks=8e3,
+                 mu=0.25, consolidationMu=0.0, en=0.3, density=1.0, damping=0.2, gain=0.5, wallSpeed=0.5, tolerance=0.02, consolidationTime=4.0, servoPeriod=5,
                  wallRadius=0.05, safety=0.15, dt=0.0, seed=1, contactSet='unique', quiet=False):
         self.aspect = common.inRange(aspect, 'aspect', 0, 1, loOpen=True)
         self.n = common.count(n, 'n', minimum=8)
@@ -73,6 +77,7 @@ class Triaxial(object):
         self.kn = common.positive(kn, 'kn')
         self.ks = common.nonNegative(ks, 'ks')
         self.mu = common.nonNegative(mu, 'mu')
+        self.consolidationMu = common.nonNegative(consolidationMu, 'consolidationMu')
         self.en = common.inRange(en, 'en', 0, 1, loOpen=True)
         self.density = common.positive(density, 'density')
         self.damping = common.inRange(damping, 'damping', 0, 1, hiOpen=True)
@@ -95,9 +100,14 @@ class Triaxial(object):
         """Reset the scene; grains on a loose grid with random orientations, six wall plates
         around it; engines, servo and time step."""
         O.reset()
+        common.quietSeparation()
         self.records = []
-        mat = FrictMat(density=self.density, frictionAngle=math.atan(self.mu), label='grain')
+        # grains get the friction of the phase; the walls are frictionless (lubricated platens), so
+        # that they carry normal stress only: mu comes from the materials, tan(min(phi1, phi2))
+        mat = FrictMat(density=self.density, frictionAngle=math.atan(self.consolidationMu), label='grain')
         O.materials.append(mat)
+        wallMat = FrictMat(density=self.density, frictionAngle=0.0, label='wall')
+        O.materials.append(wallMat)
         probe = spheropoly.yermisFromAspect(self.aspect, self.volume)
         self.span = 2 * probe.shape.boundingRadius
         self.grainMass = probe.state.mass
@@ -132,10 +142,9 @@ class Triaxial(object):
                     pts.append(tuple(p))
                 center = [0.0, 0.0, 0.0]
                 center[axis] = side * (half[axis] + r)
-                w = spheropoly.polygon(pts, r, center=center, fixed=True, mask=masks[len(self.walls)], material=mat, color=(0.5, 0.5, 0.6))
+                w = spheropoly.polygon(pts, r, center=center, fixed=True, mask=masks[len(self.walls)], material=wallMat, color=(0.5, 0.5, 0.6))
                 self.walls.append((O.bodies.append(w), axis, side))
-        O.engines = spheropoly.engines(gravity=(0, 0, 0), damping=self.damping, contactSet=self.contactSet, kn=self.kn, ks=self.ks, mu=self.mu,
-                                       en=self.en)
+        O.engines = spheropoly.engines(gravity=(0, 0, 0), damping=self.damping, contactSet=self.contactSet, kn=self.kn, ks=self.ks, en=self.en)
         common.insertBeforeNewton(common.callback(self._servo, self.servoPeriod, label='triaxialServo'))
         O.dt = self.dt if self.dt > 0 else spheropoly.timeStep(safety=self.safety)
         self.targets = [self.pressure] * 6
@@ -153,17 +162,19 @@ class Triaxial(object):
         return [pos[(a, 1)] - pos[(a, -1)] - 2 * r for a in range(3)]
 
     def wallStresses(self):
-        """Compressive stress on each wall (order of ``self.walls``) and its feature-contact count."""
+        """Per wall (order of ``self.walls``): compressive stress, feature contacts, loaded area and
+        the summed viscous damping coefficient of its contacts."""
         L = self.dimensions()
         out = []
         for i, a, s in self.walls:
             area = L[(a + 1) % 3] * L[(a + 2) % 3]
             f = O.forces.f(i)[a] * s
-            nc = 0
+            nc, gamma = 0, 0.0
             for inter in O.bodies[i].intrs():
                 if inter.isReal:
                     nc += inter.geom.nContacts
-            out.append((f / area, nc, area))
+                    gamma += inter.phys.gammaN * inter.geom.nContacts
+            out.append((f / area, nc, area, gamma))
         return out
 
     def stresses(self):
@@ -182,9 +193,11 @@ class Triaxial(object):
             if self.axialWall is not None and k == self.axialWall - 1:
                 b.state.vel = Vector3(0, 0, 0)  # the bottom wall stands during the shear
                 continue
-            sigma, nc, area = w[k]
+            sigma, nc, area, gamma = w[k]
+            # the wall meets stiffness K and viscous damping gamma: a speed v changes its force by
+            # (K dt + gamma) v within a step, so this speed corrects the fraction gain of the error
             K = self.kn * max(nc, 1)
-            speed = self.gain * (self.targets[k] - sigma) * area / (K * O.dt)
+            speed = self.gain * (self.targets[k] - sigma) * area / (K * O.dt + gamma)
             speed = max(-self.wallSpeed, min(self.wallSpeed, speed))
             v = Vector3(0, 0, 0)
             v[a] = -s * speed  # positive speed: inwards
@@ -236,6 +249,7 @@ class Triaxial(object):
     def shear(self):
         """Move the top wall at constant strain rate (down for compression, up for extension) with
         the four lateral walls at the confining pressure, until |axial strain| = maxStrain."""
+        setFriction(self.mu, self.grainIds)
         self.axialWall = 5  # (axis 2, side +1); index 4 is the bottom wall
         self.axialSpeed = -self.strainRate if self.path == 'compression' else self.strainRate
         self.recording = True
@@ -313,6 +327,16 @@ class Triaxial(object):
         common.writeCSV(path, ['time', 'eps_x', 'eps_y', 'eps_z', 'eps_v', 'eps_d', 'sigma_x', 'sigma_y', 'sigma_z', 'p', 'q', 'q_over_p', 'wall_contacts'],
                         rows)
         return path
+
+
+def setFriction(mu, ids):
+    """Give the bodies ``ids`` (which share one material) the friction coefficient ``mu``: their
+    material (new contacts) and the existing contacts among them."""
+    ids = set(ids)
+    O.bodies[next(iter(ids))].material.frictionAngle = math.atan(mu)
+    for i in O.interactions:
+        if i.isReal and i.id1 in ids and i.id2 in ids:
+            i.phys.tangensOfFrictionAngle = float(mu)
 
 
 def plotFigure4(runs, summary, path, aspect=None):

@@ -1,0 +1,201 @@
+"""The paper's three experiments, short: regression tests of the scene builders in
+yade.spheropoly.experiments (hopper, true triaxial test, rough block), each well under a minute.
+
+Every test asserts the physics that can fail (a hopper of rice empties and conserves mass; the
+servo holds the lateral stress and q/p rises from about 0 to a peak; the spring force of a stuck
+block grows and then drops) and compares the run's key numbers with the stored reference
+tests/python/data/experiments_reference.json within the tolerances stored next to them (relative
+unless named "abs"). The runs are deterministic for a thread count (fixed seeds); granular flow is
+chaotic, so the tolerances cover what summation order on 1 or 2 threads changes.
+SPHEROPOLY_UPDATE_REFERENCE=1 rewrites the reference values from this run (keeping the
+tolerances).
+"""
+import json
+import math
+import os
+import unittest
+
+from common import O
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REFERENCE = os.path.join(HERE, 'data', 'experiments_reference.json')
+
+
+def experiments():
+    """The experiments package, from this source tree (it may be newer than the installed copy)."""
+    from yade import spheropoly
+    src = os.path.abspath(os.path.join(HERE, '..', '..', 'py', 'spheropoly'))
+    if os.path.isdir(os.path.join(src, 'experiments')) and src not in spheropoly.__path__:
+        spheropoly.__path__.insert(0, src)
+    from yade.spheropoly import experiments as e
+    return e
+
+
+ex = experiments()
+
+with open(REFERENCE) as f:
+    REF = json.load(f)
+_measured = {}
+
+
+def checkReference(case, test, values):
+    """Compare ``values`` (name -> number) with REF[case] (name -> [reference, tolerance, kind])."""
+    _measured[case] = values
+    ref = REF[case]
+    for name, got in values.items():
+        want, tol, kind = ref[name]
+        err = abs(got - want) if kind == 'abs' else abs(got - want) / max(abs(want), 1e-300)
+        test.assertLessEqual(err, tol, '%s.%s = %.6g, reference %.6g, %s error %.3g > tolerance %.3g' % (case, name, got, want, kind, err, tol))
+
+
+def tearDownModule():
+    if os.environ.get('SPHEROPOLY_UPDATE_REFERENCE') == '1' and _measured:
+        for case, values in _measured.items():
+            for name, got in values.items():
+                REF[case][name][0] = got
+        with open(REFERENCE, 'w') as f:
+            json.dump(REF, f, indent=1, sort_keys=True)
+            f.write('\n')
+        print('test_experiments: reference values rewritten in %s' % REFERENCE)
+
+
+# The short scenes (also what doc/experiments/*.md calls the CI versions).
+HOPPER = dict(n=27, top=5.0, opening=3.0, angle=35.0, fillTime=1.5, maxTime=4.0, jamTime=1.0, seed=3, quiet=True)
+TRIAXIAL = dict(aspect=0.3, n=27, pressure=100.0, strainRate=0.1, maxStrain=0.06, consolidationTime=3.0, tolerance=0.03, seed=2,
+                quiet=True)
+ROUGH = dict(asperities=200, speed=0.2, travel=1.0, settleTime=0.3, samples=1500, seed=1, quiet=True)
+
+
+class TestHopper(unittest.TestCase):
+
+    def test_rice_discharges_completely(self):
+        h = ex.Hopper(shape='rice', **HOPPER)
+        h.build()
+        masses = [O.bodies[i].state.mass for i in h.grainIds]
+        self.assertAlmostEqual(h.totalMass, sum(masses), delta=1e-12 * h.totalMass)
+        # no initial overlap: the grid was built so, the first step must find no grain contact
+        O.run(1, True)
+        grainSet = set(h.grainIds)
+        touching = [i for i in O.interactions if i.isReal and i.id1 in grainSet and i.id2 in grainSet]
+        self.assertEqual(touching, [])
+        h.fill()
+        self.assertLess(h.settledKinetic, 0.05 * h.grainMass * h.gravity * h.span * h.n)
+        h.discharge()
+        r = h.results()
+        self.assertGreaterEqual(r['dischargedFraction'], 0.95)
+        self.assertFalse(r['jammed'])
+        self.assertLess(r['massBalance'], 1e-12)
+        self.assertGreater(r['flowRate'], 0)
+        checkReference('hopper_rice', self, dict(flowRate=r['flowRate'], duration=r['duration'], span=r['span']))
+
+    def test_bad_parameters(self):
+        with self.assertRaises(ValueError) as c:
+            ex.Hopper(shape='banana')
+        self.assertIn('shape', str(c.exception))
+        with self.assertRaises(ValueError) as c:
+            ex.Hopper(opening=-1)
+        self.assertIn('opening', str(c.exception))
+        with self.assertRaises(ValueError) as c:
+            ex.Hopper(opening=9, top=8)
+        self.assertIn('top', str(c.exception))
+        with self.assertRaises(TypeError):
+            ex.Hopper(openning=3)
+
+    def test_critical_aspect(self):
+        c, h = ex.hopper.criticalAspect([0.15, 0.2, 0.25, 0.3, 0.4], [True, True, False, False, False])
+        self.assertAlmostEqual(c, 0.225)
+        self.assertAlmostEqual(h, 0.025)
+        self.assertEqual(ex.hopper.criticalAspect([0.2, 0.3], [False, False]), (None, None))
+
+
+class TestTriaxial(unittest.TestCase):
+
+    def test_compression(self):
+        t = ex.Triaxial(path='compression', **TRIAXIAL)
+        t.build()
+        t.consolidate()
+        self.assertTrue(t.consolidated, 'consolidation stress error %.3f' % t.consolidationError)
+        t.shear()
+        r = t.analysis()
+        c = t.curves()
+        # the servo holds the lateral walls at the confining pressure
+        self.assertLess(r['meanLateralStressError'], 0.10)
+        self.assertLess(r['lateralStressError'], 0.30)
+        # q/p starts at about 0 (isotropic consolidation) and rises to a peak
+        self.assertLess(c['eta'][0], 0.1)
+        self.assertGreater(r['peakEta'], 0.3)
+        self.assertGreater(r['phi'], 5.0)
+        # the axial strain reached, at the imposed rate
+        self.assertGreaterEqual(c['eps'][-1, 2], TRIAXIAL['maxStrain'])
+        checkReference('triaxial_compression', self, dict(peakEta=r['peakEta'], porosity0=r['porosity0'], epsVEnd=r['epsVEnd']))
+
+    def test_bad_parameters(self):
+        with self.assertRaises(ValueError) as c:
+            ex.Triaxial(path='shear')
+        self.assertIn('path', str(c.exception))
+        with self.assertRaises(ValueError) as c:
+            ex.Triaxial(aspect=1.5)
+        self.assertIn('aspect', str(c.exception))
+        with self.assertRaises(ValueError) as c:
+            ex.Triaxial(pressure=0)
+        self.assertIn('pressure', str(c.exception))
+        with self.assertRaises(TypeError):
+            ex.Triaxial(confining=100)
+
+    def test_angles(self):
+        # Drucker-Prager matched to Mohr-Coulomb, both ways: M_c = 6 sin(phi)/(3 - sin(phi))
+        phi = math.radians(30)
+        Mc = 6 * math.sin(phi) / (3 - math.sin(phi))
+        Me = 6 * math.sin(phi) / (3 + math.sin(phi))
+        self.assertAlmostEqual(math.asin(3 * Mc / (6 + Mc)), phi)
+        self.assertAlmostEqual(math.asin(3 * Me / (6 - Me)), phi)
+
+
+class TestRoughBlock(unittest.TestCase):
+
+    def test_stick_slip(self):
+        rb = ex.RoughBlock(**ROUGH)
+        rb.build()
+        rb.settle()
+        # the block rests on the base under the load: the contact force carries it
+        i = O.interactions[rb.baseId, rb.blockId]
+        self.assertTrue(i.isReal)
+        self.assertAlmostEqual(O.forces.f(rb.baseId)[2] / rb.load, -1.0, delta=0.1)
+        rb.pull()
+        r = rb.analysis()
+        import numpy as np
+        rec = np.array(rb.records)
+        F = rec[:, 5]
+        drops = ex.roughblock.forceDrops(F, 0.05 * r['meanForce'])
+        self.assertGreaterEqual(len(drops), 1)
+        first = drops[0]
+        # while stuck the spring force grows (k x tip travel) ...
+        k0 = max(0, first[0] - 50)
+        self.assertGreater(F[first[0]], F[k0])
+        # ... then drops by a good part of the mean force
+        self.assertGreater(first[2], 0.1 * r['meanForce'])
+        self.assertGreater(r['stuckFraction'], 0.3)
+        self.assertGreater(r['apparentFriction'], 0.02)
+        checkReference('roughblock_slow', self, dict(meanForce=r['meanForce'], stuckFraction=r['stuckFraction'], maxForce=r['maxForce']))
+
+    def test_force_drops(self):
+        F = [0, 1, 2, 3, 1, 2, 3, 4, 5, 0.5, 1]
+        d = ex.roughblock.forceDrops(F, 0.5)
+        self.assertEqual([(a, b) for a, b, _ in d], [(3, 4), (8, 9)])
+        self.assertAlmostEqual(d[1][2], 4.5)
+
+    def test_bad_parameters(self):
+        with self.assertRaises(ValueError) as c:
+            ex.RoughBlock(speed=0)
+        self.assertIn('speed', str(c.exception))
+        with self.assertRaises(ValueError) as c:
+            ex.RoughBlock(tilt=95)
+        self.assertIn('tilt', str(c.exception))
+        with self.assertRaises(TypeError):
+            ex.RoughBlock(asperities=2.5)
+        with self.assertRaises(TypeError):
+            ex.RoughBlock(velocity=1)
+
+
+if __name__ == '__main__':
+    unittest.main()
