@@ -1,0 +1,128 @@
+"""The short stress suite (stress/run.py --short) inside the test run: every row must pass, and
+the key numbers are asserted here with their own limits. Also the regressions it found.
+
+The suite runs in its own YADE process with one thread (build/bin/yade -j1, or $SPHEROPOLY_YADE):
+on a loaded 2-core machine two OpenMP threads make these small scenes up to 10 times slower."""
+import csv
+import importlib.util
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+from common import O, reset, spheropoly, Vector3
+from yade.wrapper import FrictMat
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+_spec = importlib.util.spec_from_file_location('stress_run', os.path.join(HERE, '..', '..', 'stress', 'run.py'))
+stress = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(stress)
+
+
+class TestShortStress(unittest.TestCase):
+    rows = None
+
+    @classmethod
+    def setUpClass(cls):
+        yade = os.environ.get('SPHEROPOLY_YADE', os.path.join(HERE, '..', '..', 'build', 'bin', 'yade'))
+        out = tempfile.mkdtemp(prefix='spheropoly-stress-')
+        p = subprocess.run([yade, '-j1', '-n', '-x', os.path.join(HERE, '..', '..', 'stress', 'run.py'), '--short', '--out', out],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True, timeout=600)
+        cls.log = p.stdout
+        path = os.path.join(out, 'stress-short.csv')
+        if not os.path.exists(path):
+            sys.stdout.write(p.stdout[-3000:])
+            raise RuntimeError('stress/run.py --short wrote no results (exit %d)' % p.returncode)
+        with open(path) as f:
+            cls.rows = [(r['scenario'], r['quantity'], float(r['value']), r['limit'], r['pass'] == 'yes', r['command']) for r in csv.DictReader(f)]
+
+    def find(self, scenario, quantity):
+        got = [r for r in self.rows if scenario in r[0] and r[1] == quantity]
+        self.assertTrue(got, 'no row %r / %r' % (scenario, quantity))
+        return got
+
+    def test_every_row_passes(self):
+        bad = [r for r in self.rows if not r[4]]
+        self.assertEqual(bad, [])
+        self.assertGreater(len(self.rows), 80)
+
+    def test_elastic_energy(self):
+        for r in self.find('elastic box', 'max |E - E0| / E0'):
+            self.assertLess(r[2], 0.02 if 'safety 0.1' in r[0] else 0.1, r)
+        order = self.find('elastic box', 'fitted order of max energy error in dt')[0][2]
+        self.assertGreater(order, 0.5)
+        for r in self.find('elastic box', 'deep overlaps'):
+            self.assertEqual(r[2], 0)
+
+    def test_impacts(self):
+        for r in self.find('onto plate', 'finite, not through the plate'):
+            self.assertEqual(r[2], 1, r)
+        depth = {r[0]: r[2] for r in self.find('onto plate', 'max depth / R')}
+        deep = {r[0]: r[2] for r in self.find('onto plate', 'deep overlaps flagged')}
+        for tag, d in depth.items():
+            # The linear spring's peak overlap is v sqrt(m / (N kn)): f x R at f x v_R.
+            f = float(tag.split(' at ')[1].split(' x ')[0])
+            self.assertAlmostEqual(d, f, delta=0.01 * f + 1e-3, msg=tag)
+            self.assertEqual(deep[tag] > 0, d >= 1.0, tag)
+        for r in self.find('onto plate', 'rebound speed / impact speed'):
+            self.assertAlmostEqual(r[2], 1.0, delta=2e-3, msg=r[0])  # frictionless, undamped: elastic
+
+    def test_degenerate(self):
+        for r in self.find('', 'finite, above the plate'):
+            self.assertEqual(r[2], 1, r)
+        self.assertEqual(self.find('aligned face-on-face', 'lateral drift of the stack [m]')[0][2], 0.0)
+        hull = self.find('convex hull', 'deep overlaps')[0][0]
+        self.assertGreater(int(hull.split('(')[1].split()[0]), 1000)  # about 1000 faces
+
+    def test_pile(self):
+        self.assertLess(self.find('pile', 'max drift while held / R')[0][2], 0.05)
+        self.assertLess(self.find('pile', 'max kinetic energy held / weight x R')[0][2], 1e-3)
+
+    def test_save_load_continues_exactly(self):
+        rows = self.find('save/load', 'max difference of pos, vel, angVel, ori')
+        self.assertEqual(len(rows), 3)
+        for r in rows:
+            self.assertEqual(r[2], 0.0, r)
+        self.assertGreater(self.find('save/load', 'tangential springs carried')[0][2], 0)
+
+
+class TestRegressions(unittest.TestCase):
+    """Failures the stress suite found."""
+
+    @unittest.expectedFailure
+    def test_fixed_pair_counts_no_deep_overlap(self):
+        """Two fixed plates whose cores cross (the first box of plates in stress/run.py) get an
+        interaction from YADE's collider (it pairs fixed bodies too); Ig2 then computes their
+        contacts every step, counts them in deepOverlaps and logs 'the cores may pass through each
+        other; reduce O.dt', although neither body can move and O.dt is irrelevant to them. Code outside this test's owner
+        (SpheroPolyGeom.cpp); expected to fail until the Ig2 skips or does not count such pairs."""
+        reset()
+        O.materials.append(FrictMat(density=1000))
+        # Two fixed plates whose cores cross (depth = R1 + R2), as the first box of stress/run.py had.
+        h, Rp = 1.1, 0.05
+        O.bodies.append(spheropoly.polygon([(0, -h, -h), (0, h, -h), (0, h, h), (0, -h, h)], Rp, center=(1.05, 0, 0), fixed=True))
+        O.bodies.append(spheropoly.polygon([(-h, 0, -h), (h, 0, -h), (h, 0, h), (-h, 0, h)], Rp, center=(0, 1.05, 0), fixed=True))
+        O.bodies.append(spheropoly.sphere(0.1, center=(0, 0, 0)))
+        O.engines = spheropoly.engines(gravity=(0, 0, 0), kn=1e5)
+        O.dt = spheropoly.timeStep()
+        O.step()
+        self.assertEqual(sum(f.deepOverlaps for f in stress.ig2s()), 0)
+
+    def test_energy_of_fixed_pairs_not_counted(self):
+        """The suite's own energy must ignore fixed-fixed pairs (it counted them at first)."""
+        reset()
+        O.materials.append(FrictMat(density=1000))
+        for p in stress.box(1.0):
+            O.bodies.append(p)
+        O.bodies.append(spheropoly.sphere(0.1))
+        O.engines = spheropoly.engines(gravity=(0, 0, 0), kn=1e5)
+        O.dt = spheropoly.timeStep()
+        O.step()
+        self.assertEqual(stress.elastic(), 0.0)
+        self.assertTrue(math.isfinite(stress.kinetic()))
+
+
+if __name__ == '__main__':
+    unittest.main()
