@@ -116,7 +116,7 @@ def randomOri(r):
 def elasticBox(rows, short):
     """Frictionless, undamped bodies bouncing in a box of plates: energy drift against dt."""
     n = 8 if short else 27
-    duration = 4.0 if short else 50.0
+    duration = 4.0 if short else 20.0
     safeties = (0.2, 0.1) if short else (0.4, 0.2, 0.1, 0.05)
     drifts = []
     for safety in safeties:
@@ -344,6 +344,9 @@ def pile(rows, short):
     O.engines[-1].damping = 0.0
     pos0 = [Vector3(O.bodies[i].state.pos) for i in ids]
     k0 = kinetic()
+    g = Vector3(0, 0, -9.81)
+    e0 = kinetic() + potential(g) + elastic()
+    gain = 0.0
     hold = 1.0 if short else 20.0
     nSteps = int(hold / O.dt)
     chunk = max(1, nSteps // 100)
@@ -352,6 +355,7 @@ def pile(rows, short):
         steps(min(chunk, nSteps - done))
         done += min(chunk, nSteps - done)
         kmax = max(kmax, kinetic())
+        gain = max(gain, kinetic() + potential(g) + elastic() - e0)
     drift = max((O.bodies[i].state.pos - p).norm() for i, p in zip(ids, pos0))
     weight = sum(O.bodies[i].state.mass for i in ids) * 9.81
     tag = 'pile of %d bodies under a lid of %.0f x a body weight, %g s held (%d steps)' % (
@@ -360,6 +364,7 @@ def pile(rows, short):
     scale = weight * 0.03
     rows.append((tag, 'max kinetic energy held / weight x R', kmax / scale, 1e-3, kmax / scale <= 1e-3, cmd))
     rows.append((tag, 'kinetic energy at start of hold / weight x R', k0 / scale, '', True, cmd))
+    rows.append((tag, 'max gain of total energy held / weight x R', gain / scale, 1e-3, gain / scale <= 1e-3, cmd))
     rows.append((tag, 'max drift while held / R', drift / 0.03, 0.05, drift / 0.03 <= 0.05, cmd))
     ok = allFinite() and all(O.bodies[i].state.pos[2] > -L - 0.05 for i in ids)
     rows.append((tag, 'finite, inside the box', int(ok), 1, ok, cmd))

@@ -79,6 +79,8 @@ class TestShortStress(unittest.TestCase):
     def test_pile(self):
         self.assertLess(self.find('pile', 'max drift while held / R')[0][2], 0.05)
         self.assertLess(self.find('pile', 'max kinetic energy held / weight x R')[0][2], 1e-3)
+        # No energy gain beyond the leap-frog measurement offset (kinetic energy at half steps).
+        self.assertLess(self.find('pile', 'max gain of total energy held / weight x R')[0][2], 1e-3)
 
     def test_save_load_continues_exactly(self):
         rows = self.find('save/load', 'max difference of pos, vel, angVel, ori')
