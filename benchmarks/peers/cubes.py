@@ -1,0 +1,380 @@
+# encoding: utf-8
+"""Rounded cubes (or tetrahedra) falling onto a floor: our spheropolytopes against LAMMPS's BODY
+package (body rounded/polyhedron), the same scene built in both codes and timed in one run.
+
+    build/bin/yade -j1 -n -x benchmarks/peers/cubes.py [--window=2000:3000] [--dt=1e-3] [--stability=1e-3,2e-3]
+                   [--shape=cube|tetra] [--verlet=0.2] [--gamma=20] [--lmp=/usr/bin/lmp] [--out=benchmarks/results]
+
+Scene: 320 bodies (core edge 1, spheroradius 0.25, density 1) on an 8 x 8 x 5 grid of spacing 2.3
+with seeded random orientations, gravity 1 along -z, a plane floor at z = 0, periodic in x and y
+(box 18.4 x 18.4), kn = 1000 per feature contact, no friction, viscous normal damping gamma per
+feature contact (LAMMPS's c_n), no tangential damping.
+
+For every time step of --stability (the first one is the timed one, --dt) the script
+  1. writes a LAMMPS data file and input into --work (default out/peers/, not committed), runs `lmp` as a
+     separate process up to the window start, then the window as its own `run` (its "Loop time"
+     is LAMMPS's time), then dumps positions and quaternions;
+  2. builds the same bodies in YADE, runs up to the window start, times the window with
+     time.perf_counter around O.run(n, True);
+  3. checks stability: LAMMPS's atom count (thermo, lost atoms ignored) and finite thermo; in
+     YADE every position finite and inside the cell in z.
+Contacts: ours = sum of SpheroPolyGeom.nContacts over real interactions (mean of window start and
+end). LAMMPS reports no contact count; its configurations at the window start and end are loaded
+into YADE and counted with our definition (same count for both codes' per-contact times).
+Writes peers_<shape>s_<date>.csv/json into --out.
+"""
+import argparse
+import json
+import math
+import os
+import random
+import re
+import subprocess
+import sys
+import time
+
+from yade import utils, spheropoly
+from yade.wrapper import Omega, FrictMat
+from yade.minieigenHP import Vector3, Quaternion
+
+O = Omega()
+
+NX, NY, NZ, SPACING = 8, 8, 5, 2.3
+EDGE, RADIUS, DENSITY, KN = 1.0, 0.25, 1.0, 1000.0
+Z0 = 1.5  # centre height of the lowest layer (bounding radius 1.12: no contact at start)
+H = 40.0  # cell height in z (YADE) / box top (LAMMPS)
+SEED = 20091
+
+
+def args():
+    ap = argparse.ArgumentParser()
+    ap.add_argument('--window', default='2000:3000')
+    ap.add_argument('--dt', type=float, default=1e-3)
+    ap.add_argument('--stability', default='', help='comma-separated extra time steps run for stability (and timed)')
+    ap.add_argument('--shape', default='cube', choices=('cube', 'tetra'))
+    ap.add_argument('--verlet', type=float, default=0.2)
+    ap.add_argument('--gamma', type=float, default=20.0, help='normal viscous damping per feature contact (c_n, gammaN)')
+    ap.add_argument('--lmp', default='/usr/bin/lmp')
+    ap.add_argument('--skip-lammps', action='store_true')
+    ap.add_argument('--out', default=os.path.join('benchmarks', 'results'))
+    ap.add_argument('--work', default=os.path.join('out', 'peers'), help='generated LAMMPS files and logs (not committed)')
+    a = ap.parse_args([x for x in sys.argv[1:] if x.startswith('--')])
+    w0, w1 = (int(s) for s in a.window.split(':'))
+    if not 0 <= w0 < w1:
+        raise ValueError('--window must be START:END with 0 <= START < END (got %r)' % a.window)
+    a.w0, a.w1 = w0, w1
+    a.dts = [a.dt] + [float(s) for s in a.stability.split(',') if s.strip() and float(s) != a.dt]
+    return a
+
+
+def randomQuaternion(rng):
+    """Uniform random rotation (Shoemake), as (w, x, y, z)."""
+    u1, u2, u3 = rng.random(), rng.random(), rng.random()
+    a, b = math.sqrt(1 - u1), math.sqrt(u1)
+    return (a * math.sin(2 * math.pi * u2), a * math.cos(2 * math.pi * u2), b * math.sin(2 * math.pi * u3), b * math.cos(2 * math.pi * u3))
+
+
+def layout():
+    """The 320 centres and orientations, the same for both codes."""
+    rng = random.Random(SEED)
+    out = []
+    for k in range(NZ):
+        for j in range(NY):
+            for i in range(NX):
+                c = ((i + 0.5) * SPACING, (j + 0.5) * SPACING, Z0 + k * SPACING)
+                w, x, y, z = randomQuaternion(rng)
+                out.append((c, (w, x, y, z)))
+    return out
+
+
+def makeBody(shape, center, q):
+    ori = Quaternion(q[0], q[1], q[2], q[3])
+    ori.normalize()
+    if shape == 'cube':
+        return spheropoly.cube(edge=EDGE, radius=RADIUS, center=center, orientation=ori)
+    return spheropoly.tetra(edge=EDGE, radius=RADIUS, center=center, orientation=ori)
+
+
+def buildYade(a, dt, bodies=None):
+    """The scene in YADE; bodies: list of (centre, quaternion) (default: the seeded layout)."""
+    O.reset()
+    O.materials.append(FrictMat(density=DENSITY, frictionAngle=0))
+    O.periodic = True
+    L = NX * SPACING
+    O.cell.setBox(L, NY * SPACING, H)
+    # Floor: a fixed plate (spheroradius RADIUS, top face at z = 0) five periods wide, so that the one
+    # periodic image the collider pairs with a body always lies under all of it. (YADE's infinite
+    # utils.wall hangs the periodic collider here: see doc/peers.md.)
+    W = 2.5 * L
+    O.bodies.append(spheropoly.polygon([(-W, -W, 0), (W, -W, 0), (W, W, 0), (-W, W, 0)], radius=RADIUS, center=(L / 2, L / 2, -RADIUS), fixed=True))
+    for c, q in (bodies if bodies is not None else layout()):
+        O.bodies.append(makeBody(a.shape, c, q))
+    O.engines = spheropoly.engines(gravity=(0, 0, -1), kn=KN, mu=0, gammaN=a.gamma, verletDist=a.verlet, withSpheres=False)
+    # The floor is larger than the period: the periodic collider must be told that this is intended.
+    O.engines[1].allowBiggerThanPeriod = True
+    O.dt = dt
+
+
+def contacts():
+    return sum(i.geom.nContacts for i in O.interactions if i.isReal and hasattr(i.geom, 'nContacts'))
+
+
+def yadeStable():
+    n, bad = 0, 0
+    for b in O.bodies:
+        if b is None or not b.dynamic:
+            continue
+        n += 1
+        p = b.state.pos
+        if not all(math.isfinite(p[i]) for i in range(3)) or not (-RADIUS < p[2] < H):
+            bad += 1
+    return n, bad
+
+
+# ---------------------------------------------------------------- LAMMPS side
+def lammpsData(a, path):
+    """Data file: the bodies built by our factory, so mass, inertia and vertices are ours
+    (vertex displacements from the centroid in the box frame, inertia tensor in the box frame)."""
+    O.reset()
+    O.materials.append(FrictMat(density=DENSITY, frictionAngle=0))  # else YADE's default material (density 1000)
+    rows = []
+    for c, q in layout():
+        b = makeBody(a.shape, c, q)
+        R = b.state.ori.toRotationMatrix()
+        I = b.state.inertia
+        # box-frame inertia tensor R diag(I) R^T
+        T = [[sum(R[r, k] * I[k] * R[s, k] for k in range(3)) for s in range(3)] for r in range(3)]
+        verts = [b.state.ori * v for v in b.shape.vertices]
+        rows.append((b, T, verts))
+    shape = rows[0][0].shape
+    edges = [tuple(e) for e in shape.edges]
+    faces = [list(f) for f in shape.faces]
+    if any(len(f) > 4 for f in faces):
+        raise ValueError('LAMMPS rounded/polyhedron allows at most 4 vertices per face')
+    nd = 6 + 3 * len(shape.vertices) + 2 * len(edges) + 4 * len(faces) + 1
+    L = NX * SPACING
+    with open(path, 'w') as f:
+        f.write('LAMMPS data: %d rounded %ss (benchmarks/peers/cubes.py)\n\n' % (len(rows), a.shape))
+        f.write('%d atoms\n%d bodies\n1 atom types\n\n' % (len(rows), len(rows)))
+        f.write('0 %.17g xlo xhi\n0 %.17g ylo yhi\n%.17g %.17g zlo zhi\n\nAtoms\n\n' % (L, NY * SPACING, -1.0, H))
+        for n, (b, T, verts) in enumerate(rows):
+            p = b.state.pos
+            f.write('%d 1 1 %.17g %.17g %.17g %.17g\n' % (n + 1, b.state.mass, p[0], p[1], p[2]))
+        f.write('\nBodies\n\n')
+        for n, (b, T, verts) in enumerate(rows):
+            f.write('%d 3 %d\n%d %d %d\n' % (n + 1, nd, len(verts), len(edges), len(faces)))
+            f.write('%.17g %.17g %.17g %.17g %.17g %.17g\n' % (T[0][0], T[1][1], T[2][2], T[0][1], T[0][2], T[1][2]))
+            for v in verts:
+                f.write('%.17g %.17g %.17g\n' % (v[0], v[1], v[2]))
+            for e in edges:
+                f.write('%d %d\n' % e)
+            for fc in faces:
+                f.write(' '.join(str(i) for i in fc + [-1] * (4 - len(fc))) + '\n')
+            f.write('%.17g\n' % (2 * RADIUS))  # rounded diameter
+    return [r[0].state.ori for r in rows]
+
+
+LAMMPS_INPUT = """# generated by benchmarks/peers/cubes.py
+units        lj
+dimension    3
+boundary     p p f
+atom_style   body rounded/polyhedron 1 8
+atom_modify  map array
+read_data    {data}
+
+# c_n c_t mu A_ua cut_inner ; k_n k_na (no cohesion: k_na = 0)
+pair_style   body/rounded/polyhedron {gamma} 0 0 1 {cutInner}
+pair_coeff   * * {kn} 0
+comm_modify  vel yes
+neighbor     {skin} bin
+neigh_modify every 1 delay 0 check yes
+
+timestep     {dt}
+fix          1 all nve/body
+fix          2 all gravity 1.0 vector 0 0 -1
+fix          3 all wall/body/polyhedron {kn} {gamma} 0 zplane 0.0 NULL
+
+compute      zc all property/atom z
+compute      zmin all reduce min c_zc
+compute      zmax all reduce max c_zc
+compute      q all property/atom quatw quati quatj quatk
+thermo_style custom step atoms ke pe c_zmin c_zmax
+thermo_modify lost ignore norm no flush yes
+thermo       100
+
+dump         d0 all custom 1 {work}/lmp_start.dump id x y z c_q[1] c_q[2] c_q[3] c_q[4]
+dump_modify  d0 format float %.17g
+run          0
+undump       d0
+run          {w0}
+dump         d1 all custom 1 {work}/lmp_w0.dump id x y z c_q[1] c_q[2] c_q[3] c_q[4]
+dump_modify  d1 format float %.17g
+run          0
+undump       d1
+print        "WINDOW_BEGIN"
+run          {nwin}
+print        "WINDOW_END"
+dump         d2 all custom 1 {work}/lmp_w1.dump id x y z c_q[1] c_q[2] c_q[3] c_q[4]
+dump_modify  d2 format float %.17g
+run          0
+undump       d2
+"""
+
+
+def readDump(path):
+    with open(path) as f:
+        lines = f.read().splitlines()
+    k = next(i for i, l in enumerate(lines) if l.startswith('ITEM: ATOMS'))
+    rows = {}
+    for l in lines[k + 1:]:
+        v = l.split()
+        if len(v) == 8:
+            rows[int(v[0])] = [float(x) for x in v[1:]]
+    return rows
+
+
+def qmul(a, b):
+    w1, x1, y1, z1 = a
+    w2, x2, y2, z2 = b
+    return (w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2, w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2)
+
+
+def runLammps(a, dt, work):
+    os.makedirs(work, exist_ok=True)
+    data = os.path.join(work, 'data.bodies')
+    yadeOri = lammpsData(a, data)
+    inp = os.path.join(work, 'in.bodies')
+    with open(inp, 'w') as f:
+        f.write(LAMMPS_INPUT.format(data=data, gamma=a.gamma, kn=KN, cutInner=2 * RADIUS, skin=a.verlet, dt=dt, work=work, w0=a.w0,
+                                    nwin=a.w1 - a.w0))
+    t0 = time.perf_counter()
+    p = subprocess.run([a.lmp, '-in', inp, '-log', os.path.join(work, 'log.lammps'), '-screen', 'none'], cwd=work,
+                       env=dict(os.environ, OMP_NUM_THREADS='1'), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+    wall = time.perf_counter() - t0
+    log = open(os.path.join(work, 'log.lammps')).read()
+    res = dict(code='lammps', returncode=p.returncode, wallSeconds=wall)
+    # thermo rows: step atoms ke pe zmin zmax
+    thermo = []
+    for l in log.splitlines():
+        v = l.split()
+        if len(v) == 6 and re.match(r'^\d+$', v[0]) and re.match(r'^\d+$', v[1]):
+            try:
+                thermo.append([int(v[0]), int(v[1])] + [float(x) for x in v[2:]])
+            except ValueError:
+                pass
+    res['atomsMin'] = min((t[1] for t in thermo), default=None)
+    res['atomsEnd'] = thermo[-1][1] if thermo else None
+    res['lastStep'] = thermo[-1][0] if thermo else None
+    res['finite'] = all(all(math.isfinite(x) for x in t[2:]) for t in thermo)
+    res['zmin'] = min((t[4] for t in thermo), default=None)
+    res['zmax'] = max((t[5] for t in thermo), default=None)
+    lost = [t for t in thermo if t[1] < len(yadeOri)]
+    res['firstLossStep'] = lost[0][0] if lost else None
+    win = log.split('WINDOW_BEGIN', 1)[-1].split('WINDOW_END', 1)[0] if 'WINDOW_BEGIN' in log else ''
+    m = re.search(r'Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps', win)
+    if m:
+        res['loopSeconds'] = float(m.group(1))
+        res['steps'] = int(m.group(3))
+        res['secondsPerStep'] = res['loopSeconds'] / res['steps']
+    m = re.search(r'Pair\s*\|[^|]*\|[^|]*\|\s*([0-9.eE+-]+)\s*\|', win)
+    if m:
+        res['pairSeconds'] = float(m.group(1))
+    m = re.search(r'Total # of neighbors = (\d+)', win)
+    if m:
+        res['neighborPairs'] = int(m.group(1))
+    res['stable'] = bool(p.returncode == 0 and res['finite'] and res['atomsMin'] == len(yadeOri) and res.get('steps') == a.w1 - a.w0)
+    # configurations for the contact count
+    confs = []
+    try:
+        d0 = readDump(os.path.join(work, 'lmp_start.dump'))
+        for name in ('lmp_w0.dump', 'lmp_w1.dump'):
+            d = readDump(os.path.join(work, name))
+            conf = []
+            for n in sorted(d):
+                x, y, z, qw, qi, qj, qk = d[n]
+                q0 = d0[n][3:]
+                # world vertex = q(t) q0^-1 (ours at t = 0): the YADE orientation is q(t) q0^-1 q_yade
+                qy = yadeOri[n - 1]
+                qrel = qmul((qw, qi, qj, qk), (q0[0], -q0[1], -q0[2], -q0[3]))
+                conf.append(((x, y, z), qmul(qrel, (qy[3], qy[0], qy[1], qy[2]))))
+            confs.append(conf)
+    except (OSError, StopIteration, KeyError) as e:
+        res['dumpError'] = str(e)
+    return res, confs
+
+
+def countOurs(a, conf):
+    """Feature contacts of a configuration (e.g. LAMMPS's) by our definition: one step at dt = 1e-9."""
+    buildYade(a, 1e-9, bodies=conf)
+    O.run(1, True)
+    return contacts()
+
+
+def runYade(a, dt):
+    buildYade(a, dt)
+    O.run(a.w0, True)
+    c0 = contacts()
+    t0 = time.perf_counter()
+    O.run(a.w1 - a.w0, True)
+    sec = time.perf_counter() - t0
+    c1 = contacts()
+    n, bad = yadeStable()
+    zs = [b.state.pos[2] for b in O.bodies if b is not None and b.dynamic]
+    return dict(code='yade', steps=a.w1 - a.w0, secondsPerStep=sec / (a.w1 - a.w0), contactsStart=c0, contactsEnd=c1,
+                contacts=0.5 * (c0 + c1), interactions=sum(1 for i in O.interactions if i.isReal), bodies=n, badBodies=bad,
+                zmin=min(zs), zmax=max(zs), stable=(bad == 0), deepOverlaps=sum(f.deepOverlaps for f in O.engines[2].geomDispatcher.functors))
+
+
+def main():
+    a = args()
+    os.makedirs(a.out, exist_ok=True)
+    work = a.work
+    rows = []
+    for dt in a.dts:
+        base = dict(shape=a.shape, bodies=NX * NY * NZ, dt=dt, window='%d:%d' % (a.w0, a.w1), verletDist=a.verlet, gamma=a.gamma)
+        if not a.skip_lammps:
+            lm, confs = runLammps(a, dt, os.path.join(work, '%s_dt%g' % (a.shape, dt)))
+            if len(confs) == 2 and lm['stable']:
+                lm['contactsStart'] = countOurs(a, confs[0])
+                lm['contactsEnd'] = countOurs(a, confs[1])
+                lm['contacts'] = 0.5 * (lm['contactsStart'] + lm['contactsEnd'])
+            lm.update(base)
+            rows.append(lm)
+        yd = runYade(a, dt)
+        yd.update(base)
+        rows.append(yd)
+        if not a.skip_lammps:
+            lm = rows[-2]
+            for r in (lm, yd):
+                if r.get('contacts') and r.get('secondsPerStep'):
+                    r['secondsPerContactStep'] = r['secondsPerStep'] / r['contacts']
+            if lm.get('secondsPerStep'):
+                yd['ratioLammpsPerStep'] = lm['secondsPerStep'] / yd['secondsPerStep']
+            if lm.get('secondsPerContactStep') and yd.get('secondsPerContactStep'):
+                yd['ratioLammpsPerContact'] = lm['secondsPerContactStep'] / yd['secondsPerContactStep']
+        else:
+            yd['secondsPerContactStep'] = yd['secondsPerStep'] / max(yd['contacts'], 1)
+        for r in rows[-2:] if not a.skip_lammps else rows[-1:]:
+            print('%-6s %-5s dt=%-6g window %s: %s us/step, %s contacts, %s us/contact/step, stable=%s %s' %
+                  (r['code'], r['shape'], dt, r['window'], '%.1f' % (1e6 * r['secondsPerStep']) if r.get('secondsPerStep') else '-',
+                   '%.0f' % r['contacts'] if r.get('contacts') else '-',
+                   '%.3f' % (1e6 * r['secondsPerContactStep']) if r.get('secondsPerContactStep') else '-', r['stable'],
+                   ('ratio LAMMPS/ours %.1f per step, %.1f per contact' % (r.get('ratioLammpsPerStep', float('nan')), r.get('ratioLammpsPerContact', float('nan'))))
+                   if r['code'] == 'yade' and 'ratioLammpsPerStep' in r else ''))
+            sys.stdout.flush()
+    stamp = time.strftime('%Y-%m-%d')
+    name = 'peers_%ss_%s_w%d-%d' % (a.shape, stamp, a.w0, a.w1)
+    with open(os.path.join(a.out, name + '.json'), 'w') as f:
+        json.dump(dict(date=stamp, command=' '.join(sys.argv), threads=os.environ.get('OMP_NUM_THREADS', ''), rows=rows), f, indent=1)
+    keys = ['code', 'shape', 'bodies', 'dt', 'window', 'verletDist', 'gamma', 'steps', 'secondsPerStep', 'contacts', 'secondsPerContactStep',
+            'ratioLammpsPerStep', 'ratioLammpsPerContact', 'stable', 'atomsMin', 'firstLossStep', 'badBodies', 'zmin', 'zmax', 'neighborPairs',
+            'pairSeconds', 'deepOverlaps']
+    with open(os.path.join(a.out, name + '.csv'), 'w') as f:
+        f.write(','.join(keys) + '\n')
+        for r in rows:
+            f.write(','.join(str(r.get(k, '')) for k in keys) + '\n')
+    print('wrote', os.path.join(a.out, name + '.csv'))
+
+
+main()
