@@ -365,6 +365,8 @@ def pile(rows, short):
     rows.append((tag, 'max kinetic energy held / weight x R', kmax / scale, 1e-3, kmax / scale <= 1e-3, cmd))
     rows.append((tag, 'kinetic energy at start of hold / weight x R', k0 / scale, '', True, cmd))
     rows.append((tag, 'max gain of total energy held / weight x R', gain / scale, 1e-3, gain / scale <= 1e-3, cmd))
+    rows.append((tag, 'change of total energy over the hold / weight x R', (kinetic() + potential(g) + elastic() - e0) / scale, '<= 0',
+                 kinetic() + potential(g) + elastic() - e0 <= 0, cmd))
     rows.append((tag, 'max drift while held / R', drift / 0.03, 0.05, drift / 0.03 <= 0.05, cmd))
     ok = allFinite() and all(O.bodies[i].state.pos[2] > -L - 0.05 for i in ids)
     rows.append((tag, 'finite, inside the box', int(ok), 1, ok, cmd))
