@@ -33,3 +33,8 @@ __all__ = [
     'sphere', 'rice', 'tetra', 'cube', 'box', 'yermis', 'riceFromAspect', 'yermisFromAspect', 'polyline', 'polygon',
     'polyhedron', 'convexHull', 'massProperties', 'fromCore', 'aspectRatio', 'engines', 'timeStep', 'checkTimeStep', 'TimeStepWarning', 'contactsOf'
 ]
+
+# The paper's three experiments as scene builders (hopper, true triaxial test, rough block).
+from . import experiments  # noqa: E402
+from .experiments import Hopper, Triaxial, RoughBlock  # noqa: E402
+__all__ += ['experiments', 'Hopper', 'Triaxial', 'RoughBlock']

@@ -66,6 +66,29 @@ TRIAXIAL = dict(aspect=0.3, n=27, pressure=100.0, strainRate=0.1, maxStrain=0.06
 ROUGH = dict(asperities=200, speed=0.2, travel=1.0, settleTime=0.3, samples=1500, seed=1, quiet=True)
 
 
+class TestScriptParams(unittest.TestCase):
+
+    def test_presets_and_command_line(self):
+        small = dict(n=10, top=8.0, shapes=('rice', 'tetra'), flag=False)
+        paper = dict(n=500, top=12.0)
+        a = ex.common.scriptParams('doc', small, paper, argv=[])
+        self.assertEqual((a.n, a.top, a.shapes, a.paper), (10, 8.0, ('rice', 'tetra'), False))
+        a = ex.common.scriptParams('doc', small, paper, argv=['--paper', '--n=7', '--shapes=yermis'])
+        self.assertEqual((a.n, a.top, a.shapes, a.paper), (7, 12.0, ('yermis', ), True))
+        self.assertEqual(a.explicit, {'paper', 'n', 'shapes'})
+        with self.assertRaises(SystemExit):
+            ex.common.scriptParams('doc', small, paper, argv=['--nn=3'])
+
+    def test_checks(self):
+        self.assertEqual(ex.common.numbers('0.2, 0.3', 'aspects'), (0.2, 0.3))
+        with self.assertRaises(ValueError) as c:
+            ex.common.numbers('0.2,-1', 'aspects')
+        self.assertIn('aspects[1]', str(c.exception))
+        masks, grains = ex.common.boundaryMasks(3)
+        self.assertEqual([m & n for m in masks for n in masks if m != n], [0] * 6)
+        self.assertTrue(all(m & grains for m in masks))
+
+
 class TestHopper(unittest.TestCase):
 
     def test_rice_discharges_completely(self):

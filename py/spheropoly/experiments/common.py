@@ -130,7 +130,8 @@ def scriptParams(doc, small, paper, argv=None, help=None):
     for item in O.tags['params'].split(','):  # readParamsFromTable sets it: the names the table gave
         if '=' in item:
             fromTable.add(item.split('=', 1)[0])
-    ap = argparse.ArgumentParser(description=doc.strip().splitlines()[0], prog=os.path.basename(sys.argv[0]) if sys.argv else None)
+    ap = argparse.ArgumentParser(description=doc.strip().splitlines()[0], prog=os.path.basename(sys.argv[0]) if sys.argv else None,
+                                 allow_abbrev=False)
     for k, v in defaults.items():
         kind = 'list' if isinstance(v, tuple) else type(v).__name__
         h = (help or {}).get(k, '')

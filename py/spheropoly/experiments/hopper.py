@@ -127,7 +127,7 @@ class Hopper(object):
         masks, self.grainMask = common.boundaryMasks(9)
         plates = []
         corners = [(-1, -1), (1, -1), (1, 1), (-1, 1)]
-        for k in range(4):  # the hopper: 4 trapezoids, normals pointing inwards-up
+        for k in range(4):  # the hopper: 4 trapezoids from the opening (z0) up to the top (z1)
             (u0, v0), (u1, v1) = corners[k], corners[(k + 1) % 4]
             pts = [(b * u0, b * v0, z0), (b * u1, b * v1, z0), (a * u1, a * v1, z1), (a * u0, a * v0, z1)]
             plates.append(pts)

@@ -148,8 +148,8 @@ class Triaxial(object):
         common.insertBeforeNewton(common.callback(self._servo, self.servoPeriod, label='triaxialServo'))
         O.dt = self.dt if self.dt > 0 else spheropoly.timeStep(safety=self.safety)
         self.targets = [self.pressure] * 6
-        self.axialWall = None  # index in self.walls of the strain-controlled wall
-        self.axialSpeed = 0.0
+        self.driven = {}  # wall index -> inward true strain rate of its axis (strain-controlled walls)
+        self.standing = set()  # wall indices held in place
         self.recording = False
         self.built = True
         return self
@@ -186,12 +186,13 @@ class Triaxial(object):
         w = self.wallStresses()
         for k, (i, a, s) in enumerate(self.walls):
             b = O.bodies[i]
-            if k == self.axialWall:
-                b.state.vel = Vector3(0, 0, 0)
-                b.state.vel[a] = self.axialSpeed * self.dimensions()[a]
+            if k in self.driven:
+                v = Vector3(0, 0, 0)
+                v[a] = -s * self.driven[k] * self.dimensions()[a]
+                b.state.vel = v
                 continue
-            if self.axialWall is not None and k == self.axialWall - 1:
-                b.state.vel = Vector3(0, 0, 0)  # the bottom wall stands during the shear
+            if k in self.standing:
+                b.state.vel = Vector3(0, 0, 0)
                 continue
             sigma, nc, area, gamma = w[k]
             # the wall meets stiffness K and viscous damping gamma: a speed v changes its force by
@@ -247,11 +248,19 @@ class Triaxial(object):
         prog(1, 'done: stress error %.1f %%, porosity %.3f, dt %.3g' % (100 * err, self.porosity0, O.dt), force=True)
 
     def shear(self):
-        """Move the top wall at constant strain rate (down for compression, up for extension) with
-        the four lateral walls at the confining pressure, until |axial strain| = maxStrain."""
+        """The shear phase, until the strain measure reaches maxStrain.
+
+        * compression: the top wall moves down at the true strain rate ``strainRate``, the bottom wall
+          stands, the four lateral walls keep the confining pressure; ends at axial strain maxStrain;
+        * extension: the same with the top wall moving up.
+
+        A strongly interlocked sample may not follow the top wall in extension: the axial stress then
+        falls to about 0 and q/p to its tension-free limit 1.5 (see doc/experiments/triaxial.md).
+        """
         setFriction(self.mu, self.grainIds)
-        self.axialWall = 5  # (axis 2, side +1); index 4 is the bottom wall
-        self.axialSpeed = -self.strainRate if self.path == 'compression' else self.strainRate
+        # wall indices: 0 x-, 1 x+, 2 y-, 3 y+, 4 z- (bottom), 5 z+ (top)
+        self.driven = {5: self.strainRate if self.path == 'compression' else -self.strainRate}
+        self.standing = {4}
         self.recording = True
         self.records = []
         self._record(self.wallStresses())
@@ -259,10 +268,10 @@ class Triaxial(object):
         chunk = max(self.servoPeriod, int(0.02 / O.dt) // self.servoPeriod * self.servoPeriod)
         while True:
             O.run(chunk, True)
-            ez = abs(math.log(self.dimensions()[2] / self.L0[2]))
             row = self.analysis(last=True)
-            prog(ez / self.maxStrain, 'axial strain %.4f  q/p %.3f  eps_v %.4f' % (ez, row['eta'], row['epsV']))
-            if ez >= self.maxStrain:
+            e = abs(math.log(self.dimensions()[2] / self.L0[2]))
+            prog(e / self.maxStrain, 'axial strain %.4f  q/p %.3f  eps_v %.4f' % (e, row['eta'], row['epsV']))
+            if e >= self.maxStrain:
                 break
         self.recording = False
         prog(1, 'done', force=True)
@@ -289,7 +298,7 @@ class Triaxial(object):
         import numpy as np
         c = self.curves()
         if last:
-            return dict(eta=float(c['eta'][-1]), epsV=float(c['epsV'][-1]))
+            return dict(eta=float(c['eta'][-1]), epsV=float(c['epsV'][-1]), epsD=float(c['epsD'][-1]))
         eta, epsD, epsV = c['eta'], c['epsD'], c['epsV']
         k = int(np.argmax(eta))
         M = float(eta[k])
