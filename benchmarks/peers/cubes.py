@@ -329,7 +329,7 @@ def runYade(a, dt):
 def main():
     a = args()
     os.makedirs(a.out, exist_ok=True)
-    work = a.work
+    work = os.path.abspath(a.work)
     rows = []
     for dt in a.dts:
         base = dict(shape=a.shape, bodies=NX * NY * NZ, dt=dt, window='%d:%d' % (a.w0, a.w1), verletDist=a.verlet, gamma=a.gamma)
