@@ -113,6 +113,32 @@ def randomOri(r):
 
 
 # ---------------------------------------------------------------- 1. elastic box
+def elasticBoxScene(n, safety, L=1.0):
+    """n (a cube number) frictionless, undamped bodies with random orientations, velocities and
+    spins in a box of plates, no gravity; returns their ids."""
+    reset()
+    O.materials.append(FrictMat(density=1000, frictionAngle=0, label='m'))
+    for p in box(L):
+        O.bodies.append(p)
+    r = Lcg(11)
+    side = round(n**(1 / 3.0))
+    makers = (lambda c, q: spheropoly.cube(0.3, 0.05, center=c, orientation=q), lambda c, q: spheropoly.tetra(0.45, 0.05, center=c, orientation=q),
+              lambda c, q: spheropoly.rice(0.4, 0.08, center=c, orientation=q),
+              lambda c, q: spheropoly.box((0.4, 0.25, 0.1), 0.04, center=c, orientation=q))
+    ids = []
+    for i in range(side):
+        for j in range(side):
+            for k in range(side):
+                c = tuple(-L + (2 * L) * (x + 0.5) / side for x in (i, j, k))
+                b = makers[len(ids) % 4](c, randomOri(r))
+                b.state.vel = Vector3(r.sym(), r.sym(), r.sym()) * 2.0
+                b.state.angVel = Vector3(r.sym(), r.sym(), r.sym()) * 3.0
+                ids.append(O.bodies.append(b))
+    O.engines = spheropoly.engines(gravity=(0, 0, 0), kn=2e5, ks=0, mu=0)
+    O.dt = spheropoly.timeStep(safety=safety, contacts=8)
+    return ids
+
+
 def elasticBox(rows, short):
     """Frictionless, undamped bodies bouncing in a box of plates: energy drift against dt."""
     n = 8 if short else 27
@@ -120,28 +146,8 @@ def elasticBox(rows, short):
     safeties = (0.2, 0.1) if short else (0.4, 0.2, 0.1, 0.05)
     drifts = []
     for safety in safeties:
-        reset()
-        O.materials.append(FrictMat(density=1000, frictionAngle=0, label='m'))
+        ids = elasticBoxScene(n, safety)
         L = 1.0
-        for p in box(L):
-            O.bodies.append(p)
-        r = Lcg(11)
-        side = round(n**(1 / 3.0))
-        makers = (lambda c, q: spheropoly.cube(0.3, 0.05, center=c, orientation=q),
-                  lambda c, q: spheropoly.tetra(0.45, 0.05, center=c, orientation=q),
-                  lambda c, q: spheropoly.rice(0.4, 0.08, center=c, orientation=q),
-                  lambda c, q: spheropoly.box((0.4, 0.25, 0.1), 0.04, center=c, orientation=q))
-        ids = []
-        for i in range(side):
-            for j in range(side):
-                for k in range(side):
-                    c = tuple(-L + (2 * L) * (x + 0.5) / side for x in (i, j, k))
-                    b = makers[len(ids) % 4](c, randomOri(r))
-                    b.state.vel = Vector3(r.sym(), r.sym(), r.sym()) * 2.0
-                    b.state.angVel = Vector3(r.sym(), r.sym(), r.sym()) * 3.0
-                    ids.append(O.bodies.append(b))
-        O.engines = spheropoly.engines(gravity=(0, 0, 0), kn=2e5, ks=0, mu=0)
-        O.dt = spheropoly.timeStep(safety=safety, contacts=8)
         E0 = kinetic() + elastic()
         nSteps = int(duration / O.dt)
         chunk = max(1, nSteps // 200)
@@ -207,7 +213,12 @@ def impacts(rows, short):
             rows.append((tag, 'deep overlaps flagged', deepOverlaps(), '> 0 iff depth >= R',
                          (deepOverlaps() > 0) == (maxDepth >= R) or abs(maxDepth / R - 1) < 0.02, cmd))
             rows.append((tag, 'rebound speed / impact speed', v1 / (f * vR), '', True, cmd))
-            rows.append((tag, 'finite, not through the plate', int(allFinite() and not through), 1, allFinite() and not through, cmd))
+            if f * R <= R + Rp:
+                rows.append((tag, 'finite, not through the plate', int(allFinite() and not through), 1, allFinite() and not through, cmd))
+            else:
+                # The overlap would exceed R + Rp: the cores cross and the body may pass; it must be flagged.
+                rows.append((tag, 'finite; passed through the plate (cores crossed)', int(through), 'flagged by deepOverlaps',
+                             allFinite() and (not through or deepOverlaps() > 0), cmd))
 
 
 # ---------------------------------------------------------------- 3. degenerate geometry
@@ -317,23 +328,23 @@ def pile(rows, short):
     cmd = 'build/bin/yade -j1 -n -x stress/run.py%s --only pile' % (' --short' if short else '')
     reset()
     O.materials.append(FrictMat(density=1000, frictionAngle=math.atan(0.5)))
-    L = 0.6
+    n = 3 if short else 4
+    L = 0.2 * n
     for k, p in enumerate(box(L)):
         if k != 5:  # no top plate
             O.bodies.append(p)
     r = Lcg(3)
     ids = []
-    n = 3 if short else 4
     for i in range(n):
         for j in range(n):
             for k in range(n):
-                c = (-L + 2 * L * (i + 0.5) / n, -L + 2 * L * (j + 0.5) / n, -L + 0.35 * (k + 0.5))
+                c = (-L + 2 * L * (i + 0.5) / n, -L + 2 * L * (j + 0.5) / n, -L + 0.45 * (k + 0.5))
                 b = (spheropoly.cube(0.2, 0.03, center=c, orientation=randomOri(r)) if (i + j + k) % 2 else spheropoly.tetra(
                     0.3, 0.03, center=c, orientation=randomOri(r)))
                 ids.append(O.bodies.append(b))
     lidMat = FrictMat(density=2000, frictionAngle=math.atan(0.5))
     O.materials.append(lidMat)
-    lid = O.bodies.append(spheropoly.box((2 * L - 0.1, 2 * L - 0.1, 0.1), 0.02, center=(0, 0, -L + 0.35 * n + 0.2), material=lidMat))
+    lid = O.bodies.append(spheropoly.box((2 * L - 0.1, 2 * L - 0.1, 0.1), 0.02, center=(0, 0, -L + 0.45 * n + 0.2), material=lidMat))
     O.bodies[lid].state.blockedDOFs = 'xyXYZ'
     ids.append(lid)
     O.engines = spheropoly.engines(gravity=(0, 0, -9.81), kn=2e5, en=0.3, damping=0.2)

@@ -112,6 +112,25 @@ class TestRegressions(unittest.TestCase):
         O.step()
         self.assertEqual(sum(f.deepOverlaps for f in stress.ig2s()), 0)
 
+    @unittest.expectedFailure
+    def test_no_deep_contact_born_in_elastic_box(self):
+        """Full elastic box (27 bodies, safety 0.2): at step 783 two flat boxes (ids 9 and 21,
+        (0.4, 0.25, 0.1), R 0.04) in one edge-edge contact (keys edge 1 / edge 2, depth 0.024 =
+        0.6 R) gain a second contact, face 0 of body 9 / vertex 2 of body 21, born at depth 0.0224:
+        its spring energy 0.5 kn d^2 appears from nothing and the total energy jumps by 3.4 % of E0
+        in one step. Such jumps, not the integrator, make the 27-body box gain 20-47 % of its
+        energy whatever the time step (stress/results/stress.csv). Code outside this test's owner
+        (kernel FeatureContacts / SpheroPolyGeom); expected to fail until contacts appear at zero
+        depth or hand over continuously."""
+        stress.elasticBoxScene(27, 0.2)
+        E0 = stress.kinetic() + stress.elastic()
+        for _ in range(782):
+            O.step()
+        before = stress.kinetic() + stress.elastic()
+        O.step()
+        after = stress.kinetic() + stress.elastic()
+        self.assertLess(abs(after - before) / E0, 0.005)
+
     def test_energy_of_fixed_pairs_not_counted(self):
         """The suite's own energy must ignore fixed-fixed pairs (it counted them at first)."""
         reset()
