@@ -53,6 +53,9 @@ def args():
     ap.add_argument('--stability', default='', help='comma-separated extra time steps run for stability (and timed)')
     ap.add_argument('--shape', default='cube', choices=('cube', 'tetra'))
     ap.add_argument('--verlet', type=float, default=0.2)
+    ap.add_argument('--lmp-skin', type=float, default=None,
+                    help="LAMMPS's neighbor skin (default: --verlet). Its list cutoff is the two cores' enclosing radii plus the skin, "
+                    "so the skin must also cover the rounding, 2R = 0.5, to list every pair in contact (its examples use 0.5)")
     ap.add_argument('--gamma', type=float, default=20.0, help='normal viscous damping per feature contact (c_n, gammaN)')
     ap.add_argument('--lmp', default='/usr/bin/lmp')
     ap.add_argument('--skip-lammps', action='store_true')
@@ -63,6 +66,8 @@ def args():
     if not 0 <= w0 < w1:
         raise ValueError('--window must be START:END with 0 <= START < END (got %r)' % a.window)
     a.w0, a.w1 = w0, w1
+    if a.lmp_skin is None:
+        a.lmp_skin = a.verlet
     a.dts = [a.dt] + [float(s) for s in a.stability.split(',') if s.strip() and float(s) != a.dt]
     return a
 
@@ -246,7 +251,7 @@ def runLammps(a, dt, work):
     yadeOri = lammpsData(a, data)
     inp = os.path.join(work, 'in.bodies')
     with open(inp, 'w') as f:
-        f.write(LAMMPS_INPUT.format(data=data, gamma=a.gamma, kn=KN, cutInner=2 * RADIUS, skin=a.verlet, dt=dt, work=work, w0=a.w0,
+        f.write(LAMMPS_INPUT.format(data=data, gamma=a.gamma, kn=KN, cutInner=2 * RADIUS, skin=a.lmp_skin, dt=dt, work=work, w0=a.w0,
                                     nwin=a.w1 - a.w0))
     t0 = time.perf_counter()
     p = subprocess.run([a.lmp, '-in', inp, '-log', os.path.join(work, 'log.lammps'), '-screen', 'none'], cwd=work,
@@ -277,6 +282,9 @@ def runLammps(a, dt, work):
         res['loopSeconds'] = float(m.group(1))
         res['steps'] = int(m.group(3))
         res['secondsPerStep'] = res['loopSeconds'] / res['steps']
+    m = re.search(r'([0-9.]+)% CPU use', win)
+    if m:
+        res['cpuPercent'] = float(m.group(1))
     m = re.search(r'Pair\s*\|[^|]*\|[^|]*\|\s*([0-9.eE+-]+)\s*\|', win)
     if m:
         res['pairSeconds'] = float(m.group(1))
@@ -315,13 +323,14 @@ def runYade(a, dt):
     buildYade(a, dt)
     O.run(a.w0, True)
     c0 = contacts()
-    t0 = time.perf_counter()
+    t0, p0 = time.perf_counter(), time.process_time()
     O.run(a.w1 - a.w0, True)
     sec = time.perf_counter() - t0
+    cpu = time.process_time() - p0
     c1 = contacts()
     n, bad = yadeStable()
     zs = [b.state.pos[2] for b in O.bodies if b is not None and b.dynamic]
-    return dict(code='yade', steps=a.w1 - a.w0, secondsPerStep=sec / (a.w1 - a.w0), contactsStart=c0, contactsEnd=c1,
+    return dict(code='yade', steps=a.w1 - a.w0, secondsPerStep=sec / (a.w1 - a.w0), cpuPercent=100 * cpu / sec, contactsStart=c0, contactsEnd=c1,
                 contacts=0.5 * (c0 + c1), interactions=sum(1 for i in O.interactions if i.isReal), bodies=n, badBodies=bad,
                 zmin=min(zs), zmax=max(zs), stable=(bad == 0), deepOverlaps=sum(f.deepOverlaps for f in O.engines[2].geomDispatcher.functors))
 
@@ -332,7 +341,7 @@ def main():
     work = os.path.abspath(a.work)
     rows = []
     for dt in a.dts:
-        base = dict(shape=a.shape, bodies=NX * NY * NZ, dt=dt, window='%d:%d' % (a.w0, a.w1), verletDist=a.verlet, gamma=a.gamma)
+        base = dict(shape=a.shape, bodies=NX * NY * NZ, dt=dt, window='%d:%d' % (a.w0, a.w1), verletDist=a.verlet, lammpsSkin=a.lmp_skin, gamma=a.gamma)
         if not a.skip_lammps:
             lm, confs = runLammps(a, dt, os.path.join(work, '%s_dt%g' % (a.shape, dt)))
             if len(confs) == 2 and lm['stable']:
@@ -364,12 +373,12 @@ def main():
                    if r['code'] == 'yade' and 'ratioLammpsPerStep' in r else ''))
             sys.stdout.flush()
     stamp = time.strftime('%Y-%m-%d')
-    name = 'peers_%ss_%s_w%d-%d' % (a.shape, stamp, a.w0, a.w1)
+    name = 'peers_%ss_%s_w%d-%d' % (a.shape, stamp, a.w0, a.w1) + ('_skin%g' % a.lmp_skin if a.lmp_skin != a.verlet else '')
     with open(os.path.join(a.out, name + '.json'), 'w') as f:
         json.dump(dict(date=stamp, command=' '.join(sys.argv), threads=os.environ.get('OMP_NUM_THREADS', ''), rows=rows), f, indent=1)
-    keys = ['code', 'shape', 'bodies', 'dt', 'window', 'verletDist', 'gamma', 'steps', 'secondsPerStep', 'contacts', 'secondsPerContactStep',
+    keys = ['code', 'shape', 'bodies', 'dt', 'window', 'verletDist', 'lammpsSkin', 'gamma', 'steps', 'secondsPerStep', 'contacts', 'secondsPerContactStep',
             'ratioLammpsPerStep', 'ratioLammpsPerContact', 'stable', 'atomsMin', 'firstLossStep', 'badBodies', 'zmin', 'zmax', 'neighborPairs',
-            'pairSeconds', 'deepOverlaps']
+            'pairSeconds', 'cpuPercent', 'deepOverlaps']
     with open(os.path.join(a.out, name + '.csv'), 'w') as f:
         f.write(','.join(keys) + '\n')
         for r in rows:
