@@ -60,7 +60,8 @@ bool Ig2_SpheroPoly_Base::collide(
         const Vector3r&         pos2,
         const Quaternionr&      ori2,
         SpheroPolyGeom&         g,
-        bool                    force)
+        bool                    force,
+        bool                    countDeep)
 {
 	// Bounding-sphere rejection before any feature test.
 	const Real reach = A.radius + B.radius;
@@ -102,7 +103,7 @@ bool Ig2_SpheroPoly_Base::collide(
 		g.keys.push_back(key);
 		if (c.depth >= deepFrom || c.coreContact) ++g.deepContacts;
 	}
-	reportDeep(g);
+	if (countDeep) reportDeep(g);
 	return force || !g.depths.empty();
 }
 
@@ -118,6 +119,10 @@ void Ig2_SpheroPoly_Base::reportDeep(const SpheroPolyGeom& g)
 }
 
 namespace {
+	// Neither body can move under forces: their overlap cannot grow by integration, so it is no
+	// time-step warning (two fixed plates of a container may well overlap by design).
+	bool bothFixed(const State& a, const State& b) { return a.blockedDOFs == State::DOF_ALL && b.blockedDOFs == State::DOF_ALL; }
+
 	SpheroPolyGeom& geomOf(const shared_ptr<Interaction>& I)
 	{
 		if (!I->geom) I->geom = shared_ptr<IGeom>(new SpheroPolyGeom);
@@ -138,7 +143,7 @@ bool Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom::go(
 	const auto& B = static_cast<const SpheroPoly&>(*s2).poly();
 	const Vector3r pos2 = state2.pos + shift2;
 	if (!I->geom && (pos2 - state1.pos).norm() > A.boundingRadius + B.boundingRadius + A.radius + B.radius) return force;
-	return collide(A, B, state1.pos, state1.ori, pos2, state2.ori, geomOf(I), force || I->isReal()); // a real interaction is ended by the Law2
+	return collide(A, B, state1.pos, state1.ori, pos2, state2.ori, geomOf(I), force || I->isReal(), !bothFixed(state1, state2)); // a real interaction is ended by the Law2
 }
 
 bool Ig2_Sphere_SpheroPoly_SpheroPolyGeom::go(
@@ -159,7 +164,7 @@ bool Ig2_Sphere_SpheroPoly_SpheroPolyGeom::go(
 		g.proxy       = std::make_shared<const SpheroPoly::Core>(SpheroPoly::Core::build({ Vector3r::Zero() }, {}, {}, r));
 		g.proxyRadius = r;
 	}
-	return collide(*g.proxy, B, state1.pos, state1.ori, pos2, state2.ori, g, force || I->isReal()); // a real interaction is ended by the Law2
+	return collide(*g.proxy, B, state1.pos, state1.ori, pos2, state2.ori, g, force || I->isReal(), !bothFixed(state1, state2)); // a real interaction is ended by the Law2
 }
 
 bool Ig2_Wall_SpheroPoly_SpheroPolyGeom::go(
@@ -198,7 +203,7 @@ bool Ig2_Wall_SpheroPoly_SpheroPolyGeom::go(
 		g.keys.push_back(Vector2i(int(spheropoly::FeatureId::pack(spheropoly::FeatureType::Face, 0)), int(spheropoly::FeatureId::pack(spheropoly::FeatureType::Vertex, v))));
 		if (depth >= B.radius) ++g.deepContacts;
 	}
-	reportDeep(g);
+	if (!bothFixed(state1, state2)) reportDeep(g);
 	return force || !g.depths.empty() || I->isReal(); // a real interaction is ended by the Law2
 }
 
@@ -219,7 +224,7 @@ bool Ig2_Facet_SpheroPoly_SpheroPolyGeom::go(
 		std::vector<Vector3r> v(f.vertices.begin(), f.vertices.end());
 		g.proxy = std::make_shared<const SpheroPoly::Core>(SpheroPoly::Core::build(v, {}, { { 0, 1, 2 } }, 0, /*allowZeroRadius=*/true));
 	}
-	return collide(*g.proxy, B, state1.pos, state1.ori, pos2, state2.ori, g, force || I->isReal()); // a real interaction is ended by the Law2
+	return collide(*g.proxy, B, state1.pos, state1.ori, pos2, state2.ori, g, force || I->isReal(), !bothFixed(state1, state2)); // a real interaction is ended by the Law2
 }
 
 } // namespace yade

@@ -90,7 +90,8 @@ protected:
 	        const Vector3r&         pos2,
 	        const Quaternionr&      ori2,
 	        SpheroPolyGeom&         g,
-	        bool                    force);
+	        bool                    force,
+	        bool                    countDeep);
 	// Count this step's deep contacts of g; warn once per functor.
 	void reportDeep(const SpheroPolyGeom& g);
 

@@ -93,13 +93,11 @@ class TestShortStress(unittest.TestCase):
 class TestRegressions(unittest.TestCase):
     """Failures the stress suite found."""
 
-    @unittest.expectedFailure
     def test_fixed_pair_counts_no_deep_overlap(self):
         """Two fixed plates whose cores cross (the first box of plates in stress/run.py) get an
-        interaction from YADE's collider (it pairs fixed bodies too); Ig2 then computes their
-        contacts every step, counts them in deepOverlaps and logs 'the cores may pass through each
-        other; reduce O.dt', although neither body can move and O.dt is irrelevant to them. Code outside this test's owner
-        (SpheroPolyGeom.cpp); expected to fail until the Ig2 skips or does not count such pairs."""
+        interaction from YADE's collider (it pairs fixed bodies too); the Ig2 counted their contacts
+        in deepOverlaps and logged 'reduce O.dt', although neither body can move. Fixed: pairs of
+        fixed bodies are not counted."""
         reset()
         O.materials.append(FrictMat(density=1000))
         # Two fixed plates whose cores cross (depth = R1 + R2), as the first box of stress/run.py had.
