@@ -21,25 +21,14 @@ from yade.wrapper import Body, SpheroPoly
 from yade.minieigenHP import Vector3, Quaternion, Matrix3
 from yade import utils
 
+from .checks import number, positive
+
 _IDENTITY = Quaternion.Identity
 _shapeCache = {}
 
 
-def _finite(x, name):
-    try:
-        v = float(x)
-    except (TypeError, ValueError):
-        raise TypeError('%s must be a number (got %r)' % (name, x))
-    if not math.isfinite(v):
-        raise ValueError('%s must be finite (got %r)' % (name, x))
-    return v
-
-
-def _positive(x, name):
-    v = _finite(x, name)
-    if not v > 0:
-        raise ValueError('%s must be > 0 (got %r)' % (name, x))
-    return v
+_finite = number
+_positive = positive
 
 
 def _vector(x, name):

@@ -18,51 +18,8 @@ O = Omega()
 
 
 # ---------------------------------------------------------------- parameter checks
-def number(x, name):
-    """``x`` as a finite float; TypeError if it is not a number, ValueError if not finite."""
-    if isinstance(x, bool):
-        raise TypeError('%s must be a number (got %r)' % (name, x))
-    try:
-        v = float(x)
-    except (TypeError, ValueError):
-        raise TypeError('%s must be a number (got %r)' % (name, x))
-    if not math.isfinite(v):
-        raise ValueError('%s must be finite (got %r)' % (name, x))
-    return v
+from ..checks import number, positive, nonNegative, inRange, count  # noqa: F401 (re-exported)
 
-
-def positive(x, name):
-    """``x`` as a float > 0, else ValueError naming ``name``."""
-    v = number(x, name)
-    if not v > 0:
-        raise ValueError('%s must be > 0 (got %r)' % (name, x))
-    return v
-
-
-def nonNegative(x, name):
-    """``x`` as a float >= 0, else ValueError naming ``name``."""
-    v = number(x, name)
-    if v < 0:
-        raise ValueError('%s must be >= 0 (got %r)' % (name, x))
-    return v
-
-
-def inRange(x, name, lo, hi, loOpen=False, hiOpen=False):
-    """``x`` as a float in [lo, hi] (open ends as asked), else ValueError naming ``name``."""
-    v = number(x, name)
-    if (v < lo or (loOpen and v == lo)) or (v > hi or (hiOpen and v == hi)):
-        raise ValueError('%s must be in %s%g, %g%s (got %r)' % (name, '(' if loOpen else '[', lo, hi, ')' if hiOpen else ']', x))
-    return v
-
-
-def count(x, name, minimum=1):
-    """``x`` as an int >= ``minimum``, else ValueError (TypeError if not an integer)."""
-    if isinstance(x, bool) or not (isinstance(x, int) or (isinstance(x, float) and x.is_integer())):
-        raise TypeError('%s must be an integer (got %r)' % (name, x))
-    v = int(x)
-    if v < minimum:
-        raise ValueError('%s must be >= %d (got %r)' % (name, minimum, x))
-    return v
 
 
 def choice(x, name, options):
@@ -299,15 +256,3 @@ def atDesign(body, points):
     body.state.pos = vec(points[0]) - body.shape.vertices[0]
     body.state.refPos = body.state.pos
     return body
-
-
-def quietSeparation():
-    """Silence InteractionLoop's warning "IGeomFunctor returned false on existing interaction!",
-    which the SpheroPoly-SpheroPoly Ig2 of this build triggers each time two grains separate (the
-    interaction is erased as it should be; only the log line is noise). Other InteractionLoop
-    errors still show."""
-    try:
-        from yade import log
-        log.setLevel('InteractionLoop', log.ERROR)
-    except (ImportError, AttributeError, RuntimeError):
-        pass

@@ -106,7 +106,6 @@ class Hopper(object):
         """Reset the scene; add the hopper, the container, the closing plate and the grains on a grid
         above the hopper (random orientations, no overlap); set engines and time step."""
         O.reset()
-        common.quietSeparation()
         self.history, self.fillLog = [], []
         mat = FrictMat(density=self.density, frictionAngle=math.atan(self.mu), label='grain')
         O.materials.append(mat)

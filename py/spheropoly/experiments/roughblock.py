@@ -113,7 +113,6 @@ class RoughBlock(object):
         """Reset the scene; the fixed base (asperities up) and the block (asperities down) just out of
         contact above it; engines with the spring callback; time step ``dt``."""
         O.reset()
-        common.quietSeparation()
         self.records = []
         mat = FrictMat(density=1.0, frictionAngle=math.atan(self.mu), label='rough')
         O.materials.append(mat)

@@ -100,7 +100,6 @@ class Triaxial(object):
         """Reset the scene; grains on a loose grid with random orientations, six wall plates
         around it; engines, servo and time step."""
         O.reset()
-        common.quietSeparation()
         self.records = []
         # grains get the friction of the phase; the walls are frictionless (lubricated platens), so
         # that they carry normal stress only: mu comes from the materials, tan(min(phi1, phi2))
