@@ -271,6 +271,7 @@ def runLammps(a, dt, work):
     res['atomsMin'] = min((t[1] for t in thermo), default=None)
     res['atomsEnd'] = thermo[-1][1] if thermo else None
     res['lastStep'] = thermo[-1][0] if thermo else None
+    res['kineticEnd'] = thermo[-1][2] if thermo else None  # translational (thermo ke, norm no)
     res['finite'] = all(all(math.isfinite(x) for x in t[2:]) for t in thermo)
     res['zmin'] = min((t[4] for t in thermo), default=None)
     res['zmax'] = max((t[5] for t in thermo), default=None)
@@ -330,8 +331,9 @@ def runYade(a, dt):
     c1 = contacts()
     n, bad = yadeStable()
     zs = [b.state.pos[2] for b in O.bodies if b is not None and b.dynamic]
+    ke = sum(0.5 * b.state.mass * b.state.vel.squaredNorm() for b in O.bodies if b is not None and b.dynamic)
     return dict(code='yade', steps=a.w1 - a.w0, secondsPerStep=sec / (a.w1 - a.w0), cpuPercent=100 * cpu / sec, contactsStart=c0, contactsEnd=c1,
-                contacts=0.5 * (c0 + c1), interactions=sum(1 for i in O.interactions if i.isReal), bodies=n, badBodies=bad,
+                contacts=0.5 * (c0 + c1), kineticEnd=ke, interactions=sum(1 for i in O.interactions if i.isReal), bodies=n, badBodies=bad,
                 zmin=min(zs), zmax=max(zs), stable=(bad == 0), deepOverlaps=sum(f.deepOverlaps for f in O.engines[2].geomDispatcher.functors))
 
 
@@ -377,7 +379,7 @@ def main():
     with open(os.path.join(a.out, name + '.json'), 'w') as f:
         json.dump(dict(date=stamp, command=' '.join(sys.argv), threads=os.environ.get('OMP_NUM_THREADS', ''), rows=rows), f, indent=1)
     keys = ['code', 'shape', 'bodies', 'dt', 'window', 'verletDist', 'lammpsSkin', 'gamma', 'steps', 'secondsPerStep', 'contacts', 'secondsPerContactStep',
-            'ratioLammpsPerStep', 'ratioLammpsPerContact', 'stable', 'atomsMin', 'firstLossStep', 'badBodies', 'zmin', 'zmax', 'neighborPairs',
+            'ratioLammpsPerStep', 'ratioLammpsPerContact', 'stable', 'atomsMin', 'firstLossStep', 'badBodies', 'zmin', 'zmax', 'kineticEnd', 'neighborPairs',
             'pairSeconds', 'cpuPercent', 'deepOverlaps']
     with open(os.path.join(a.out, name + '.csv'), 'w') as f:
         f.write(','.join(keys) + '\n')
