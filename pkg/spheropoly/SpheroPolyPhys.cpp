@@ -8,8 +8,6 @@
 #include <pkg/common/Sphere.hpp>
 #include <pkg/spheropoly/SpheroPoly.hpp>
 
-#include <map>
-#include <mutex>
 
 namespace yade {
 
@@ -17,56 +15,26 @@ YADE_PLUGIN((SpheroPolyPhys)(Ip2_FrictMat_FrictMat_SpheroPolyPhys));
 
 SpheroPolyPhys::~SpheroPolyPhys() { }
 
-namespace {
-	// The last valid parameters of each Ip2 (by address), so that an invalid assignment from
-	// Python leaves the functor as it was. An entry is trusted only if it differs from the
-	// functor in at most the one attribute just assigned (an address can be reused).
-	struct Ip2Params {
-		Real v[6];
-	};
-	std::mutex                          ip2Mutex;
-	std::map<const void*, Ip2Params>    ip2Valid;
-	bool                                same(Real a, Real b) { return a == b || (math::isnan(a) && math::isnan(b)); }
-}
-
 void Ip2_FrictMat_FrictMat_SpheroPolyPhys::postLoad(Ip2_FrictMat_FrictMat_SpheroPolyPhys&)
 {
-	Real* const attrs[6]    = { &kn, &ks, &mu, &en, &gammaN, &gammaT };
-	const Real  defaults[6] = { NaN, NaN, NaN, NaN, NaN, 0 };
-	const bool  ok[6]       = { math::isnan(kn) || (kn > 0 && math::isfinite(kn)),       math::isnan(ks) || (ks >= 0 && math::isfinite(ks)),
-                                    math::isnan(mu) || (mu >= 0 && math::isfinite(mu)),       math::isnan(en) || (en > 0 && en <= 1),
-                                    math::isnan(gammaN) || (gammaN >= 0 && math::isfinite(gammaN)), gammaT >= 0 && math::isfinite(gammaT) };
+	Real* const attrs[6] = { &kn, &ks, &mu, &en, &gammaN, &gammaT };
+	const bool  ok[6]    = { math::isnan(kn) || (kn > 0 && math::isfinite(kn)),       math::isnan(ks) || (ks >= 0 && math::isfinite(ks)),
+                                 math::isnan(mu) || (mu >= 0 && math::isfinite(mu)),       math::isnan(en) || (en > 0 && en <= 1),
+                                 math::isnan(gammaN) || (gammaN >= 0 && math::isfinite(gammaN)), gammaT >= 0 && math::isfinite(gammaT) };
 	const char* what[6] = { "kn must be finite and > 0 (or NaN)", "ks must be finite and >= 0 (or NaN)", "mu must be finite and >= 0 (or NaN)",
 		                "en (restitution) must be in (0, 1] (or NaN)", "gammaN must be finite and >= 0 (or NaN)", "gammaT must be finite and >= 0" };
 	std::string bad;
-	bool        failed[6];
-	for (int i = 0; i < 6; ++i) {
-		failed[i] = !ok[i];
-		if (failed[i] && bad.empty()) bad = what[i];
-	}
-	if (bad.empty() && !math::isnan(en) && !math::isnan(gammaN)) {
-		bad       = "give en or gammaN, not both";
-		failed[3] = true;
-	}
-	std::lock_guard<std::mutex> lock(ip2Mutex);
+	for (int i = 0; i < 6 && bad.empty(); ++i)
+		if (!ok[i]) bad = what[i];
+	if (bad.empty() && !math::isnan(en) && !math::isnan(gammaN)) bad = "give en or gammaN, not both";
 	if (bad.empty()) {
-		Ip2Params p;
 		for (int i = 0; i < 6; ++i)
-			p.v[i] = *attrs[i];
-		ip2Valid[this] = p;
+			lastValid[i] = *attrs[i];
 		return;
 	}
-	const auto it     = ip2Valid.find(this);
-	int        differ = 7;
-	if (it != ip2Valid.end()) {
-		differ = 0;
-		for (int i = 0; i < 6; ++i)
-			differ += !same(it->second.v[i], *attrs[i]);
-	}
+	// Leave the functor as it was: every parameter back to its last valid value.
 	for (int i = 0; i < 6; ++i)
-		if (differ <= 1) *attrs[i] = it->second.v[i];
-		else if (failed[i])
-			*attrs[i] = defaults[i]; // never validated before: the failing attribute had its default
+		*attrs[i] = lastValid[i];
 	throw std::invalid_argument("Ip2_FrictMat_FrictMat_SpheroPolyPhys: " + bad);
 }
 

@@ -35,6 +35,9 @@ class Ip2_FrictMat_FrictMat_SpheroPolyPhys : public IPhysFunctor {
 public:
 	void go(const shared_ptr<Material>& m1, const shared_ptr<Material>& m2, const shared_ptr<Interaction>& I) override;
 	void postLoad(Ip2_FrictMat_FrictMat_SpheroPolyPhys&);
+	// The last valid (kn, ks, mu, en, gammaN, gammaT): an invalid assignment from Python restores
+	// them, so the functor stays as it was. Starts at the defaults.
+	Real lastValid[6] = { NaN, NaN, NaN, NaN, NaN, 0 };
 	FUNCTOR2D(FrictMat, FrictMat);
 	// clang-format off
 	YADE_CLASS_BASE_DOC_ATTRS(Ip2_FrictMat_FrictMat_SpheroPolyPhys,IPhysFunctor,
