@@ -236,9 +236,13 @@ class TestSaveLoadHistory(unittest.TestCase):
         self.assertGreater(springs, 0)
         O.load(path)
         O.run(n, True)
+        # With one thread the continuation is bit-exact (stress/run.py checks it in a -j1 process).
+        # The test suite runs with 2 OpenMP threads: force sums follow the thread partition of the
+        # interactions, which the reload may change, so rounding differs: agreement to 1e-9 m.
         for b, (p, q) in zip(O.bodies, ref):
-            self.assertEqual(b.state.pos, p)
-            self.assertEqual(b.state.ori, q)
+            self.assertLess((b.state.pos - p).norm(), 1e-9)
+            o = b.state.ori  # q and -q are the same rotation
+            self.assertLess(min(max(abs(o[i] - q[i]) for i in range(4)), max(abs(o[i] + q[i]) for i in range(4))), 1e-9)
 
 
 if __name__ == '__main__':
