@@ -63,7 +63,9 @@ def elastic():
     e = 0.0
     for i in O.interactions:
         if i.isReal and isinstance(i.phys, SpheroPolyPhys) and (O.bodies[i.id1].dynamic or O.bodies[i.id2].dynamic):
-            e += 0.5 * i.phys.kn * sum(d * d for d in i.geom.depths)
+            # Each normal spring acts on the depth minus its offset (a contact born deep).
+            offs = list(i.phys.depthOffsets)
+            e += 0.5 * i.phys.kn * sum((d - (offs[k] if k < len(offs) else 0.0))**2 for k, d in enumerate(i.geom.depths))
             if i.phys.ks > 0:
                 e += 0.5 * i.phys.ks * sum(s.squaredNorm() for s in i.phys.springs)
     return e

@@ -32,7 +32,15 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 	const Vector3r  shiftVel = scene->isPeriodic ? scene->cell->intrShiftVel(I->cellDist) : Vector3r::Zero();
 	const Vector3r  x1 = s1.pos, x2 = s2.pos + shift2;
 	const int       n  = g.size();
-	if (n == 0) return false; // every contact of the pair has separated: YADE erases the interaction
+	if (n == 0) { // every contact of the pair has separated: YADE erases the interaction
+		if (scene->trackEnergy) {
+			Real switched = 0;
+			for (std::size_t j = 0; j < ph.springDepths.size() && j < ph.depthOffsets.size(); ++j)
+				if (ph.springDepths[j] > ph.depthOffsets[j]) switched += 0.5 * ph.kn * math::pow(ph.springDepths[j] - ph.depthOffsets[j], 2);
+			if (switched > 0) scene->energy->add(switched, "contactSwitch", contactSwitchIx, /*reset*/ false);
+		}
+		return false;
+	}
 
 	// ---- match this step's contacts to last step's springs ----
 	std::vector<Vector3r> xi(n, Vector3r::Zero()), nOld(g.normals);
@@ -69,10 +77,15 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 			xi[i]   = ph.springs[from[i]];
 			nOld[i] = ph.springNormals[from[i]];
 		}
+	// Depth and offset of last step's contact j (0 when unknown: a stale spring, or a state saved
+	// before these were kept).
+	const auto lastDepth  = [&ph](std::size_t j) { return j < ph.springDepths.size() ? ph.springDepths[j] : Real(0); };
+	const auto lastOffset = [&ph](std::size_t j) { return j < ph.depthOffsets.size() ? ph.depthOffsets[j] : Real(0); };
+	std::vector<Real> offsets(n, 0);
 
 	// ---- forces ----
 	const bool energy = scene->trackEnergy;
-	Real       elastic = 0, visc = 0, plast = 0;
+	Real       elastic = 0, visc = 0, plast = 0, switched = 0;
 	Vector3r   sumN = Vector3r::Zero(), sumS = Vector3r::Zero();
 	ph.forces.resize(n);
 	for (int i = 0; i < n; ++i) {
@@ -94,10 +107,25 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 		const Real     vn   = nn.dot(vRel);
 		const Vector3r vt   = vRel - vn * nn;
 		s += vt * dt;
-		Real fn = ph.kn * d - ph.gammaN * vn;
+		// Normal spring on the effective depth d - offset (see offsetDeepBirths).
+		Real& off = offsets[i];
+		if (offsetDeepBirths) {
+			const bool continued = from[i] >= 0 && lastDepth(from[i]) > 0;
+			if (continued && !inherited[i]) off = lastOffset(from[i]); // the same contact
+			else if (continued) {
+				// Handed over from a vanished neighbour: keep its force, not more.
+				const Real before = lastDepth(from[i]) - lastOffset(from[i]);
+				off               = math::max(Real(0), d - before);
+				if (d < before) switched += 0.5 * ph.kn * (before * before - d * d);
+			} else // born: as deep as the approach explains at most
+				off = math::max(Real(0), d - birthTolerance * math::max(Real(0), -vn) * dt);
+			off = math::min(off, d);
+		}
+		const Real de = d - off;
+		Real       fn = ph.kn * de - ph.gammaN * vn;
 		if (!allowAttraction && fn < 0) fn = 0;
 		// Coulomb: |ks xi| <= mu kn delta.
-		const Real fsMax = ph.tangensOfFrictionAngle * ph.kn * d;
+		const Real fsMax = ph.tangensOfFrictionAngle * ph.kn * de;
 		Vector3r   fs    = -ph.ks * s;
 		if (fs.squaredNorm() > fsMax * fsMax) {
 			const Real     ratio = fsMax / fs.norm();
@@ -115,16 +143,23 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 		scene->forces.addTorque(b1->id, (c - x1).cross(-F));
 		scene->forces.addTorque(b2->id, (c - x2).cross(F));
 		if (energy) {
-			elastic += 0.5 * ph.kn * d * d + (ph.ks > 0 ? 0.5 * fs.squaredNorm() / ph.ks : 0);
+			elastic += 0.5 * ph.kn * de * de + (ph.ks > 0 ? 0.5 * fs.squaredNorm() / ph.ks : 0);
 			visc += (ph.gammaN * vn * vn + ph.gammaT * vt.squaredNorm()) * dt;
 		}
 	}
 	ph.normalForce = sumN;
 	ph.shearForce  = sumS;
 
+	// Contacts of last step that vanished with their normal spring still loaded: that potential
+	// leaves the system (a switch of the count-once set, or the last step of a separation).
+	if (energy)
+		for (std::size_t j = 0; j < ph.springKeys.size(); ++j)
+			if (!used[j] && lastDepth(j) > lastOffset(j)) switched += 0.5 * ph.kn * math::pow(lastDepth(j) - lastOffset(j), 2);
+
 	// ---- keep this step's springs (and, for the paper's behaviour, the stale ones) ----
 	std::vector<Vector3r> keepS(xi), keepN(g.normals), keepP(g.points);
 	std::vector<Vector2i> keepK(g.keys);
+	std::vector<Real>     keepD(g.depths), keepO(offsets);
 	if (!resetSprings)
 		for (std::size_t j = 0; j < ph.springKeys.size(); ++j)
 			if (!used[j]) {
@@ -132,16 +167,21 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 				keepN.push_back(ph.springNormals[j]);
 				keepP.push_back(ph.springPoints[j]);
 				keepK.push_back(ph.springKeys[j]);
+				keepD.push_back(0); // stale: touches again as a new contact
+				keepO.push_back(0);
 			}
 	ph.springs.swap(keepS);
 	ph.springNormals.swap(keepN);
 	ph.springPoints.swap(keepP);
 	ph.springKeys.swap(keepK);
+	ph.springDepths.swap(keepD);
+	ph.depthOffsets.swap(keepO);
 
 	if (energy) {
 		scene->energy->add(elastic, "elastPotential", elastPotentialIx, /*reset*/ true);
 		if (visc > 0) scene->energy->add(visc, "viscDamp", viscDampIx, /*reset*/ false);
 		if (plast > 0) scene->energy->add(plast, "plastDissip", plastDissipIx, /*reset*/ false);
+		if (switched > 0) scene->energy->add(switched, "contactSwitch", contactSwitchIx, /*reset*/ false);
 	}
 	return true;
 }

@@ -23,10 +23,18 @@ public:
 		"Springs follow their contact: by feature-pair key, and, when the key changes (a vertex moving from a face onto the neighbouring edge), by inheriting the spring of a vanished contact within "
 		":yref:`followRadius<Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.followRadius>` (rotated into the new tangent plane). "
 		"A contact that separates loses its spring (Cundall), unless :yref:`resetSprings<Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.resetSprings>` is False: the paper's code, whose springs are kept per feature pair and reused stale when it touches again.\n\n"
-		"With ``O.trackEnergy``: ``elastPotential`` ($\\sum k_n\\delta^2/2 + k_s\\xi^2/2$), ``viscDamp`` and ``plastDissip``.",
+		"A contact that appears at a finite depth with no predecessor (the count-once contact set switches between feature terms, which can happen at a non-zero depth) would create the energy $k_n\\delta^2/2$ from nothing; "
+		"with :yref:`offsetDeepBirths<Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.offsetDeepBirths>` its normal spring starts at zero force instead, acting on $\\delta-\\delta_0$ "
+		"(:yref:`SpheroPolyPhys.depthOffsets`), with $\\delta_0$ the part of the first depth that the approach speed does not explain and $\\delta_0$ lowered to $\\delta$ whenever the contact is shallower: a switch never adds energy "
+		"(contacts that vanish at a finite depth still remove theirs, so a frictionless box of bodies then loses energy instead of gaining it; off by default, see doc/contact-model.md).\n\n"
+		"With ``O.trackEnergy``: ``elastPotential`` ($\\sum k_n(\\delta-\\delta_0)^2/2 + k_s\\xi^2/2$), ``viscDamp``, ``plastDissip``, and ``contactSwitch``: the potential of contacts that vanished while loaded "
+		"(a switch of the contact set, or the last step of an ordinary separation, of order $k_n(v_n\\Delta t)^2$).",
 		((bool,resetSprings,true,,"Reset a spring when its contact separates (Cundall). False: keep springs of separated feature pairs and reuse them (the authors' code)."))
 		((Real,followRadius,0.5,,"A new contact inherits the spring of a vanished one whose point was within followRadius times the smaller spheroradius (and whose normal is within 60 degrees)."))
 		((bool,allowAttraction,false,,"Let the damped normal force become attractive (negative)."))
+		((bool,offsetDeepBirths,false,,"A contact born deeper than its approach explains starts at zero normal force (its depth offset, :yref:`SpheroPolyPhys.depthOffsets`): contact-set switches never create energy. False: the plain spring on $\\delta$."))
+		((Real,birthTolerance,2,,"A new contact's depth up to birthTolerance $\\times$ approach speed $\\times\\,\\Delta t$ is an ordinary first step of contact and gets no offset."))
+		((int,contactSwitchIx,-1,(Attr::hidden|Attr::noSave),"Index in O.energy"))
 		((int,elastPotentialIx,-1,(Attr::hidden|Attr::noSave),"Index in O.energy"))
 		((int,viscDampIx,-1,(Attr::hidden|Attr::noSave),"Index in O.energy"))
 		((int,plastDissipIx,-1,(Attr::hidden|Attr::noSave),"Index in O.energy"))

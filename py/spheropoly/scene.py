@@ -164,8 +164,12 @@ def checkTimeStep(dt=None):
 
 
 def contactsOf(interaction):
-    """The feature contacts of an interaction as a list of dicts (point, normal, depth, key, force)."""
+    """The feature contacts of an interaction as a list of dicts (point, normal, depth, key, force,
+    offset: the depth offset of a contact born deep, see Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.offsetDeepBirths)."""
     g, p = interaction.geom, interaction.phys
-    forces = p.forces if isinstance(p, SpheroPolyPhys) else [None] * len(g.depths)
-    return [dict(point=g.points[k], normal=g.normals[k], depth=g.depths[k], key=tuple(g.keys[k]), force=forces[k] if k < len(forces) else None)
+    phys = isinstance(p, SpheroPolyPhys)
+    forces = p.forces if phys else [None] * len(g.depths)
+    offsets = p.depthOffsets if phys else []
+    return [dict(point=g.points[k], normal=g.normals[k], depth=g.depths[k], key=tuple(g.keys[k]), force=forces[k] if k < len(forces) else None,
+                 offset=offsets[k] if k < len(offsets) else 0.0)
             for k in range(len(g.depths))]

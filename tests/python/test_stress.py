@@ -129,6 +129,30 @@ class TestRegressions(unittest.TestCase):
         after = stress.kinetic() + stress.elastic()
         self.assertLess(abs(after - before) / E0, 0.005)
 
+    def test_deep_birth_offset_adds_no_energy(self):
+        """The same scene with Law2.offsetDeepBirths: contacts born deep (the face-vertex one near
+        step 783 of the plain run) start at zero force (a positive depth offset), no step gains
+        more than 0.5 % of E0 where the plain run gains 3.4 % in one step, and O.energy's books
+        balance (kinetic + elastic + contactSwitch = E0 within 1 %)."""
+        stress.elasticBoxScene(27, 0.2)
+        law = [f for e in O.engines if hasattr(e, 'lawDispatcher') for f in e.lawDispatcher.functors][0]
+        law.offsetDeepBirths = True
+        O.trackEnergy = True
+        E0 = stress.kinetic() + stress.elastic()
+        E, worstJump, worstOffset = E0, 0.0, 0.0
+        for _ in range(1500):
+            O.step()
+            E1 = stress.kinetic() + stress.elastic()
+            worstJump, E = max(worstJump, E1 - E), E1
+            for i in O.interactions:
+                if i.isReal and len(i.phys.depthOffsets):
+                    worstOffset = max(worstOffset, max(i.phys.depthOffsets))
+        self.assertLess(worstJump, 0.005 * E0)
+        self.assertGreater(worstOffset, 0.004)  # a contact was born deep (5 % of R1 + R2) and offset
+        books = stress.kinetic() + O.energy['elastPotential'] + O.energy['contactSwitch']
+        self.assertLess(abs(books / E0 - 1), 0.01)
+        self.assertLess(E, 1.005 * E0)
+
     def test_energy_of_fixed_pairs_not_counted(self):
         """The suite's own energy must ignore fixed-fixed pairs (it counted them at first)."""
         reset()
