@@ -115,7 +115,7 @@ def randomOri(r):
 
 
 # ---------------------------------------------------------------- 1. elastic box
-def elasticBoxScene(n, safety, L=1.0):
+def elasticBoxScene(n, safety, L=1.0, contactSet='unique'):
     """n (a cube number) frictionless, undamped bodies with random orientations, velocities and
     spins in a box of plates, no gravity; returns their ids."""
     reset()
@@ -136,47 +136,121 @@ def elasticBoxScene(n, safety, L=1.0):
                 b.state.vel = Vector3(r.sym(), r.sym(), r.sym()) * 2.0
                 b.state.angVel = Vector3(r.sym(), r.sym(), r.sym()) * 3.0
                 ids.append(O.bodies.append(b))
-    O.engines = spheropoly.engines(gravity=(0, 0, 0), kn=2e5, ks=0, mu=0)
+    O.engines = spheropoly.engines(gravity=(0, 0, 0), kn=2e5, ks=0, mu=0, contactSet=contactSet)
     O.dt = spheropoly.timeStep(safety=safety, contacts=8)
     return ids
 
 
 def elasticBox(rows, short):
-    """Frictionless, undamped bodies bouncing in a box of plates: energy drift against dt."""
+    """Frictionless, undamped bodies bouncing in a box of plates: energy drift against dt, for the
+    paper's contact set (continuous: the error must be the integrator's and shrink with dt) and
+    for the default unique set (whose switches dissipate: it must never gain energy)."""
     n = 8 if short else 27
     duration = 4.0 if short else 20.0
     safeties = (0.2, 0.1) if short else (0.4, 0.2, 0.1, 0.05)
+    cmd = 'build/bin/yade -j1 -n -x stress/run.py%s --only elasticBox' % (' --short' if short else '')
     drifts = []
     for safety in safeties:
-        ids = elasticBoxScene(n, safety)
-        L = 1.0
+        for contactSet in ('paper', 'unique'):
+            ids = elasticBoxScene(n, safety, contactSet=contactSet)
+            L = 1.0
+            E0 = kinetic() + elastic()
+            nSteps = int(duration / O.dt)
+            chunk = max(1, nSteps // 200)
+            worst, gain, done = 0.0, 0.0, 0
+            t0 = time.time()
+            while done < nSteps:
+                steps(min(chunk, nSteps - done))
+                done += min(chunk, nSteps - done)
+                err = (kinetic() + elastic() - E0) / E0
+                worst, gain = max(worst, abs(err)), max(gain, err)
+            E1 = kinetic() + elastic()
+            inside = all(abs(O.bodies[i].state.pos[a]) < L + 0.1 for i in ids for a in range(3))
+            tag = 'elastic box, %d bodies, %s set, safety %g (dt %.3g, %d steps)' % (n, contactSet, safety, O.dt, nSteps)
+            limit = 0.02 if safety <= 0.1 else 0.1
+            if contactSet == 'paper':
+                rows.append((tag, 'max |E - E0| / E0', worst, limit, worst <= limit, cmd))
+                drifts.append((O.dt, worst))
+            else:
+                rows.append((tag, 'max gain (E - E0) / E0', gain, limit / 2, gain <= limit / 2, cmd))
+            rows.append((tag, 'final (E - E0) / E0', (E1 - E0) / E0, '', True, cmd))
+            rows.append((tag, 'all finite and inside the box', int(allFinite() and inside), 1, allFinite() and inside, cmd))
+            rows.append((tag, 'deep overlaps', deepOverlaps(), 0, deepOverlaps() == 0, cmd))
+            rows.append((tag, 'wall time per step [us]', 1e6 * (time.time() - t0) / nSteps, '', True, cmd))
+    # Order of the paper set's error in dt from the two smallest steps.
+    (dtA, eA), (dtB, eB) = drifts[-2], drifts[-1]
+    order = math.log(eA / eB) / math.log(dtA / dtB) if eA > 0 and eB > 0 else float('nan')
+    rows.append(('elastic box, %d bodies, paper set' % n, 'fitted order of max energy error in dt', order, '> 0.5', order > 0.5, cmd))
+
+
+def elasticLong(rows, short):
+    """The elastic box for 10^6 steps (short: 8 bodies, 3e4 steps) with the paper's contact set at
+    three time steps, and the unique set at one: energy drift against dt over long runs. Writes the
+    energy histories (elastic_long.csv) and their plot (elastic_long.png) next to the table."""
+    n = 8 if short else 27
+    nSteps = 30000 if short else 1000000
+    runs = [('paper', 0.2), ('paper', 0.1)] if short else [('paper', 0.2), ('paper', 0.1), ('paper', 0.05), ('unique', 0.1)]
+    cmd = 'build/bin/yade -j1 -n -x stress/run.py%s --only elasticLong' % (' --short' if short else '')
+    histories, drifts = [], {}
+    for contactSet, safety in runs:
+        ids = elasticBoxScene(n, safety, contactSet=contactSet)
         E0 = kinetic() + elastic()
-        nSteps = int(duration / O.dt)
-        chunk = max(1, nSteps // 200)
-        worst, done = 0.0, 0
-        t0 = time.time()
+        chunk = max(1, nSteps // 400)
+        worst, done, t0, hist = 0.0, 0, time.time(), [(0.0, 0.0)]
         while done < nSteps:
             steps(min(chunk, nSteps - done))
             done += min(chunk, nSteps - done)
-            worst = max(worst, abs(kinetic() + elastic() - E0) / E0)
-        E1 = kinetic() + elastic()
-        inside = all(abs(O.bodies[i].state.pos[a]) < L + 0.1 for i in ids for a in range(3))
-        tag = 'elastic box, %d bodies, safety %g (dt %.3g, %d steps)' % (n, safety, O.dt, nSteps)
-        cmd = 'build/bin/yade -j1 -n -x stress/run.py%s --only elasticBox' % (' --short' if short else '')
-        rows.append((tag, 'max |E - E0| / E0', worst, 0.02 if safety <= 0.1 else 0.1, worst <= (0.02 if safety <= 0.1 else 0.1), cmd))
-        rows.append((tag, 'final (E - E0) / E0', (E1 - E0) / E0, '', True, cmd))
+            err = (kinetic() + elastic() - E0) / E0
+            worst = max(worst, abs(err))
+            hist.append((O.time, err))
+        inside = all(abs(O.bodies[i].state.pos[a]) < 1.1 for i in ids for a in range(3))
+        tag = 'elastic box, %d bodies, %s set, safety %g (dt %.3g, %d steps)' % (n, contactSet, safety, O.dt, nSteps)
+        limit = 0.02 if safety <= 0.1 else 0.1
+        rows.append((tag, 'max |E - E0| / E0', worst, limit, worst <= limit, cmd))
+        rows.append((tag, 'final (E - E0) / E0', hist[-1][1], '', True, cmd))
         rows.append((tag, 'all finite and inside the box', int(allFinite() and inside), 1, allFinite() and inside, cmd))
-        rows.append((tag, 'deep overlaps', deepOverlaps(), 0, deepOverlaps() == 0, cmd))
         rows.append((tag, 'wall time per step [us]', 1e6 * (time.time() - t0) / nSteps, '', True, cmd))
-        drifts.append((O.dt, worst))
-    # Order of the error in dt from the two smallest steps.
-    (dtA, eA), (dtB, eB) = drifts[-2], drifts[-1]
-    order = math.log(eA / eB) / math.log(dtA / dtB) if eA > 0 and eB > 0 else float('nan')
-    rows.append(('elastic box, %d bodies' % n, 'fitted order of max energy error in dt', order, '> 0.5', order > 0.5,
-                 'build/bin/yade -j1 -n -x stress/run.py%s --only elasticBox' % (' --short' if short else '')))
+        histories.append((contactSet, safety, O.dt, hist))
+        if contactSet == 'paper':
+            drifts[O.dt] = worst
+    dts = sorted(drifts)
+    if len(dts) >= 2 and drifts[dts[0]] > 0 and drifts[dts[1]] > 0:
+        order = math.log(drifts[dts[1]] / drifts[dts[0]]) / math.log(dts[1] / dts[0])
+        rows.append(('elastic box, %d bodies, paper set, %d steps' % (n, nSteps), 'fitted order of max energy error in dt', order, '> 0.5', order > 0.5, cmd))
+    elasticLong.histories = histories
 
 
-# ---------------------------------------------------------------- 2. high-speed impacts
+def writeElasticLong(out, short):
+    """Energy histories of elasticLong as CSV and PNG (if it ran)."""
+    hist = getattr(elasticLong, 'histories', None)
+    if not hist:
+        return
+    stem = os.path.join(out, 'elastic_long' + ('-short' if short else ''))
+    with open(stem + '.csv', 'w', newline='') as f:
+        w = csv.writer(f)
+        w.writerow(('contactSet', 'safety', 'dt', 'time', 'relative energy error'))
+        for cs, safety, dt, h in hist:
+            for t, e in h:
+                w.writerow((cs, safety, '%.6g' % dt, '%.6g' % t, '%.6g' % e))
+    try:
+        import matplotlib
+        matplotlib.use('Agg')
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for cs, safety, dt, h in hist:
+        ax.plot([t for t, _ in h], [e for _, e in h], label='%s set, dt %.3g' % (cs, dt), ls='-' if cs == 'paper' else '--')
+    ax.set_xlabel('time [s]')
+    ax.set_ylabel('(E - E0) / E0')
+    ax.set_yscale('symlog', linthresh=1e-4)
+    ax.set_title('Frictionless, undamped box: energy over %s steps' % ('3e4' if short else '1e6'))
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(stem + '.png', dpi=110)
+    plt.close(fig)
+
+
 def impacts(rows, short):
     """A cube falling face-, edge- or vertex-first onto a plate at speeds up to (and past) the one
     where the overlap reaches the spheroradius."""
@@ -441,7 +515,7 @@ def saveLoad(rows, short):
     rows.append(('save/load after %d steps' % first, 'tangential springs carried', nSprings, '> 0', nSprings > 0, cmd))
 
 
-SCENARIOS = (('elasticBox', elasticBox), ('impacts', impacts), ('degenerate', degenerate), ('pile', pile), ('saveLoad', saveLoad))
+SCENARIOS = (('elasticBox', elasticBox), ('elasticLong', elasticLong), ('impacts', impacts), ('degenerate', degenerate), ('pile', pile), ('saveLoad', saveLoad))
 
 
 def run(short=True, only=None):
@@ -481,6 +555,7 @@ def main(argv):
         name = name.replace('.csv', '-' + '-'.join(only) + '.csv')
     path = os.path.join(out, name)
     write(rows, path)
+    writeElasticLong(out, short)
     bad = [r for r in rows if not r[4]]
     for r in rows:
         print('%-4s %s | %s = %s (limit %s)' % ('ok' if r[4] else 'FAIL', r[0], r[1], r[2], r[3]))

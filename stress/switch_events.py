@@ -3,9 +3,10 @@
 # by family (V vertex, E edge, F face; first letter body 1) and tagged "handover" when the same
 # body pair lost (or gained) a contact of about the same depth (within 10 %) in the same step.
 #
-#   build/bin/yade -j1 -n -x stress/switch_events.py [--steps=30000] [--set=unique|paper] [--offsets]
+#   build/bin/yade -j1 -n -x stress/switch_events.py [--steps=30000] [--set=unique|paper] [--offsets=on|off]
 #
-# Prints the energy change and a table; --offsets turns Law2.offsetDeepBirths on.
+# Prints the energy change and a table; --offsets sets Law2.offsetDeepBirths (default: off, as the
+# library's default).
 import collections
 import importlib.util
 import os
@@ -17,16 +18,16 @@ _spec = importlib.util.spec_from_file_location('stress_run', os.path.join(here, 
 stress = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(stress)
 
-args = dict(steps='30000', set='unique')
-offsets = False
+args = dict(steps='30000', set='unique', offsets='off')
 for a in sys.argv[1:]:
-    if a == '--offsets':
-        offsets = True
-    elif a.startswith('--') and '=' in a and a[2:].split('=')[0] in args:
+    if a.startswith('--') and '=' in a and a[2:].split('=')[0] in args:
         k, v = a[2:].split('=', 1)
         args[k] = v
     else:
-        raise SystemExit('switch_events.py: unknown argument %r (known: --steps=N, --set=unique|paper, --offsets)' % a)
+        raise SystemExit('switch_events.py: unknown argument %r (known: --steps=N, --set=unique|paper, --offsets=on|off)' % a)
+if args['offsets'] not in ('on', 'off') or args['set'] not in ('unique', 'paper'):
+    raise SystemExit('switch_events.py: --set must be unique or paper, --offsets on or off')
+offsets = args['offsets'] == 'on'
 
 stress.elasticBoxScene(27, 0.2)
 for e in O.engines:

@@ -109,16 +109,20 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 		s += vt * dt;
 		// Normal spring on the effective depth d - offset (see offsetDeepBirths).
 		Real& off = offsets[i];
-		if (offsetDeepBirths) {
+		// A pair's first contacts (a new interaction: bodies that met, or were created overlapping)
+		// are not switches: they push from their first depth, as in YADE's own laws.
+		if (offsetDeepBirths && !ph.springKeys.empty()) {
+			// How much deeper than last step the approach speed explains.
+			const Real approach  = birthTolerance * math::max(Real(0), -vn) * dt;
 			const bool continued = from[i] >= 0 && lastDepth(from[i]) > 0;
 			if (continued && !inherited[i]) off = lastOffset(from[i]); // the same contact
 			else if (continued) {
 				// Handed over from a vanished neighbour: keep its force, not more.
 				const Real before = lastDepth(from[i]) - lastOffset(from[i]);
-				off               = math::max(Real(0), d - before);
+				off               = math::max(Real(0), d - before - approach);
 				if (d < before) switched += 0.5 * ph.kn * (before * before - d * d);
 			} else // born: as deep as the approach explains at most
-				off = math::max(Real(0), d - birthTolerance * math::max(Real(0), -vn) * dt);
+				off = math::max(Real(0), d - approach);
 			off = math::min(off, d);
 		}
 		const Real de = d - off;

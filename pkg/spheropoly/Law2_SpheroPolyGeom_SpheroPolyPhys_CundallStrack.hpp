@@ -25,14 +25,14 @@ public:
 		"A contact that separates loses its spring (Cundall), unless :yref:`resetSprings<Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.resetSprings>` is False: the paper's code, whose springs are kept per feature pair and reused stale when it touches again.\n\n"
 		"A contact that appears at a finite depth with no predecessor (the count-once contact set switches between feature terms, which can happen at a non-zero depth) would create the energy $k_n\\delta^2/2$ from nothing; "
 		"with :yref:`offsetDeepBirths<Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.offsetDeepBirths>` its normal spring starts at zero force instead, acting on $\\delta-\\delta_0$ "
-		"(:yref:`SpheroPolyPhys.depthOffsets`), with $\\delta_0$ the part of the first depth that the approach speed does not explain and $\\delta_0$ lowered to $\\delta$ whenever the contact is shallower: a switch never adds energy "
-		"(contacts that vanish at a finite depth still remove theirs, so a frictionless box of bodies then loses energy instead of gaining it; off by default, see doc/contact-model.md).\n\n"
+		"(:yref:`SpheroPolyPhys.depthOffsets`), with $\\delta_0$ the part of the first depth that the approach speed does not explain (a pair's first contacts, including bodies created overlapping, get none) and $\\delta_0$ lowered to $\\delta$ whenever the contact is shallower: a switch never adds energy "
+		"(contacts that vanish at a finite depth still remove theirs, so the unique set then dissipates at its switches; but under load the bodies sink into each other, so it is off by default: see doc/contact-model.md; the paper's set conserves energy).\n\n"
 		"With ``O.trackEnergy``: ``elastPotential`` ($\\sum k_n(\\delta-\\delta_0)^2/2 + k_s\\xi^2/2$), ``viscDamp``, ``plastDissip``, and ``contactSwitch``: the potential of contacts that vanished while loaded "
 		"(a switch of the contact set, or the last step of an ordinary separation, of order $k_n(v_n\\Delta t)^2$).",
 		((bool,resetSprings,true,,"Reset a spring when its contact separates (Cundall). False: keep springs of separated feature pairs and reuse them (the authors' code)."))
 		((Real,followRadius,0.5,,"A new contact inherits the spring of a vanished one whose point was within followRadius times the smaller spheroradius (and whose normal is within 60 degrees)."))
 		((bool,allowAttraction,false,,"Let the damped normal force become attractive (negative)."))
-		((bool,offsetDeepBirths,false,,"A contact born deeper than its approach explains starts at zero normal force (its depth offset, :yref:`SpheroPolyPhys.depthOffsets`): contact-set switches never create energy. False: the plain spring on $\\delta$."))
+		((bool,offsetDeepBirths,false,,"A contact born deeper than its approach explains starts at zero normal force (its depth offset, :yref:`SpheroPolyPhys.depthOffsets`): contact-set switches never create energy. False (default): the plain spring on $\\delta$ (the unique set then gains energy at its switches)."))
 		((Real,birthTolerance,2,,"A new contact's depth up to birthTolerance $\\times$ approach speed $\\times\\,\\Delta t$ is an ordinary first step of contact and gets no offset."))
 		((int,contactSwitchIx,-1,(Attr::hidden|Attr::noSave),"Index in O.energy"))
 		((int,elastPotentialIx,-1,(Attr::hidden|Attr::noSave),"Index in O.energy"))

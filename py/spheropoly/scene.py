@@ -34,9 +34,9 @@ def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks
     :param gravity: gravity vector.
     :param damping: YADE's non-viscous damping of NewtonIntegrator (0: none).
     :param contactSet: ``'unique'`` (each physical contact once) or ``'paper'`` (the published sum,
-        continuous by construction). The unique set can still create a contact at a finite depth
-        where an edge-edge term hands a vertex over to a face (doc/contact-model.md, "Known
-        failure"): prefer ``'paper'`` for energy-sensitive runs until that is fixed.
+        continuous by construction, conserves energy). The unique set switches between feature
+        terms at finite depths (doc/contact-model.md, "Known failure") and gains energy there:
+        prefer ``'paper'`` where energy must be conserved.
     :param kn, ks, mu, en, gammaN: contact parameters (see
         :yref:`Ip2_FrictMat_FrictMat_SpheroPolyPhys`); None: from the materials.
     :param resetSprings: Cundall reset of a separated contact's spring (False: the paper's code).

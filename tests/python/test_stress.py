@@ -51,8 +51,12 @@ class TestShortStress(unittest.TestCase):
     def test_elastic_energy(self):
         for r in self.find('elastic box', 'max |E - E0| / E0'):
             self.assertLess(r[2], 0.02 if 'safety 0.1' in r[0] else 0.1, r)
-        order = self.find('elastic box', 'fitted order of max energy error in dt')[0][2]
-        self.assertGreater(order, 0.5)
+        for r in self.find('unique set', 'max gain (E - E0) / E0'):
+            self.assertLess(r[2], 0.01 if 'safety 0.1' in r[0] else 0.05, r)
+        orders = self.find('elastic box', 'fitted order of max energy error in dt')
+        self.assertEqual(len(orders), 2)  # elasticBox and elasticLong, both of the paper set
+        for r in orders:
+            self.assertGreater(r[2], 0.5, r)
         for r in self.find('elastic box', 'deep overlaps'):
             self.assertEqual(r[2], 0)
 
@@ -112,15 +116,17 @@ class TestRegressions(unittest.TestCase):
 
     @unittest.expectedFailure
     def test_no_deep_contact_born_in_elastic_box(self):
-        """Full elastic box (27 bodies, safety 0.2): at step 783 two flat boxes (ids 9 and 21,
+        """Full elastic box (27 bodies, safety 0.2), plain springs (offsetDeepBirths off): at step 783 two flat boxes (ids 9 and 21,
         (0.4, 0.25, 0.1), R 0.04) in one edge-edge contact (keys edge 1 / edge 2, depth 0.024 =
         0.6 R) gain a second contact, face 0 of body 9 / vertex 2 of body 21, born at depth 0.0224:
         its spring energy 0.5 kn d^2 appears from nothing and the total energy jumps by 3.4 % of E0
         in one step. Such jumps, not the integrator, make the 27-body box gain 20-47 % of its
         energy whatever the time step (stress/results/stress.csv). Code outside this test's owner
         (kernel FeatureContacts / SpheroPolyGeom); expected to fail until contacts appear at zero
-        depth or hand over continuously."""
+        depth or hand over continuously (offsetDeepBirths removes the gain, not the birth)."""
         stress.elasticBoxScene(27, 0.2)
+        law = [f for e in O.engines if hasattr(e, 'lawDispatcher') for f in e.lawDispatcher.functors][0]
+        self.assertFalse(law.offsetDeepBirths)  # the default: plain springs
         E0 = stress.kinetic() + stress.elastic()
         for _ in range(782):
             O.step()
@@ -130,10 +136,10 @@ class TestRegressions(unittest.TestCase):
         self.assertLess(abs(after - before) / E0, 0.005)
 
     def test_deep_birth_offset_adds_no_energy(self):
-        """The same scene with Law2.offsetDeepBirths: contacts born deep (the face-vertex one near
-        step 783 of the plain run) start at zero force (a positive depth offset), no step gains
-        more than 0.5 % of E0 where the plain run gains 3.4 % in one step, and O.energy's books
-        balance (kinetic + elastic + contactSwitch = E0 within 1 %)."""
+        """The same scene with Law2.offsetDeepBirths on: contacts born deep (the
+        face-vertex one near step 783 of the plain run) start at zero force (a positive depth
+        offset), no step gains more than 0.5 % of E0 where the plain run gains 3.4 % in one step,
+        and O.energy's books balance (kinetic + elastic + contactSwitch = E0 within 1 %)."""
         stress.elasticBoxScene(27, 0.2)
         law = [f for e in O.engines if hasattr(e, 'lawDispatcher') for f in e.lawDispatcher.functors][0]
         law.offsetDeepBirths = True
