@@ -14,7 +14,8 @@ The C++ classes (:yref:`SpheroPoly`, :yref:`Bo1_SpheroPoly_Aabb`, :yref:`SpheroP
   exact mass properties (:func:`massProperties`) and stores the vertices in the principal frame;
 * :func:`engines`, the engine list of a spheropolytope scene;
 * :func:`timeStep`, a stable time step that counts simultaneous contacts, and
-  :func:`checkTimeStep`, which warns when ``O.dt`` exceeds the stable estimate.
+  :func:`checkTimeStep`, which warns when ``O.dt`` exceeds the stable estimate;
+* :func:`load`, ``O.load`` that keeps the scene when the file does not load.
 
 Example::
 
@@ -27,11 +28,11 @@ Example::
 """
 from .shapes import (sphere, rice, tetra, cube, box, yermis, riceFromAspect, yermisFromAspect, polyline, polygon,
                      polyhedron, convexHull, massProperties, fromCore, aspectRatio)
-from .scene import engines, timeStep, checkTimeStep, TimeStepWarning, contactsOf
+from .scene import engines, timeStep, checkTimeStep, TimeStepWarning, contactsOf, load, LoadError
 
 __all__ = [
     'sphere', 'rice', 'tetra', 'cube', 'box', 'yermis', 'riceFromAspect', 'yermisFromAspect', 'polyline', 'polygon',
-    'polyhedron', 'convexHull', 'massProperties', 'fromCore', 'aspectRatio', 'engines', 'timeStep', 'checkTimeStep', 'TimeStepWarning', 'contactsOf'
+    'polyhedron', 'convexHull', 'massProperties', 'fromCore', 'aspectRatio', 'engines', 'timeStep', 'checkTimeStep', 'TimeStepWarning', 'contactsOf', 'load', 'LoadError'
 ]
 
 # The paper's three experiments as scene builders (hopper, true triaxial test, rough block).

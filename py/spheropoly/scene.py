@@ -6,7 +6,7 @@ import warnings
 from yade.minieigenHP import Vector3
 
 from yade.wrapper import (Omega, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator,
-                          Bo1_SpheroPoly_Aabb, Bo1_Sphere_Aabb, Bo1_Wall_Aabb, Bo1_Facet_Aabb,
+                          Bo1_SpheroPoly_Aabb, Bo1_Sphere_Aabb, Bo1_Wall_PeriodicAabb, Bo1_Facet_Aabb,
                           Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom, Ig2_Sphere_SpheroPoly_SpheroPolyGeom,
                           Ig2_Wall_SpheroPoly_SpheroPolyGeom, Ig2_Facet_SpheroPoly_SpheroPolyGeom,
                           Ip2_FrictMat_FrictMat_SpheroPolyPhys, Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack,
@@ -72,7 +72,7 @@ def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks
         law2.append(Law2_ScGeom_FrictPhys_CundallStrack())
     return [
         ForceResetter(),
-        InsertionSortCollider([Bo1_SpheroPoly_Aabb(), Bo1_Sphere_Aabb(), Bo1_Wall_Aabb(), Bo1_Facet_Aabb()], verletDist=verletDist),
+        InsertionSortCollider([Bo1_SpheroPoly_Aabb(), Bo1_Sphere_Aabb(), Bo1_Wall_PeriodicAabb(), Bo1_Facet_Aabb()], verletDist=verletDist),
         InteractionLoop(ig2, ip2s, law2),
         NewtonIntegrator(gravity=gravity, damping=damping, exactAsphericalRot=True, label='newton'),
     ]
@@ -169,3 +169,29 @@ def contactsOf(interaction):
     forces = p.forces if isinstance(p, SpheroPolyPhys) else [None] * len(g.depths)
     return [dict(point=g.points[k], normal=g.normals[k], depth=g.depths[k], key=tuple(g.keys[k]), force=forces[k] if k < len(forces) else None)
             for k in range(len(g.depths))]
+
+
+class LoadError(RuntimeError):
+    """A saved scene could not be loaded by :func:`load`; the scene in memory is the one from before."""
+
+
+def load(path):
+    """``O.load(path)`` that leaves the scene as it was when the file does not load.
+
+    YADE's ``O.load`` empties the scene before it parses the file, so garbage or a truncated save
+    leaves an empty scene behind. This keeps a binary copy of the scene (``O.sceneToString()``,
+    released when the call returns), and if loading fails restores it and raises
+    :class:`LoadError` naming the file and YADE's reason. A missing file raises
+    ``FileNotFoundError`` without touching the scene.
+    """
+    import os
+    path = os.fspath(path)
+    if not os.path.isfile(path):
+        raise FileNotFoundError('spheropoly.load: no such file: %r' % path)
+    saved = O.sceneToString()
+    try:
+        O.load(path)
+    except (RuntimeError, MemoryError, ValueError, TypeError) as e:
+        O.stringToScene(saved, '_spheropolyLoadBackup')
+        raise LoadError('spheropoly.load: %r is not a YADE scene that loads (%s: %s); the scene was left as it was' %
+                        (path, type(e).__name__, e)) from None

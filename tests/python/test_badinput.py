@@ -360,6 +360,30 @@ class TestFiles(SceneKept):
             with self.subTest(suffix=suffix):
                 self.loadFails(path, (RuntimeError, MemoryError))
 
+    def test_load_helper_keeps_the_scene(self):
+        """spheropoly.load: every file above that O.load fails on raises LoadError naming the file
+        and leaves the scene as it was (tearDown compares it); a real save loads."""
+        good = tmpfile('.yade.gz')
+        O.save(good)
+        truncated = tmpfile('.xml')
+        O.save(truncated)
+        data = open(truncated, 'rb').read()
+        cases = [('.xml', b'this is not <a yade> file'), ('.yade.gz', b'\x1f\x8bgarbage'), ('.xml.bz2', b'BZh9 nonsense'),
+                 ('.yade', b'\x00\x01\x02\x03' * 64), ('.xml', data[:len(data) // 2])]
+        for suffix, content in cases:
+            path = tmpfile(suffix)
+            with open(path, 'wb') as f:
+                f.write(content)
+            with self.subTest(suffix=suffix, data=content[:20]):
+                with self.assertRaises(spheropoly.LoadError) as cm:
+                    spheropoly.load(path)
+                self.assertIn(path, str(cm.exception))
+                self.assertEqual(snapshot(), self.before)
+        self.bad(FileNotFoundError, 'no such file', spheropoly.load, '/nonexistent/spheropoly.xml')
+        O.bodies.erase(1)
+        spheropoly.load(good)
+        self.assertEqual(snapshot(), self.before)
+
 
 if __name__ == '__main__':
     unittest.main()
