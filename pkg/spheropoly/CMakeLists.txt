@@ -4,6 +4,7 @@
 add_library(spheropoly SHARED
   SpheroPoly.cpp
   ConvexHull.cpp
+  PeriodicBounds.cpp
   SpheroPolyGeom.cpp
   SpheroPolyPhys.cpp
   Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.cpp)

@@ -1,4 +1,5 @@
 #include <pkg/spheropoly/SpheroPoly.hpp>
+#include <pkg/spheropoly/PeriodicBounds.hpp>
 
 #include <core/Body.hpp>
 #include <core/Scene.hpp>
@@ -182,6 +183,7 @@ void Bo1_SpheroPoly_Aabb::go(const shared_ptr<Shape>& shape, shared_ptr<Bound>& 
 	const Vector3r c = scene->cell->unshearPt(se3.position + mid);
 	box.min          = c - half;
 	box.max          = c + half;
+	spanWholePeriods(*scene, box.min, box.max); // a floor bigger than the period
 }
 
 } // namespace yade
