@@ -1,7 +1,8 @@
 # encoding: utf-8
-"""Reproduction: in a periodic cell, with the collider's allowBiggerThanPeriod, rounded cubes resting
-on a fixed plate larger than the period fall through it when verletDist >= 0.25 (spheroradius 0.25),
-and YADE's infinite utils.wall hangs the run.
+"""Reproduction (fixed, doc/peers.md): in a periodic cell, with the collider's allowBiggerThanPeriod,
+rounded cubes resting on a fixed plate larger than the period fell through it when verletDist >= 0.24
+(spheroradius 0.25), and YADE's infinite utils.wall hung the run. The regression test is
+tests/python/test_parallel.py, TestPeriodicFloor.
 
     build/bin/yade -j1 -n -x benchmarks/peers/repro_floor.py [--wall] [--aperiodic]
 

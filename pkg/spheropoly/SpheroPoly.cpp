@@ -2,6 +2,7 @@
 #include <pkg/spheropoly/PeriodicBounds.hpp>
 
 #include <core/Body.hpp>
+#include <core/Omega.hpp>
 #include <core/Scene.hpp>
 #include <core/State.hpp>
 #include <spheropoly/kernel/MassProperties.hpp>
@@ -138,6 +139,10 @@ void Bo1_SpheroPoly_Aabb::go(const shared_ptr<Shape>& shape, shared_ptr<Bound>& 
 	const SpheroPoly& s = static_cast<const SpheroPoly&>(*shape);
 	const auto&       p = s.poly();
 	if (!bound) bound = shared_ptr<Bound>(new Aabb);
+	// Not this->scene: YADE caches the functor on the Shape (Shape::boundFunctor), and the Python
+	// factories share one Shape between bodies, also across O.reset(); a functor cached in an
+	// earlier scene keeps that scene's pointer, dangling once it is gone.
+	const Scene* sc = Omega::instance().getScene().get();
 	Aabb& box = static_cast<Aabb&>(*bound);
 
 	const State* st        = body ? body->state.get() : nullptr;
@@ -163,7 +168,7 @@ void Bo1_SpheroPoly_Aabb::go(const shared_ptr<Shape>& shape, shared_ptr<Bound>& 
 		lo = mid - half;
 		hi = mid + half;
 	}
-	if (!scene->isPeriodic) {
+	if (!sc->isPeriodic) {
 		box.min = se3.position + lo;
 		box.max = se3.position + hi;
 		return;
@@ -171,19 +176,19 @@ void Bo1_SpheroPoly_Aabb::go(const shared_ptr<Shape>& shape, shared_ptr<Bound>& 
 	// Periodic cell: bounds live in the unsheared frame; widen for the shear as Bo1_Sphere_Aabb does.
 	Vector3r half = (hi - lo) / 2;
 	const Vector3r mid = (hi + lo) / 2;
-	if (scene->cell->hasShear()) {
+	if (sc->cell->hasShear()) {
 		const Vector3r  ref = half;
-		const Vector3r& cos = scene->cell->getCos();
+		const Vector3r& cos = sc->cell->getCos();
 		for (int i = 0; i < 3; i++) {
 			const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
 			half[i1] += .5 * ref[i1] * (1 / cos[i] - 1);
 			half[i2] += .5 * ref[i2] * (1 / cos[i] - 1);
 		}
 	}
-	const Vector3r c = scene->cell->unshearPt(se3.position + mid);
+	const Vector3r c = sc->cell->unshearPt(se3.position + mid);
 	box.min          = c - half;
 	box.max          = c + half;
-	spanWholePeriods(*scene, box.min, box.max); // a floor bigger than the period
+	spanWholePeriods(*sc, box.min, box.max); // a floor bigger than the period
 }
 
 } // namespace yade

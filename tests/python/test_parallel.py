@@ -3,7 +3,7 @@ import os
 import subprocess
 import unittest
 
-from common import O, reset, tmpfile, spheropoly, Vector3, Quaternion
+from common import O, reset, tmpfile, spheropoly, Vector3, Quaternion, Matrix3
 from yade.wrapper import FrictMat
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -46,6 +46,115 @@ class TestPeriodic(unittest.TestCase):
             self.assertLess((f1 - f2).norm(), 1e-9 * (1 + f2.norm()))
             self.assertLess((t1 - t2).norm(), 1e-9 * (1 + t2.norm()))
             self.assertLess((u1 - u2).norm(), 1e-9 * (1 + u2.norm()))
+
+
+
+    def test_images(self):
+        """The periodic cell (plain and sheared) against the same bodies surrounded by their
+        images in an aperiodic scene: the same forces, torques and positions at every step."""
+        for shear in (0.0, 0.1):
+            hist = []
+            for periodic in (True, False):
+                ids, images = imagesScene(periodic, shear)
+                h = []
+                for _ in range(1500):
+                    mirror(images)
+                    O.step()
+                    h.append([(Vector3(O.forces.f(i)), Vector3(O.forces.t(i)), Vector3(O.bodies[i].state.pos)) for i in ids])
+                hist.append(h)
+            with self.subTest(shear=shear):
+                for i in range(4):  # every body collides across a boundary
+                    self.assertGreater(max(row[i][0].norm() for row in hist[0]), 0, 'body %d never touched' % i)
+                worst = 0
+                for r1, r2 in zip(*hist):
+                    for (f1, t1, x1), (f2, t2, x2) in zip(r1, r2):
+                        worst = max(worst, (f1 - f2).norm() / (1 + f2.norm()), (t1 - t2).norm() / (1 + t2.norm()), (x1 - x2).norm())
+                print('\n  shear %g: periodic against images, max difference %.3g' % (shear, worst))
+                self.assertLess(worst, 1e-9)
+
+
+def imagesScene(periodic, shear):
+    """Four bodies colliding across the cell's x and y boundaries in a cell of size 2.4 (sheared:
+    the y base vector leans by `shear` along x). Aperiodic: the same four surrounded by their 26
+    images, non-dynamic copies that mirror them (a whole number of cell vectors away)."""
+    reset(1e-4)
+    O.materials.append(FrictMat(density=1.0, frictionAngle=0.4))
+    L = 2.4
+    H = Matrix3(L, shear * L, 0, 0, L, 0, 0, 0, L)
+    if periodic:
+        O.periodic = True
+        O.cell.hSize = H
+    def four(offset):
+        return [spheropoly.cube(0.4, 0.05, center=offset + Vector3(0.35, 1.2, 1.2)), spheropoly.tetra(0.55, 0.05, center=offset + Vector3(2.17, 1.22, 1.15)),
+                spheropoly.rice(0.5, 0.08, center=offset + Vector3(1.2, 0.32, 1.2)),
+                spheropoly.cube(0.4, 0.05, center=offset + Vector3(1.2 + shear * L, 2.22, 1.25))]
+
+    bodies = four(Vector3(0, 0, 0))
+    for k, (b, v) in enumerate(zip(bodies, ((-1, 0, 0), (1, 0.05, 0.1), (0.02, -1, 0), (0, 1, -0.05)))):
+        b.state.ori = Quaternion(Vector3(1, k + 1, 2 - k).normalized(), 0.4 * k + 0.2)
+        b.state.vel = Vector3(*v)
+        b.state.angVel = Vector3(0.3 * k, -0.2, 0.1)
+    ids = O.bodies.append(bodies)
+    images = []
+    if not periodic:
+        for i in (-1, 0, 1):
+            for j in (-1, 0, 1):
+                for k in (-1, 0, 1):
+                    if (i, j, k) != (0, 0, 0):
+                        shift = H * Vector3(i, j, k)
+                        for b, img in zip(bodies, four(shift)):
+                            img.dynamic = False
+                            O.bodies.append(img)
+                            images.append((b.id, img, shift))
+    O.engines = spheropoly.engines(gravity=(0, 0, 0), kn=2e4, verletDist=0.02)
+    O.dt = 0.2 * spheropoly.timeStep(safety=1)
+    return ids, images
+
+
+def mirror(images):
+    for src, img, shift in images:
+        s = O.bodies[src].state
+        img.state.pos, img.state.ori, img.state.vel, img.state.angVel = s.pos + shift, s.ori, s.vel, s.angVel
+
+
+def runFloor(floor, verletDist, steps):
+    """scenes/periodic_floor.py in its own YADE (a hang fails the test by its timeout)."""
+    out = tmpfile('.txt')
+    subprocess.run([YADE, '-j1', '-n', '-x', os.path.join(HERE, 'scenes', 'periodic_floor.py'), out, floor, repr(verletDist), str(steps)],
+                   check=True, timeout=120, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    with open(out) as f:
+        rows = [line.split() for line in f]
+    return {r[0]: (int(r[1]), int(r[2]), [float(z) for z in r[3:]]) for r in rows}
+
+
+class TestPeriodicFloor(unittest.TestCase):
+    """A floor bigger than the period (allowBiggerThanPeriod): 16 cubes overlapping it in their
+    bounds from the first step must all be found by the collider, and bounce on it as they do
+    without the periodic cell. Before the fix, YADE's initial sweep found only the cubes within
+    the plate's length modulo the period (8 of 16), and those overlapping from the start were
+    never found later: at verletDist >= 0.24 half the cubes fell through (doc/peers.md)."""
+
+    def check(self, floor, verletDist, steps=1800):
+        res = runFloor(floor, verletDist, steps)
+        nCubes = len(res['aperiodic'][2])
+        for case in ('periodic', 'aperiodic'):
+            first, landed, zs = res[case]
+            with self.subTest(case=case):
+                self.assertEqual(landed, nCubes, 'cubes that touched the %s' % floor)
+                self.assertGreater(min(zs), 0.6)  # lowest centre over the run; falling through: below 0.4
+        if verletDist >= 0.2:  # every cube's bound overlaps the floor's from the first step
+            self.assertEqual(res['periodic'][0], nCubes)
+        worst = max(abs(a - b) for a, b in zip(res['periodic'][2], res['aperiodic'][2]))
+        print('\n  %s, verletDist %g: periodic against aperiodic heights: max difference %.3g' % (floor, verletDist, worst))
+        self.assertLess(worst, 1e-9)
+
+    def test_plate_bigger_than_the_period(self):
+        for vd in (0.3, ):
+            with self.subTest(verletDist=vd):
+                self.check('plate', vd)
+
+    def test_wall(self):
+        self.check('wall', 0.25)
 
 
 def runPile(threads, steps):
