@@ -72,6 +72,29 @@ class TestPeriodic(unittest.TestCase):
                 print('\n  shear %g: periodic against images, max difference %.3g' % (shear, worst))
                 self.assertLess(worst, 1e-9)
 
+    def test_bounds_after_reset(self):
+        """The factories share one Shape per core, and YADE caches the bound functor on the Shape:
+        after O.reset() a body's Bo1 may be a functor of an earlier scene. It must still bound the
+        body for the scene it is in (before the fix it read the earlier, freed scene: an aperiodic
+        scene first, then a periodic one, left the plate's bound unwidened, doc/peers.md)."""
+        L = 9.2
+        for periodic in (False, True, False, True):
+            reset(1e-3)
+            O.materials.append(FrictMat(density=1.0, frictionAngle=0.3))
+            if periodic:
+                O.periodic = True
+                O.cell.setBox(L, L, 40)
+            W = 2.5 * L
+            O.bodies.append(spheropoly.polygon([(-W, -W, 0), (W, -W, 0), (W, W, 0), (-W, W, 0)], radius=0.25, center=(L / 2, L / 2, -0.25), fixed=True))
+            O.bodies.append(spheropoly.cube(edge=1.0, radius=0.25, center=(1.15, 1.15, 1.5)))
+            O.engines = spheropoly.engines(gravity=(0, 0, -1), kn=1000, verletDist=0.2, withSpheres=False)
+            O.engines[1].allowBiggerThanPeriod = periodic
+            O.step()
+            width = O.bodies[0].bound.max[0] - O.bodies[0].bound.min[0]
+            with self.subTest(periodic=periodic):
+                # with the sweep (0.2 each side) added by YADE: periodic, 2 periods less 1e-9 of a period; else 2W + 2R + 2 sweep
+                self.assertAlmostEqual(width, 2 * L - 1e-9 * L if periodic else 2 * W + 0.5 + 0.4, delta=1e-9)
+
 
 def imagesScene(periodic, shear):
     """Four bodies colliding across the cell's x and y boundaries in a cell of size 2.4 (sheared:
