@@ -45,6 +45,11 @@ def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks
     :param withSpheres: also dispatch YADE's own spheres against each other (Ig2_Sphere_Sphere_ScGeom
         with the FrictPhys law) when True.
 
+    In a periodic cell, a floor bigger than the period (a plate, ``utils.wall``; the Wall bounds
+    come from :yref:`Bo1_Wall_PeriodicAabb`, finite there) needs
+    ``O.engines[1].allowBiggerThanPeriod = True``; the bodies on it must stay within its extent in
+    unwrapped coordinates (doc/peers.md).
+
     The engines do not know the time step: set ``O.dt = spheropoly.timeStep()`` and, for a
     time step chosen by hand, call :func:`checkTimeStep` (it warns above the stable estimate).
     """
