@@ -3,7 +3,8 @@
 # UndefinedBehaviorSanitizer in its own build directory and run it once. Not part of the normal
 # test run (see doc/stress.md for the recorded result).
 #   sh tests/kernel/fuzz/sanitize.sh [build-dir] [FUZZ_SCALE]     (defaults: /tmp/spheropoly-asan, 1)
-# ALL=1 also builds and runs every other kernel test under the sanitizers.
+# ALL=1 also builds and runs every other kernel test under the sanitizers (the whole ctest suite;
+# recorded in doc/stress.md).
 set -e
 here=$(cd "$(dirname "$0")/../../.." && pwd)
 dir=${1:-/tmp/spheropoly-asan}
