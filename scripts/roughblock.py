@@ -24,8 +24,11 @@ def experiments():
     src = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..', 'py', 'spheropoly'))
     if os.path.isdir(os.path.join(src, 'experiments')) and src not in spheropoly.__path__:
         spheropoly.__path__.insert(0, src)
-    from yade.spheropoly import experiments as e
-    return e
+        # yade.spheropoly imported the installed experiments already: drop them to load this tree's
+        for m in [m for m in sys.modules if m.startswith('yade.spheropoly.experiments')]:
+            del sys.modules[m]
+    import importlib
+    return importlib.import_module('yade.spheropoly.experiments')
 
 
 ex = experiments()
