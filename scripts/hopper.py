@@ -5,8 +5,8 @@
     yade -n -x scripts/hopper.py                 (batch; small default, about 2 minutes)
     yade -n -x scripts/hopper.py --paper         (paper-sized: more grains, a larger hopper)
     yade -n -x scripts/hopper.py --shapes=yermis --aspect=0.2 --n=150 --out=out/h
-    yade-batch -j2 scripts/hopper_sweep.table scripts/hopper.py   (the yermis aspect-ratio sweep)
-    yade -n -x scripts/hopper_summary.py --dir=out/hopper-sweep    (its flow-rate curve)
+    yade-batch -j1 scripts/hopper_sweep.table scripts/hopper.py   (the yermis aspect-ratio sweep, seeds near the transition)
+    yade -n -x scripts/hopper_summary.py --dir=out/hopper-sweep    (flow rate, jamming probability, critical aspect ratio)
 
 Parameters: command line (--name=value) or a yade-batch table column of the same name; --help
 lists them. For each shape: fill (grains dropped from a grid onto the closed hopper), then
@@ -18,9 +18,6 @@ import os
 import sys
 
 from yade import spheropoly
-from yade.wrapper import Omega
-
-O = Omega()
 
 
 def experiments():
@@ -29,8 +26,11 @@ def experiments():
     src = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..', 'py', 'spheropoly'))
     if os.path.isdir(os.path.join(src, 'experiments')) and src not in spheropoly.__path__:
         spheropoly.__path__.insert(0, src)
-    from yade.spheropoly import experiments as e
-    return e
+        # yade.spheropoly imported the installed experiments already: drop them to load this tree's
+        for m in [m for m in sys.modules if m.startswith('yade.spheropoly.experiments')]:
+            del sys.modules[m]
+    import importlib
+    return importlib.import_module('yade.spheropoly.experiments')
 
 
 ex = experiments()
@@ -47,33 +47,12 @@ HELP = dict(shapes='grain shapes to discharge, of rice, tetra, yermis', n='grain
 
 def main():
     a = ex.common.scriptParams(__doc__, SMALL, PAPER, help=HELP)
-    shapes = a.shapes if isinstance(a.shapes, tuple) else tuple(s for s in str(a.shapes).split(',') if s)
-    for s in shapes:
-        ex.common.choice(s, 'shapes', ex.hopper.SHAPES)
-    folder = ex.common.outputDir('hopper', a.out)
-    print('hopper: %s; n=%d, opening=%g, top=%g, angle=%g, kn=%g, en=%g, mu=%g%s' %
-          (','.join(shapes), a.n, a.opening, a.top, a.angle, a.kn, a.en, a.mu, ' (paper-sized)' if a.paper else ''))
-    common = dict(n=a.n, volume=a.volume, opening=a.opening, top=a.top, angle=a.angle, kn=a.kn, en=a.en, mu=a.mu, gravity=a.gravity,
-                  fillTime=a.fillTime, maxTime=a.maxTime, jamTime=a.jamTime, safety=a.safety, seed=a.seed, contactSet=a.contactSet)
-    runs, results = [], []
-    for s in shapes:
-        aspect = a.aspect if s == 'yermis' else a.riceAspect
-        h = ex.Hopper(shape=s, aspect=aspect, **common)
-        h.build()
-        print('hopper: %s: %d grains of span %.3g (opening / span = %.2f), dt = %.3g s' % (h.tag(), h.n, h.span, h.opening / h.span, O.dt))
-        h.fill()
-        h.discharge()
-        h.write(folder)
-        res = h.results()
-        results.append(res)
-        runs.append((h.tag(), list(h.history), res))
-        print('hopper: %s: flow rate %.4g mass/s, discharged %.1f %% in %.2f s, %s, mass balance error %.1e' %
-              (h.tag(), res['flowRate'], 100 * res['dischargedFraction'], res['duration'], 'JAMMED' if res['jammed'] else 'not jammed',
-               res['massBalance']))
-    ex.hopper.plotDischarge(runs, os.path.join(folder, 'hopper_all.png'))
-    keys = sorted(results[0])
-    ex.common.writeCSV(os.path.join(folder, 'hopper_summary.csv'), keys, [[r[k] for k in keys] for r in results])
-    print('hopper: data and figures in %s' % folder)
+    shapes = a.shapes if isinstance(a.shapes, tuple) else tuple(s for s in str(a.shapes).split(',') if s)  # a table gives a string
+    print('hopper: %s; n=%d, opening=%g, top=%g, angle=%g, kn=%g, en=%g, mu=%g, seed=%d%s' %
+          (','.join(shapes), a.n, a.opening, a.top, a.angle, a.kn, a.en, a.mu, a.seed, ' (paper-sized)' if a.paper else ''))
+    ex.hopper.run(out=a.out, shapes=shapes, aspect=a.aspect, riceAspect=a.riceAspect, n=a.n, volume=a.volume, opening=a.opening, top=a.top,
+                  angle=a.angle, kn=a.kn, en=a.en, mu=a.mu, gravity=a.gravity, fillTime=a.fillTime, maxTime=a.maxTime, jamTime=a.jamTime,
+                  safety=a.safety, seed=a.seed, contactSet=a.contactSet)
 
 
 main()

@@ -1,13 +1,25 @@
 # encoding: utf-8
-"""Flow rate against the yermis aspect ratio (Fig. 3, right) from the runs of a hopper sweep.
+"""Flow rate, jamming probability and critical aspect ratio against the yermis aspect ratio (Fig. 3)
+from the runs of a hopper sweep.
 
-    yade-batch -j2 scripts/hopper_sweep.table scripts/hopper.py
+    yade-batch -j1 --log='out/hopper-sweep/@.log' scripts/hopper_sweep.table scripts/hopper.py
     yade -n -x scripts/hopper_summary.py --dir=out/hopper-sweep
 
-Reads every hopper_*_summary.csv under --dir (one per run of scripts/hopper.py), writes
-<dir>/hopper_sweep.csv (aspect, flow rate, discharged fraction, jammed) and <dir>/hopper_sweep.png,
-and prints the critical aspect ratio: the midpoint between the largest jammed aspect ratio below
-the smallest flowing one and that flowing one, with half the gap as uncertainty.
+Reads every hopper_<shape>*_summary.csv under --dir (one per run of scripts/hopper.py; several
+seeds per aspect ratio allowed; a summary without a seed column is of seed 1, the default of the
+earlier versions) and writes into --dir:
+
+* hopper_sweep.csv: one line per run (aspect, seed, flow rate, discharged fraction, jammed);
+* hopper_jamming.csv: per aspect ratio the runs, the jammed runs, the jamming probability and its
+  95 % Wilson interval, the mean flow rate of the flowing runs;
+* hopper_sweep.png: flow rate of every run and the jamming probability against the aspect ratio,
+  with the critical aspect ratio.
+
+The critical aspect ratio is where the jamming probability (non-increasing least-squares fit)
+falls to 1/2, with a 95 % interval from posterior draws of each aspect ratio's probability
+(:func:`yade.spheropoly.experiments.hopper.jammingProbability`). The bracket of the older
+estimate (midpoint between the largest jammed and the smallest flowing aspect ratio, seed 1 only)
+is printed next to it.
 """
 import argparse
 import glob
@@ -21,8 +33,11 @@ def experiments():
     src = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..', 'py', 'spheropoly'))
     if os.path.isdir(os.path.join(src, 'experiments')) and src not in spheropoly.__path__:
         spheropoly.__path__.insert(0, src)
-    from yade.spheropoly import experiments as e
-    return e
+        # yade.spheropoly imported the installed experiments already: drop them to load this tree's
+        for m in [m for m in sys.modules if m.startswith('yade.spheropoly.experiments')]:
+            del sys.modules[m]
+    import importlib
+    return importlib.import_module('yade.spheropoly.experiments')
 
 
 ex = experiments()
@@ -41,35 +56,75 @@ def main():
     for f in files:
         c = ex.common.readCSV(f)
         for k in range(len(c['aspect'])):
-            runs.append(dict(aspect=c['aspect'][k], flowRate=c['flowRate'][k], dischargedFraction=c['dischargedFraction'][k],
-                             jammed=str(c['jammed'][k]) == 'True', n=c['n'][k], openingOverSpan=c['openingOverSpan'][k], file=f))
-    runs.sort(key=lambda r: r['aspect'])
-    ex.common.writeCSV(os.path.join(a.dir, 'hopper_sweep.csv'), ['aspect', 'flowRate', 'dischargedFraction', 'jammed', 'openingOverSpan', 'n'],
-                       [[r['aspect'], r['flowRate'], r['dischargedFraction'], r['jammed'], r['openingOverSpan'], int(r['n'])] for r in runs])
-    crit, half = ex.hopper.criticalAspect([r['aspect'] for r in runs], [r['jammed'] for r in runs])
+            runs.append(dict(aspect=c['aspect'][k], seed=int(c['seed'][k]) if 'seed' in c else 1, flowRate=c['flowRate'][k],
+                             dischargedFraction=c['dischargedFraction'][k], jammed=str(c['jammed'][k]) == 'True', n=c['n'][k],
+                             openingOverSpan=c['openingOverSpan'][k], file=f))
+    runs.sort(key=lambda r: (r['aspect'], r['seed']))
+    ex.common.writeCSV(os.path.join(a.dir, 'hopper_sweep.csv'), ['aspect', 'seed', 'flowRate', 'dischargedFraction', 'jammed', 'openingOverSpan', 'n'],
+                       [[r['aspect'], r['seed'], r['flowRate'], r['dischargedFraction'], r['jammed'], r['openingOverSpan'], int(r['n'])] for r in runs])
     for r in runs:
-        print('hopper_summary: aspect %.3f: flow rate %.4g, discharged %.1f %%, %s' %
-              (r['aspect'], r['flowRate'], 100 * r['dischargedFraction'], 'JAMMED' if r['jammed'] else 'flowing'))
+        print('hopper_summary: aspect %.3f seed %d: flow rate %.4g, discharged %.1f %%, %s' %
+              (r['aspect'], r['seed'], r['flowRate'], 100 * r['dischargedFraction'], 'JAMMED' if r['jammed'] else 'flowing'))
+    jp = ex.hopper.jammingProbability([r['aspect'] for r in runs], [r['jammed'] for r in runs])
+    rows = []
+    for t in jp['table']:
+        rates = [r['flowRate'] for r in runs if abs(r['aspect'] - t['aspect']) < 1e-9 and not r['jammed']]
+        t['meanFlowRate'] = sum(rates) / len(rates) if rates else float('nan')
+        rows.append([t['aspect'], t['runs'], t['jammed'], t['probability'], t['low'], t['high'], t['meanFlowRate']])
+        print('hopper_summary: aspect %.3f: %d of %d runs jammed (probability %.2f, 95 %% interval %.2f..%.2f), mean flow rate %.3g' %
+              (t['aspect'], t['jammed'], t['runs'], t['probability'], t['low'], t['high'], t['meanFlowRate']))
+    ex.common.writeCSV(os.path.join(a.dir, 'hopper_jamming.csv'), ['aspect', 'runs', 'jammed', 'probability', 'low95', 'high95', 'meanFlowRate'], rows)
+    seed1 = [r for r in runs if r['seed'] == 1]
+    old, half = ex.hopper.criticalAspect([r['aspect'] for r in seed1], [r['jammed'] for r in seed1])
+    crit = jp['critical']
+
+    def bound(x, side):
+        return ('%.3f' % x) if x is not None else ('below the range' if side < 0 else 'above the range')
+
     if crit is None:
-        print('hopper_summary: the runs do not bracket a jamming transition (all %s)' % ('jammed' if runs[0]['jammed'] else 'flowing'))
+        print('hopper_summary: the jamming probability does not cross 1/2 in the range sampled')
     else:
-        print('hopper_summary: critical aspect ratio %.3f +- %.3f' % (crit, half))
+        print('hopper_summary: critical aspect ratio (jamming probability 1/2) %.3f, 95 %% interval %s..%s (%.0f %% of the draws crossed)' %
+              (crit, bound(jp['low'], -1), bound(jp['high'], 1), 100 * jp['crossingDraws']))
+    if old is not None:
+        print('hopper_summary: seed 1 alone: between the jammed and the flowing aspect ratio, %.3f +- %.3f' % (old, half))
+    ex.common.writeCSV(os.path.join(a.dir, 'hopper_critical.csv'), ['critical', 'low95', 'high95', 'crossingDraws', 'seed1Bracket', 'seed1HalfWidth'],
+                       [[crit if crit is not None else float('nan'), jp['low'] if jp['low'] is not None else float('nan'),
+                         jp['high'] if jp['high'] is not None else float('nan'), jp['crossingDraws'], old if old is not None else float('nan'),
+                         half if half is not None else float('nan')]])
     plt = ex.common.pyplot()
-    fig, ax = plt.subplots(figsize=(6, 4.2))
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.2))
     fl = [r for r in runs if not r['jammed']]
     jm = [r for r in runs if r['jammed']]
-    ax.plot([r['aspect'] for r in fl], [r['flowRate'] for r in fl], 'o-', label='flowing (steady rate)')
-    ax.plot([r['aspect'] for r in jm], [0.0 for r in jm], 'x', ms=9, mew=2, color='C3', label='jammed')
+    ax.plot([r['aspect'] for r in fl], [r['flowRate'] for r in fl], 'o', label='flowing run (steady rate)')
+    tab = [t for t in jp['table'] if t['meanFlowRate'] == t['meanFlowRate']]
+    ax.plot([t['aspect'] for t in tab], [t['meanFlowRate'] for t in tab], '-', color='C0', alpha=0.6, label='mean of the flowing runs')
+    ax.plot([r['aspect'] for r in jm], [0.0 for r in jm], 'x', ms=9, mew=2, color='C3', label='jammed run')
+    bx.errorbar([t['aspect'] for t in jp['table']], [t['probability'] for t in jp['table']],
+                yerr=[[t['probability'] - t['low'] for t in jp['table']], [t['high'] - t['probability'] for t in jp['table']]], fmt='o-', capsize=3,
+                label='jammed fraction (95 % Wilson)')
+    for t in jp['table']:
+        bx.annotate('%d/%d' % (t['jammed'], t['runs']), (t['aspect'], t['probability']), textcoords='offset points', xytext=(4, 6), fontsize=8)
+    bx.axhline(0.5, color='grey', lw=0.8)
     if crit is not None:
-        ax.axvspan(crit - half, crit + half, color='C3', alpha=0.15, label='critical %.3f $\\pm$ %.3f' % (crit, half))
+        lo = jp['low'] if jp['low'] is not None else min(r['aspect'] for r in runs)
+        hi = jp['high'] if jp['high'] is not None else max(r['aspect'] for r in runs)
+        for x in (ax, bx):
+            x.axvspan(lo, hi, color='C3', alpha=0.15, label='critical %.3f (95 %%: %.3f..%.3f)' % (crit, lo, hi))
+            x.axvline(crit, color='C3', lw=1)
     ax.set_xlabel('yermis aspect ratio $\\alpha = R/(R + l/2)$')
     ax.set_ylabel('steady flow rate [mass/s]')
     ax.set_title('hopper flow of yermis, constant grain volume, $\\mu$ = 0')
-    ax.grid(alpha=0.3)
-    ax.legend()
+    bx.set_xlabel('yermis aspect ratio $\\alpha$')
+    bx.set_ylabel('jamming probability')
+    bx.set_ylim(-0.05, 1.1)
+    bx.set_title('runs jammed (seeds of the initial orientations)')
+    for x in (ax, bx):
+        x.grid(alpha=0.3)
+        x.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(a.dir, 'hopper_sweep.png'), dpi=100)
-    print('hopper_summary: %s, %s' % (os.path.join(a.dir, 'hopper_sweep.csv'), os.path.join(a.dir, 'hopper_sweep.png')))
+    print('hopper_summary: %s, %s, %s' % tuple(os.path.join(a.dir, n) for n in ('hopper_sweep.csv', 'hopper_jamming.csv', 'hopper_sweep.png')))
 
 
 main()

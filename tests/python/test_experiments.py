@@ -13,6 +13,7 @@ tolerances).
 import json
 import math
 import os
+import sys
 import unittest
 
 from common import O
@@ -27,8 +28,11 @@ def experiments():
     src = os.path.abspath(os.path.join(HERE, '..', '..', 'py', 'spheropoly'))
     if os.path.isdir(os.path.join(src, 'experiments')) and src not in spheropoly.__path__:
         spheropoly.__path__.insert(0, src)
-    from yade.spheropoly import experiments as e
-    return e
+        # yade.spheropoly imported the installed experiments already: drop them to load this tree's
+        for m in [m for m in sys.modules if m.startswith('yade.spheropoly.experiments')]:
+            del sys.modules[m]
+    import importlib
+    return importlib.import_module('yade.spheropoly.experiments')
 
 
 ex = experiments()
@@ -130,20 +134,53 @@ class TestHopper(unittest.TestCase):
         self.assertAlmostEqual(h, 0.025)
         self.assertEqual(ex.hopper.criticalAspect([0.2, 0.3], [False, False]), (None, None))
 
+    def test_jamming_probability(self):
+        # 4 seeds at each of three aspect ratios: all jammed, half, none -> the 1/2 crossing at 0.25
+        aspects = [0.2] * 4 + [0.25] * 4 + [0.3] * 4
+        jammed = [True] * 4 + [True, False, True, False] + [False] * 4
+        jp = ex.hopper.jammingProbability(aspects, jammed, draws=2000)
+        self.assertEqual([(t['aspect'], t['runs'], t['jammed']) for t in jp['table']], [(0.2, 4, 4), (0.25, 4, 2), (0.3, 4, 0)])
+        self.assertAlmostEqual(jp['critical'], 0.25, delta=1e-12)
+        for t in jp['table']:
+            self.assertTrue(0 <= t['low'] <= t['probability'] <= t['high'] <= 1)
+        # Wilson interval of 2 of 4: 0.150..0.850
+        self.assertAlmostEqual(jp['table'][1]['low'], 0.1500, delta=1e-3)
+        self.assertAlmostEqual(jp['table'][1]['high'], 0.8500, delta=1e-3)
+        # the interval holds the estimate and is wider than nothing, narrower than the range
+        lo = jp['low'] if jp['low'] is not None else 0.2
+        hi = jp['high'] if jp['high'] is not None else 0.3
+        self.assertLess(lo, 0.25)
+        self.assertGreater(hi, 0.25)
+        self.assertGreater(jp['crossingDraws'], 0.5)
+        # more seeds give a narrower interval
+        jp4 = ex.hopper.jammingProbability(aspects * 4, jammed * 4, draws=2000)
+        self.assertLess(jp4['high'] - jp4['low'], hi - lo)
+        # a non-monotone sample is pooled: 1, 1/4, 3/4, 0 -> 1, 1/2, 1/2, 0; crossing at the first 1/2
+        self.assertEqual(ex.hopper._nonIncreasing([1, 0.25, 0.75, 0], [4, 4, 4, 4]), [1, 0.5, 0.5, 0])
+        self.assertAlmostEqual(ex.hopper.halfCrossing([0.1, 0.2, 0.3, 0.4], [1, 0.5, 0.5, 0]), 0.2)
+        self.assertAlmostEqual(ex.hopper.halfCrossing([0.1, 0.2], [0.9, 0.1]), 0.15)
+        # no crossing: all flowing
+        self.assertIsNone(ex.hopper.jammingProbability([0.3, 0.4], [False, False], draws=100)['critical'])
+        with self.assertRaises(ValueError):
+            ex.hopper.jammingProbability([0.2, 0.3], [True])
+
 
 class TestTriaxial(unittest.TestCase):
 
-    def test_compression(self):
-        t = ex.Triaxial(path='compression', **TRIAXIAL)
+    def shear(self, path):
+        """The CI test of ``path``: consolidated within tolerance, then sheared; (analysis, curves)."""
+        t = ex.Triaxial(path=path, **TRIAXIAL)
         t.build()
         t.consolidate()
         self.assertTrue(t.consolidated, 'consolidation stress error %.3f' % t.consolidationError)
         t.shear()
-        r = t.analysis()
-        c = t.curves()
+        return t.analysis(), t.curves()
+
+    def test_compression(self):
+        r, c = self.shear('compression')
         # the servo holds the lateral walls at the confining pressure
-        self.assertLess(r['meanLateralStressError'], 0.10)
-        self.assertLess(r['lateralStressError'], 0.30)
+        self.assertLess(r['meanServoError'], 0.10)
+        self.assertLess(r['servoError'], 0.30)
         # q/p starts at about 0 (isotropic consolidation) and rises to a peak
         self.assertLess(c['eta'][0], 0.1)
         self.assertGreater(r['peakEta'], 0.3)
@@ -151,6 +188,41 @@ class TestTriaxial(unittest.TestCase):
         # the axial strain reached, at the imposed rate
         self.assertGreaterEqual(c['eps'][-1, 2], TRIAXIAL['maxStrain'])
         checkReference('triaxial_compression', self, dict(peakEta=r['peakEta'], porosity0=r['porosity0'], epsVEnd=r['epsVEnd']))
+
+    def test_extension_at_constant_mean_stress(self):
+        r, c = self.shear('extension')
+        # the lateral servo keeps p at the confining pressure while the top wall moves up
+        self.assertLess(r['meanServoError'], 0.05)
+        self.assertLess(r['servoError'], 0.20)
+        # extension: the sample lengthens along z, shortens along x and y, and the walls keep it
+        # loaded (the top wall moved up instead lost it: sigma_z about 0, q/p at the limit 1.5)
+        self.assertLess(c['eps'][-1, 2], -0.5 * TRIAXIAL['maxStrain'])
+        self.assertGreater(c['eps'][-1, 0], 0.25 * TRIAXIAL['maxStrain'])
+        self.assertGreater(r['sigmaZMin'], 0.1)
+        self.assertLess(c['eta'][0], 0.1)
+        self.assertGreater(r['peakEta'], 0.3)
+        self.assertLess(r['peakEta'], 1.35)
+        # q < 0 (sigma_z the minor stress) at the end
+        self.assertLess(c['q'][-1], 0)
+        self.assertGreaterEqual(r['epsDAtPeak'], 0)
+        self.assertGreaterEqual(c['epsD'][-1], TRIAXIAL['maxStrain'])
+        checkReference('triaxial_extension', self, dict(peakEta=r['peakEta'], epsVEnd=r['epsVEnd']))
+
+    def test_stiffness_number(self):
+        # kn = kappa p d with d the bounding diameter, ks in the given ratio, passed to the Ip2
+        t = ex.Triaxial(aspect=0.5, n=8, pressure=40.0, kn=1e4, ks=8e3, kappa=1500, quiet=True)
+        t.build()
+        from yade.wrapper import Ip2_FrictMat_FrictMat_SpheroPolyPhys
+        ip2 = [f for e in O.engines if hasattr(e, 'physDispatcher') for f in e.physDispatcher.functors
+               if isinstance(f, Ip2_FrictMat_FrictMat_SpheroPolyPhys)][0]
+        self.assertAlmostEqual(ip2.kn / (1500 * 40.0 * t.span), 1.0, delta=1e-12)
+        self.assertAlmostEqual(ip2.ks / ip2.kn, 0.8, delta=1e-12)
+        t = ex.Triaxial(aspect=0.5, n=8, pressure=40.0, kn=1e4, ks=8e3, quiet=True)
+        t.build()
+        self.assertEqual((t.knUsed, t.ksUsed), (1e4, 8e3))
+        with self.assertRaises(ValueError) as c:
+            ex.Triaxial(kappa=-1)
+        self.assertIn('kappa', str(c.exception))
 
     def test_bad_parameters(self):
         with self.assertRaises(ValueError) as c:

@@ -249,7 +249,7 @@ class Hopper(object):
         return dict(shape=self.shape, aspect=self.aspect if self.shape != 'tetra' else float('nan'), n=self.n, span=self.span,
                     opening=self.opening, openingOverSpan=self.opening / self.span, totalMass=self.totalMass, discharged=float(final),
                     dischargedFraction=float(final / self.totalMass), flowRate=rate, jammed=bool(self.jammed), duration=float(t[-1]),
-                    massBalance=float(abs(self.massLeft() + self.removedMass - self.totalMass) / self.totalMass), dt=O.dt)
+                    massBalance=float(abs(self.massLeft() + self.removedMass - self.totalMass) / self.totalMass), dt=O.dt, seed=self.seed)
 
     def write(self, folder, tag=None):
         """Write <folder>/hopper_<tag>.csv (time, discharged mass, grains left),
@@ -291,27 +291,39 @@ def plotDischarge(runs, path, title=None):
     plt.close(fig)
 
 
-def run(out='', shapes=('rice', 'tetra', 'yermis'), **kw):
+def run(out='', shapes=SHAPES, aspect=None, riceAspect=None, **kw):
     """Fill and discharge one hopper per shape in ``shapes`` with the parameters ``kw`` of
-    :class:`Hopper`; write each run's CSV and figure plus hopper_all.png and hopper_summary.csv into
+    :class:`Hopper` (``aspect``: of the yermis, ``riceAspect``: of the rice; None: the class
+    defaults); write each run's CSV and figure plus hopper_all.png and hopper_summary.csv into
     ``out`` (default out/hopper-<date>). Returns the list of :func:`Hopper.results` dicts."""
+    if isinstance(shapes, str):
+        shapes = tuple(s for s in shapes.split(',') if s)
+    for s in shapes:
+        common.choice(s, 'shapes', SHAPES)
+    if not shapes:
+        raise ValueError('shapes must name at least one of %s' % ', '.join(SHAPES))
     folder = common.outputDir('hopper', out)
     runs, results = [], []
     for s in shapes:
-        h = Hopper(shape=s, **kw)
+        a = {'yermis': aspect, 'rice': riceAspect}.get(s)
+        h = Hopper(shape=s, aspect=a, **kw)
         h.build()
+        print('hopper: %s: %d grains of span %.3g (opening / span = %.2f), seed %d, dt = %.3g s' %
+              (h.tag(), h.n, h.span, h.opening / h.span, h.seed, O.dt))
         h.fill()
         h.discharge()
         h.write(folder)
         res = h.results()
         results.append(res)
         runs.append((h.tag(), list(h.history), res))
-        print('hopper: %s: flow rate %.4g mass/s, discharged %.1f %%, %s' %
-              (h.tag(), res['flowRate'], 100 * res['dischargedFraction'], 'JAMMED' if res['jammed'] else 'flowing'))
+        print('hopper: %s: flow rate %.4g mass/s, discharged %.1f %% in %.2f s, %s, mass balance error %.1e' %
+              (h.tag(), res['flowRate'], 100 * res['dischargedFraction'], res['duration'], 'JAMMED' if res['jammed'] else 'not jammed',
+               res['massBalance']))
     import os
     plotDischarge(runs, os.path.join(folder, 'hopper_all.png'))
     keys = sorted(results[0])
     common.writeCSV(os.path.join(folder, 'hopper_summary.csv'), keys, [[r[k] for k in keys] for r in results])
+    print('hopper: data and figures in %s' % folder)
     return results
 
 
@@ -330,3 +342,91 @@ def criticalAspect(aspects, jammed):
     if lo is None:
         return None, None
     return 0.5 * (lo + hi), 0.5 * (hi - lo)
+
+
+def _nonIncreasing(values, weights):
+    """Weighted least-squares non-increasing fit of ``values`` (pool-adjacent-violators)."""
+    blocks = []  # [mean, weight, count]
+    for v, w in zip(values, weights):
+        blocks.append([float(v), float(w), 1])
+        while len(blocks) > 1 and blocks[-2][0] < blocks[-1][0]:
+            m2, w2, c2 = blocks.pop()
+            m1, w1, c1 = blocks.pop()
+            blocks.append([(m1 * w1 + m2 * w2) / (w1 + w2), w1 + w2, c1 + c2])
+    out = []
+    for m, w, c in blocks:
+        out += [m] * c
+    return out
+
+
+def halfCrossing(aspects, probabilities):
+    """The aspect ratio where a non-increasing jamming probability (at sorted ``aspects``) falls to
+    1/2, by linear interpolation between the last point above 1/2 and the next one; None when it
+    does not cross (all above or all at or below 1/2)."""
+    for k in range(1, len(aspects)):
+        p0, p1 = probabilities[k - 1], probabilities[k]
+        if p0 > 0.5 >= p1:
+            return aspects[k - 1] + (p0 - 0.5) / (p0 - p1) * (aspects[k] - aspects[k - 1])
+    return None
+
+
+def _wilson(k, n, z=1.959964):
+    """95 % Wilson score interval of a binomial proportion k/n."""
+    p = k / float(n)
+    d = 1 + z * z / n
+    c = (p + z * z / (2 * n)) / d
+    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
+    return max(0.0, min(p, c - h)), min(1.0, max(p, c + h))  # (at k = 0 or n, c -+ h is p up to round-off)
+
+
+def jammingProbability(aspects, jammed, draws=4000, seed=1, level=0.95):
+    """Jamming probability against the aspect ratio from runs at ``aspects`` (several seeds per
+    value allowed) with flags ``jammed``, and the critical aspect ratio where it falls to 1/2.
+
+    Per aspect ratio: runs, jammed runs, the fraction and its 95 % Wilson interval. The critical
+    value is the 1/2 crossing (:func:`halfCrossing`) of the non-increasing least-squares fit of the
+    fractions (weights: the runs); its interval comes from ``draws`` posterior draws: each aspect
+    ratio's probability drawn from Beta(k + 1/2, n - k + 1/2) (Jeffreys prior, k jammed of n), fitted
+    and crossed the same way; the interval holds the central ``level`` of the crossings. Draws that
+    do not cross count as outside on their side (all jammed: above the largest aspect ratio; all
+    flowing: below the smallest). Returns a dict: ``table`` (list of dicts aspect, runs, jammed,
+    probability, low, high), ``critical`` (None when the fit does not cross), ``low``, ``high``
+    (None when the interval reaches past the range sampled), ``crossingDraws`` (fraction of the
+    draws that crossed)."""
+    if len(aspects) != len(jammed) or not aspects:
+        raise ValueError('jammingProbability: aspects and jammed must be non-empty and of one length (got %d, %d)' % (len(aspects), len(jammed)))
+    common.count(draws, 'draws')
+    common.inRange(level, 'level', 0, 1, loOpen=True, hiOpen=True)
+    groups = {}
+    for a, j in zip(aspects, jammed):
+        g = groups.setdefault(round(float(a), 9), [0, 0])
+        g[0] += 1
+        g[1] += 1 if j else 0
+    al = sorted(groups)
+    runs = [groups[a][0] for a in al]
+    jam = [groups[a][1] for a in al]
+    frac = [k / float(n) for k, n in zip(jam, runs)]
+    table = []
+    for a, n, k, f in zip(al, runs, jam, frac):
+        lo, hi = _wilson(k, n)
+        table.append(dict(aspect=a, runs=n, jammed=k, probability=f, low=lo, high=hi))
+    crit = halfCrossing(al, _nonIncreasing(frac, runs))
+    rnd = common.rng(seed)
+    below, above, crossings = 0, 0, []
+    for _ in range(int(draws)):
+        p = [rnd.betavariate(k + 0.5, n - k + 0.5) for k, n in zip(jam, runs)]
+        fit = _nonIncreasing(p, runs)
+        c = halfCrossing(al, fit)
+        if c is not None:
+            crossings.append(c)
+        elif fit[0] <= 0.5:
+            below += 1
+        else:
+            above += 1
+    # order statistics over all draws, the non-crossing ones placed beyond the sampled range
+    ordered = [-math.inf] * below + sorted(crossings) + [math.inf] * above
+    tail = 0.5 * (1 - level)
+    lo = ordered[int(math.floor(tail * (len(ordered) - 1)))]
+    hi = ordered[int(math.ceil((1 - tail) * (len(ordered) - 1)))]
+    return dict(table=table, critical=crit, low=lo if math.isfinite(lo) else None, high=hi if math.isfinite(hi) else None,
+                crossingDraws=len(crossings) / float(draws), level=level)

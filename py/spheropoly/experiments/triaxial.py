@@ -11,9 +11,20 @@ part, Gamma v: without it in the gain the loop oscillates), capped at ``wallSpee
 
 1. consolidation: all six walls at the confining pressure until every stress is within
    ``tolerance`` of it and the grains are quiet;
-2. shear: the top wall moves at constant strain rate (down: compression, up: extension), the
-   bottom wall stands, the four lateral walls keep the confining pressure (the drained
-   conventional path).
+2. shear, one of two drained paths:
+
+   * compression: the top wall moves down at constant strain rate, the bottom wall stands, the
+     four lateral walls keep the confining pressure (the conventional path);
+   * extension at constant mean stress: the top wall moves up at constant strain rate, the bottom
+     wall stands, and the four lateral walls are servo-controlled to (3 p - sigma_z)/2, so that p
+     stays at the confining pressure while sigma_z falls. (With the lateral stresses held at p
+     instead, the sample does not follow the top wall: sigma_z drops to about 0. Driving the
+     lateral walls in with the top wall servo-controlled to 3 p - sigma_x - sigma_y works with
+     soft contacts but not with stiff ones: the lateral stresses grow without bound.)
+
+The contact stiffness can scale with the pressure: a stiffness number ``kappa`` = kn / (p d) > 0,
+with d the grain's bounding diameter, sets kn = kappa p d (and ks in the ratio ks/kn given);
+contact overlaps are then about d / kappa whatever the pressure.
 
 Sign conventions (doc/experiments/triaxial.md): strains are compression-positive,
 eps_i = -ln(L_i/L_i0); the volumetric strain is dilation-positive, eps_v = ln(V/V0);
@@ -44,17 +55,23 @@ class Triaxial(object):
     :param n: number of grains (on an nx x ny x nz grid, nx = ny = floor(n^(1/3))).
     :param volume: grain volume (the authors': 0.3).
     :param pressure: confining pressure (the authors': 100).
-    :param path: ``'compression'`` or ``'extension'``.
+    :param path: ``'compression'`` or ``'extension'`` (at constant mean stress).
     :param strainRate: axial strain rate of the shear phase [1/s] (the authors': 1e-3).
-    :param maxStrain: axial strain at which the shear phase ends.
+    :param maxStrain: the shear phase ends at this axial strain (compression) or deviatoric strain
+        (extension).
     :param kn, ks, mu, en: contact stiffnesses per feature contact [N/m] (the authors': 1e4, 8e3),
         Cundall friction coefficient of the shear phase (0.25) and restitution (viscous normal
         damping).
+    :param kappa: stiffness number kn / (p d) (d: the grain's bounding diameter). 0: kn and ks as
+        given; > 0: kn = kappa p d and ks = kn ks/kn (the given ratio). 1000 or more keeps overlaps
+        below about d/1000 at the confining pressure.
     :param consolidationMu: friction coefficient during the consolidation (0: a dense sample, the
         usual way to prepare one; ``mu``: a looser one).
     :param density: grain density (the authors': 1).
     :param damping: YADE's numerical damping (both phases).
     :param gain: servo gain (fraction of the force error corrected per step, 0 < gain <= 1).
+    :param integralGain: integral action of the servo during the shear: per update, this fraction
+        of the proportional speed is added to a running integral speed (0: proportional only).
     :param wallSpeed: largest wall speed of the servo.
     :param tolerance: relative stress error accepted at the end of the consolidation.
     :param consolidationTime: longest consolidation.
@@ -65,7 +82,7 @@ class Triaxial(object):
     """
 
     def __init__(self, aspect=0.3, n=64, volume=0.3, pressure=100.0, path='compression', strainRate=0.05, maxStrain=0.15, kn=1e4, ks=8e3,
-                 mu=0.25, consolidationMu=0.0, en=0.3, density=1.0, damping=0.2, gain=0.5, wallSpeed=0.5, tolerance=0.02, consolidationTime=4.0, servoPeriod=5,
+                 mu=0.25, consolidationMu=0.0, en=0.3, kappa=0.0, density=1.0, damping=0.2, gain=0.5, integralGain=0.05, wallSpeed=0.5, tolerance=0.02, consolidationTime=4.0, servoPeriod=5,
                  wallRadius=0.05, safety=0.15, dt=0.0, seed=1, contactSet='unique', quiet=False):
         self.aspect = common.inRange(aspect, 'aspect', 0, 1, loOpen=True)
         self.n = common.count(n, 'n', minimum=8)
@@ -76,12 +93,14 @@ class Triaxial(object):
         self.maxStrain = common.inRange(maxStrain, 'maxStrain', 0, 0.9, loOpen=True)
         self.kn = common.positive(kn, 'kn')
         self.ks = common.nonNegative(ks, 'ks')
+        self.kappa = common.nonNegative(kappa, 'kappa')
         self.mu = common.nonNegative(mu, 'mu')
         self.consolidationMu = common.nonNegative(consolidationMu, 'consolidationMu')
         self.en = common.inRange(en, 'en', 0, 1, loOpen=True)
         self.density = common.positive(density, 'density')
         self.damping = common.inRange(damping, 'damping', 0, 1, hiOpen=True)
         self.gain = common.inRange(gain, 'gain', 0, 1, loOpen=True)
+        self.integralGainShear = common.inRange(integralGain, 'integralGain', 0, 1)
         self.wallSpeed = common.positive(wallSpeed, 'wallSpeed')
         self.tolerance = common.positive(tolerance, 'tolerance')
         self.consolidationTime = common.positive(consolidationTime, 'consolidationTime')
@@ -110,6 +129,12 @@ class Triaxial(object):
         probe = spheropoly.yermisFromAspect(self.aspect, self.volume)
         self.span = 2 * probe.shape.boundingRadius
         self.grainMass = probe.state.mass
+        # contact stiffness: as given, or from the stiffness number kappa = kn / (p d)
+        if self.kappa > 0:
+            self.knUsed = self.kappa * self.pressure * self.span
+            self.ksUsed = self.ks * self.knUsed / self.kn
+        else:
+            self.knUsed, self.ksUsed = self.kn, self.ks
         nx = max(2, int(math.floor(self.n**(1.0 / 3.0) + 1e-9)))
         nz = int(math.ceil(self.n / float(nx * nx)))
         pitch = 1.02 * self.span
@@ -128,6 +153,7 @@ class Triaxial(object):
                                                     material=mat)
                     self.grainIds.append(O.bodies.append(g))
                     k += 1
+        self.grainSet = set(self.grainIds)
         r = self.wallRadius
         size = 3 * max(half)
         self.walls = []  # (id, axis, side)
@@ -143,12 +169,16 @@ class Triaxial(object):
                 center[axis] = side * (half[axis] + r)
                 w = spheropoly.polygon(pts, r, center=center, fixed=True, mask=masks[len(self.walls)], material=wallMat, color=(0.5, 0.5, 0.6))
                 self.walls.append((O.bodies.append(w), axis, side))
-        O.engines = spheropoly.engines(gravity=(0, 0, 0), damping=self.damping, contactSet=self.contactSet, kn=self.kn, ks=self.ks, en=self.en)
+        O.engines = spheropoly.engines(gravity=(0, 0, 0), damping=self.damping, contactSet=self.contactSet, kn=self.knUsed, ks=self.ksUsed, en=self.en)
         common.insertBeforeNewton(common.callback(self._servo, self.servoPeriod, label='triaxialServo'))
         O.dt = self.dt if self.dt > 0 else spheropoly.timeStep(safety=self.safety)
         self.targets = [self.pressure] * 6
         self.driven = {}  # wall index -> inward true strain rate of its axis (strain-controlled walls)
         self.standing = set()  # wall indices held in place
+        self.constantMeanStress = False  # the lateral walls' target follows (3 p - sigma_z)/2
+        self.feedForward = {}  # servo-controlled wall index -> inward strain rate added to the servo's speed
+        self.integral = {}  # servo-controlled wall index -> integral part of its speed
+        self.integralGain = 0.0  # fraction of the proportional speed added to the integral per update (shear only)
         self.recording = False
         self.built = True
         return self
@@ -176,6 +206,16 @@ class Triaxial(object):
             out.append((f / area, nc, area, gamma))
         return out
 
+    def deepestOverlap(self):
+        """The largest feature-contact depth (overlap of the dilated shapes) among the grains now,
+        over the grain's bounding diameter."""
+        deepest = 0.0
+        grains = self.grainSet
+        for inter in O.interactions:
+            if inter.isReal and inter.id1 in grains and inter.id2 in grains and len(inter.geom.depths):
+                deepest = max(deepest, max(inter.geom.depths))
+        return deepest / self.span
+
     def stresses(self):
         """Mean stress of each axis (average of its two walls)."""
         w = self.wallStresses()
@@ -183,11 +223,16 @@ class Triaxial(object):
 
     def _servo(self):
         w = self.wallStresses()
+        L = self.dimensions()
+        if self.constantMeanStress:  # the lateral walls carry what the axial stress leaves of 3 p
+            sz = 0.5 * (w[4][0] + w[5][0])
+            for k in range(4):
+                self.targets[k] = 0.5 * (3 * self.pressure - max(0.0, sz))
         for k, (i, a, s) in enumerate(self.walls):
             b = O.bodies[i]
             if k in self.driven:
                 v = Vector3(0, 0, 0)
-                v[a] = -s * self.driven[k] * self.dimensions()[a]
+                v[a] = -s * self.driven[k] * L[a]
                 b.state.vel = v
                 continue
             if k in self.standing:
@@ -196,9 +241,17 @@ class Triaxial(object):
             sigma, nc, area, gamma = w[k]
             # the wall meets stiffness K and viscous damping gamma: a speed v changes its force by
             # (K dt + gamma) v within a step, so this speed corrects the fraction gain of the error
-            K = self.kn * max(nc, 1)
+            K = self.knUsed * max(nc, 1)
             speed = self.gain * (self.targets[k] - sigma) * area / (K * O.dt + gamma)
             speed = max(-self.wallSpeed, min(self.wallSpeed, speed))
+            if self.integralGain > 0:
+                # integral action: the viscous term makes the proportional servo lag by a stress
+                # error proportional to the speed the wall needs; the sum of past corrections
+                # supplies that speed
+                self.integral[k] = max(-self.wallSpeed, min(self.wallSpeed, self.integral.get(k, 0.0) + self.integralGain * speed))
+                speed += self.integral[k]
+            if k in self.feedForward:  # plus the speed of the expected deformation (inward strain rate x length)
+                speed += self.feedForward[k] * L[a]
             v = Vector3(0, 0, 0)
             v[a] = -s * speed  # positive speed: inwards
             b.state.vel = v
@@ -214,7 +267,7 @@ class Triaxial(object):
     def _quiet(self):
         ek = sum(0.5 * O.bodies[i].state.mass * O.bodies[i].state.vel.squaredNorm() for i in self.grainIds)
         # against the elastic energy of one contact carrying the force p span^2
-        scale = (self.pressure * self.span**2)**2 / (2 * self.kn)
+        scale = (self.pressure * self.span**2)**2 / (2 * self.knUsed)
         return ek, ek < 1e-3 * scale * len(self.grainIds)
 
     def consolidate(self):
@@ -251,28 +304,43 @@ class Triaxial(object):
 
         * compression: the top wall moves down at the true strain rate ``strainRate``, the bottom wall
           stands, the four lateral walls keep the confining pressure; ends at axial strain maxStrain;
-        * extension: the same with the top wall moving up.
-
-        A strongly interlocked sample may not follow the top wall in extension: the axial stress then
-        falls to about 0 and q/p to its tension-free limit 1.5 (see doc/experiments/triaxial.md).
+        * extension at constant mean stress: the top wall moves up at the true strain rate
+          ``strainRate``, the bottom wall stands, and the four lateral walls are servo-controlled to
+          sigma_x = sigma_y = (3 p - sigma_z)/2 (on top of the speed that keeps the volume
+          constant), so that p stays at the confining pressure while sigma_z falls; ends at
+          deviatoric strain maxStrain.
         """
         setFriction(self.mu, self.grainIds)
         # wall indices: 0 x-, 1 x+, 2 y-, 3 y+, 4 z- (bottom), 5 z+ (top)
-        self.driven = {5: self.strainRate if self.path == 'compression' else -self.strainRate}
+        ext = self.path == 'extension'
+        self.integral = {}
+        self.integralGain = self.integralGainShear
+        self.driven = {5: -self.strainRate if ext else self.strainRate}
         self.standing = {4}
+        if ext:
+            self.constantMeanStress = True
+            # each lateral wall follows the axial extension at constant volume (its axis shortens at
+            # half the axial rate, shared by its two walls); the servo corrects for dilation and stress
+            self.feedForward = {k: 0.25 * self.strainRate for k in range(4)}
         self.recording = True
         self.records = []
         self._record(self.wallStresses())
         prog = common.Progress('triaxial %s a=%.2f p=%g' % (self.path, self.aspect, self.pressure), quiet=self.quiet)
         chunk = max(self.servoPeriod, int(0.02 / O.dt) // self.servoPeriod * self.servoPeriod)
+        self.maxOverlap = 0.0
         while True:
             O.run(chunk, True)
+            self.maxOverlap = max(self.maxOverlap, self.deepestOverlap())
             row = self.analysis(last=True)
-            e = abs(math.log(self.dimensions()[2] / self.L0[2]))
-            prog(e / self.maxStrain, 'axial strain %.4f  q/p %.3f  eps_v %.4f' % (e, row['eta'], row['epsV']))
+            e = row['epsD'] if ext else abs(math.log(self.dimensions()[2] / self.L0[2]))
+            prog(e / self.maxStrain, '%s strain %.4f  q/p %.3f  p/p0 %.3f  eps_v %.4f' %
+                 ('deviatoric' if ext else 'axial', e, row['eta'], row['p'] / self.pressure, row['epsV']))
             if e >= self.maxStrain:
                 break
         self.recording = False
+        self.constantMeanStress = False
+        self.feedForward = {}
+        self.integralGain = 0.0
         prog(1, 'done', force=True)
 
     # ------------------------------------------------------------ analysis
@@ -297,7 +365,7 @@ class Triaxial(object):
         import numpy as np
         c = self.curves()
         if last:
-            return dict(eta=float(c['eta'][-1]), epsV=float(c['epsV'][-1]), epsD=float(c['epsD'][-1]))
+            return dict(eta=float(c['eta'][-1]), epsV=float(c['epsV'][-1]), epsD=float(c['epsD'][-1]), p=float(c['p'][-1]))
         eta, epsD, epsV = c['eta'], c['epsD'], c['epsV']
         k = int(np.argmax(eta))
         M = float(eta[k])
@@ -314,12 +382,18 @@ class Triaxial(object):
         else:
             s = 3 * D / (6 - D) if ext else 3 * D / (6 + D)
             psi = math.degrees(math.asin(max(-1.0, min(1.0, s))))
-        lateral = c['sigma'][:, :2]
-        servoError = float(np.max(np.abs(lateral[len(lateral) // 10:] / self.pressure - 1)))
+        sinCrit = 3 * etaCrit / (6 - etaCrit) if ext else 3 * etaCrit / (6 + etaCrit)
+        phiCrit = math.degrees(math.asin(min(1.0, sinCrit)))
+        # the servo-controlled stresses: the lateral ones in compression, the mean stress in extension
+        held = c['p'][:, None] if ext else c['sigma'][:, :2]
+        dev = np.abs(held[len(held) // 10:] / self.pressure - 1)
+        sz = c['sigma'][len(held) // 10:, 2] / self.pressure
         return dict(aspect=self.aspect, pressure=self.pressure, path=self.path, n=len(self.grainIds), porosity0=self.porosity0, peakEta=M,
-                    epsDAtPeak=float(epsD[k]), phi=phi, criticalEta=etaCrit, dilatancy=D, psi=psi, epsVMin=float(epsV[m]), epsVEnd=float(epsV[-1]),
-                    lateralStressError=servoError, meanLateralStressError=float(np.mean(np.abs(lateral[len(lateral) // 10:] / self.pressure - 1))),
-                    consolidationError=self.consolidationError, dt=O.dt, strainRate=self.strainRate)
+                    epsDAtPeak=float(epsD[k]), phi=phi, criticalEta=etaCrit, phiCritical=phiCrit, dilatancy=D, psi=psi, epsVMin=float(epsV[m]),
+                    epsVEnd=float(epsV[-1]), servoError=float(dev.max()), meanServoError=float(dev.mean()), sigmaZMin=float(sz.min()),
+                    sigmaZMax=float(sz.max()), consolidationError=self.consolidationError, dt=O.dt, strainRate=self.strainRate, kn=self.knUsed,
+                    kappa=self.knUsed / (self.pressure * self.span), span=self.span,
+                    maxOverlap=self.maxOverlap)
 
     def tag(self):
         return '%s_a%.2f_p%g' % (self.path, self.aspect, self.pressure)
@@ -348,12 +422,13 @@ def setFriction(mu, ids):
 
 
 def plotFigure4(runs, summary, path, aspect=None):
-    """A figure like the paper's Fig. 4: q/p and eps_v against eps_d for the runs at ``aspect``
-    (default: the first run's), and the friction and dilatancy angles against the aspect ratio
-    (mean over the confining pressures, error bars: their spread, min to max)."""
+    """A figure like the paper's Fig. 4: q/p, eps_v and the axial and mean stresses (over the
+    confining pressure) against eps_d for the runs at ``aspect`` (default: the first run's), and the
+    peak and critical-state friction angles and the dilatancy angle against the aspect ratio (mean
+    over the confining pressures, error bars: their spread, min to max)."""
     import numpy as np
     plt = common.pyplot()
-    fig, ax = plt.subplots(2, 2, figsize=(10, 8))
+    fig, ax = plt.subplots(2, 3, figsize=(14, 8))
     if aspect is None and runs:
         aspect = runs[0][0]['aspect']
     for res, c in runs:
@@ -361,17 +436,22 @@ def plotFigure4(runs, summary, path, aspect=None):
             continue
         label = '%s p=%g' % (res['path'][:4], res['pressure'])
         style = '-' if res['path'] == 'compression' else '--'
-        ax[0, 0].plot(c['epsD'], c['eta'], style, label=label)
-        ax[0, 1].plot(c['epsD'], c['epsV'], style, label=label)
-    ax[0, 0].set_xlabel('deviatoric strain $\\epsilon_d$')
-    ax[0, 0].set_ylabel('$|q|/p$')
+        line, = ax[0, 0].plot(c['epsD'], c['eta'], style, label=label)
+        ax[0, 1].plot(c['epsD'], c['epsV'], style, label=label, color=line.get_color())
+        ax[0, 2].plot(c['epsD'], c['sigma'][:, 2] / res['pressure'], style, label='$\\sigma_z/p_0$ ' + label, color=line.get_color())
+        ax[0, 2].plot(c['epsD'], c['p'] / res['pressure'], ':', label='$p/p_0$ ' + label, color=line.get_color())
+    ax[0, 0].axhline(1.5, color='grey', lw=0.8, ls=':')
+    ax[0, 0].set_ylabel('$|q|/p$ (dotted: 1.5, extension with $\\sigma_z$ = 0)')
     ax[0, 0].set_title('yermis, aspect ratio %.2f' % aspect)
-    ax[0, 1].set_xlabel('deviatoric strain $\\epsilon_d$')
     ax[0, 1].set_ylabel('volumetric strain $\\epsilon_v$ (dilation > 0)')
+    ax[0, 2].set_ylabel('stress / confining pressure')
+    ax[0, 2].set_yscale('log')
     for a in ax[0]:
+        a.set_xlabel('deviatoric strain $\\epsilon_d$')
         a.grid(alpha=0.3)
-        a.legend(fontsize=8)
-    for col, key, name in ((0, 'phi', 'friction angle $\\phi$ [deg]'), (1, 'psi', 'dilatancy angle $\\psi$ [deg]')):
+        a.legend(fontsize=7)
+    for col, key, name in ((0, 'phi', 'peak friction angle $\\phi$ [deg]'), (1, 'phiCritical', 'critical-state friction angle [deg]'),
+                           (2, 'psi', 'dilatancy angle $\\psi$ [deg]')):
         for pathName, marker in (('compression', 'o-'), ('extension', 's--')):
             rows = [r for r in summary if r['path'] == pathName and not math.isnan(r[key])]
             alphas = sorted(set(r['aspect'] for r in rows))
@@ -385,8 +465,9 @@ def plotFigure4(runs, summary, path, aspect=None):
         ax[1, col].set_ylabel(name)
         ax[1, col].grid(alpha=0.3)
         ax[1, col].legend(fontsize=8)
-    ax[1, 0].set_title('Drucker-Prager friction angle (peak)')
-    ax[1, 1].set_title('dilatancy angle (after the minimum of $\\epsilon_v$)')
+    ax[1, 0].set_title('Drucker-Prager friction angle at the peak of $|q|/p$')
+    ax[1, 1].set_title('at the critical state (last 20 % of the strain)')
+    ax[1, 2].set_title('dilatancy angle (after the minimum of $\\epsilon_v$)')
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
@@ -415,8 +496,10 @@ def run(out='', aspects=(0.3, ), pressures=(100.0, ), paths=PATHS, **kw):
                 res = t.analysis()
                 summary.append(res)
                 runs.append((res, t.curves()))
-                print('triaxial: %s a=%.2f p=%g: peak q/p %.3f (phi %.1f deg), critical q/p %.3f, D %.3f (psi %.1f deg), lateral stress error %.1f %%' %
-                      (path, a, p, res['peakEta'], res['phi'], res['criticalEta'], res['dilatancy'], res['psi'], 100 * res['lateralStressError']))
+                print('triaxial: %s a=%.2f p=%g: peak q/p %.3f (phi %.1f deg), critical q/p %.3f (phi %.1f deg), D %.3f (psi %.1f deg), '
+                      'sigma_z/p %.2f..%.2f, servo error %.1f %% (mean %.1f %%)' %
+                      (path, a, p, res['peakEta'], res['phi'], res['criticalEta'], res['phiCritical'], res['dilatancy'], res['psi'], res['sigmaZMin'],
+                       res['sigmaZMax'], 100 * res['servoError'], 100 * res['meanServoError']))
     keys = sorted(summary[0])
     common.writeCSV(os.path.join(folder, 'triaxial_summary.csv'), keys, [[r[k] for k in keys] for r in summary])
     plotFigure4(runs, summary, os.path.join(folder, 'triaxial.png'), aspect=aspects[0])
