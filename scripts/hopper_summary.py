@@ -110,7 +110,8 @@ def main():
         lo = jp['low'] if jp['low'] is not None else min(r['aspect'] for r in runs)
         hi = jp['high'] if jp['high'] is not None else max(r['aspect'] for r in runs)
         for x in (ax, bx):
-            x.axvspan(lo, hi, color='C3', alpha=0.15, label='critical %.3f (95 %%: %.3f..%.3f)' % (crit, lo, hi))
+            x.axvspan(lo, hi, color='C3', alpha=0.15, label='critical %.3f (95 %%: %s%.3f..%.3f%s)' %
+                      (crit, '<' if jp['low'] is None else '', lo, hi, '<' if jp['high'] is None else ''))
             x.axvline(crit, color='C3', lw=1)
     ax.set_xlabel('yermis aspect ratio $\\alpha = R/(R + l/2)$')
     ax.set_ylabel('steady flow rate [mass/s]')
