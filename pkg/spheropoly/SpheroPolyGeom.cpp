@@ -83,7 +83,9 @@ bool Ig2_SpheroPoly_Base::collide(
 	const auto features = [](const SpheroPoly::Core& c) { return int(c.vertices.size() + c.edges.size() + c.faces.size()); };
 	const bool cached   = !cullFeatures || (candidateMargin > 0 && features(A) + features(B) >= cacheMinFeatures);
 	g.cache.margin      = cullFeatures ? candidateMargin * reach : std::numeric_limits<Real>::infinity(); // infinite: every feature, selected once
-	spheropoly::FeatureContactFinder<Real>(P, Q, RP.transpose() * RQ, RP.transpose() * (xQ - xP), set(), cached ? &g.cache : nullptr).find(g.scratch);
+	if (g.cache.keepCandidates != cached) g.cache.valid = false;
+	g.cache.keepCandidates = cached; // not cached: the cache only lends its buffers (no allocation per step)
+	spheropoly::FeatureContactFinder<Real>(P, Q, RP.transpose() * RQ, RP.transpose() * (xQ - xP), set(), &g.cache).find(g.scratch);
 
 	g.clear();
 	g.deepContacts      = 0;

@@ -36,6 +36,7 @@ public:
 	spheropoly::CandidateCache<Real>              cache;   // candidate features, reused while the pair moves less than its margin
 	long                                          cacheRefreshes() const { return cache.refresh; }
 	long                                          cacheReuses() const { return cache.reuse; }
+	long                                          gapRejections() const { return cache.rejected; }
 
 	// clang-format off
 	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(SpheroPolyGeom,IGeom,
@@ -53,6 +54,7 @@ public:
 		/*py*/ .add_property("nContacts",&SpheroPolyGeom::size,"Number of feature contacts.")
 		.add_property("cacheRefreshes",&SpheroPolyGeom::cacheRefreshes,"How many steps selected the candidate features anew (see :yref:`Ig2_SpheroPoly_Base.candidateMargin`).")
 		.add_property("cacheReuses",&SpheroPolyGeom::cacheReuses,"How many steps reused the candidate features.")
+		.add_property("gapRejections",&SpheroPolyGeom::gapRejections,"How many steps found no contact possible from the gap of the vertex supports along one axis (last best axis, centre line, face normals), before any feature test.")
 	);
 	// clang-format on
 	REGISTER_CLASS_INDEX(SpheroPolyGeom, IGeom);

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -162,76 +163,131 @@ void runPair(const Poly& A, const Poly& B, const Mat3& R, const V3& t, Stats& st
 	}
 }
 
+// A pose of B in A's frame of one of 7 kinds (random, coincident, touching cores, parallel
+// features, near-identity rotation, at contact distance); returns the kind.
+int randomPose(const Poly& A, const Poly& B, double s, std::mt19937& rng, Mat3& R, V3& t)
+{
+	std::uniform_real_distribution<double> u(-1, 1), u01(0, 1);
+	const int    kind  = int(rng() % 7);
+	const double reach = A.boundingRadius + B.boundingRadius + A.radius + B.radius;
+	switch (kind) {
+		case 0: // random pose, near or overlapping
+			R = randomRotation(rng);
+			t = V3(u(rng), u(rng), u(rng)) * reach * 0.8;
+			break;
+		case 1: // coincident bodies, same or quarter-turned orientation
+			R = (rng() & 1) ? Mat3(Mat3::Identity()) : quarterTurns(rng);
+			t = V3::Zero();
+			break;
+		case 2: { // a vertex / edge point / face centre of B exactly on a core point of A
+			R        = (rng() & 1) ? randomRotation(rng) : quarterTurns(rng);
+			const V3 pa = corePoint(A, rng, int(rng() % 3));
+			const V3 pb = corePoint(B, rng, int(rng() % 3));
+			t        = pa - R * pb;
+			break;
+		}
+		case 3: { // cores touching: B's point on A's point offset by a tiny gap along a random direction
+			R        = randomRotation(rng);
+			V3 dir(u(rng), u(rng), u(rng));
+			if (dir.norm() == 0) dir = V3::UnitZ();
+			dir.normalize();
+			const double gap = s * std::pow(10.0, -16 + 14 * u01(rng));
+			t                = corePoint(A, rng, int(rng() % 3)) - R * corePoint(B, rng, int(rng() % 3)) + gap * dir;
+			break;
+		}
+		case 4: // parallel edges and faces: axis-aligned, offsets along axes
+			R = quarterTurns(rng);
+			t = V3(std::round(4 * u(rng)) / 4, std::round(4 * u(rng)) / 4, std::round(4 * u(rng)) / 4) * s;
+			break;
+		case 5: { // a rotation that is a hair away from the identity
+			const double eps = std::pow(10.0, -15 + 10 * u01(rng));
+			R                = Eigen::AngleAxisd(eps, V3(u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
+			t                = V3(u(rng), u(rng), u(rng)) * reach * 0.6;
+			break;
+		}
+		default: { // at contact distance: depth near 0 or near R1+R2
+			R        = randomRotation(rng);
+			V3 dir(u(rng), u(rng), u(rng));
+			dir.normalize();
+			t = dir * reach * u01(rng);
+			break;
+		}
+	}
+	return kind;
+}
+
+// fn(A, B, R, t, what) on `rounds` random pairs of shapes and poses (randomPose) at each scale;
+// stops at a fatal failure.
+template <class Fn> void forRandomPoses(std::mt19937& rng, std::initializer_list<double> scales, int rounds, Fn fn)
+{
+	for (double s : scales) {
+		const std::vector<Poly> shapes = shapesAt(s);
+		for (int round = 0; round < rounds; ++round) {
+			const Poly& A = shapes[rng() % shapes.size()];
+			const Poly& B = shapes[rng() % shapes.size()];
+			Mat3        R;
+			V3          t;
+			const int   kind = randomPose(A, B, s, rng, R, t);
+			std::ostringstream what;
+			what << "scale " << s << " round " << round << " kind " << kind;
+			fn(A, B, R, t, what.str());
+			if (::testing::Test::HasFatalFailure()) return;
+		}
+	}
+}
+
 } // namespace
 
 TEST(Fuzz, FeatureContactsRandomAndDegeneratePoses)
 {
-	std::mt19937                           rng(20261213);
-	std::uniform_real_distribution<double> u(-1, 1), u01(0, 1);
-	const int                              rounds = int(400000 * scaleFactor());
-	Stats                                  st;
-	for (double s : { 1e-6, 1e-3, 1.0, 1e3, 1e6 }) {
-		const std::vector<Poly> shapes = shapesAt(s);
-		for (int round = 0; round < rounds; ++round) {
-			const Poly& A    = shapes[rng() % shapes.size()];
-			const Poly& B    = shapes[rng() % shapes.size()];
-			const int   kind = int(rng() % 7);
-			Mat3        R;
-			V3          t;
-			const double reach = A.boundingRadius + B.boundingRadius + A.radius + B.radius;
-			switch (kind) {
-				case 0: // random pose, near or overlapping
-					R = randomRotation(rng);
-					t = V3(u(rng), u(rng), u(rng)) * reach * 0.8;
-					break;
-				case 1: // coincident bodies, same or quarter-turned orientation
-					R = (rng() & 1) ? Mat3(Mat3::Identity()) : quarterTurns(rng);
-					t = V3::Zero();
-					break;
-				case 2: { // a vertex / edge point / face centre of B exactly on a core point of A
-					R        = (rng() & 1) ? randomRotation(rng) : quarterTurns(rng);
-					const V3 pa = corePoint(A, rng, int(rng() % 3));
-					const V3 pb = corePoint(B, rng, int(rng() % 3));
-					t        = pa - R * pb;
-					break;
-				}
-				case 3: { // cores touching: B's point on A's point offset by a tiny gap along a random direction
-					R        = randomRotation(rng);
-					V3 dir(u(rng), u(rng), u(rng));
-					if (dir.norm() == 0) dir = V3::UnitZ();
-					dir.normalize();
-					const double gap = s * std::pow(10.0, -16 + 14 * u01(rng));
-					t                = corePoint(A, rng, int(rng() % 3)) - R * corePoint(B, rng, int(rng() % 3)) + gap * dir;
-					break;
-				}
-				case 4: // parallel edges and faces: axis-aligned, offsets along axes
-					R = quarterTurns(rng);
-					t = V3(std::round(4 * u(rng)) / 4, std::round(4 * u(rng)) / 4, std::round(4 * u(rng)) / 4) * s;
-					break;
-				case 5: { // a rotation that is a hair away from the identity
-					const double eps = std::pow(10.0, -15 + 10 * u01(rng));
-					R                = Eigen::AngleAxisd(eps, V3(u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
-					t                = V3(u(rng), u(rng), u(rng)) * reach * 0.6;
-					break;
-				}
-				default: { // at contact distance: depth near 0 or near R1+R2
-					R        = randomRotation(rng);
-					V3 dir(u(rng), u(rng), u(rng));
-					dir.normalize();
-					t = dir * reach * u01(rng);
-					break;
-				}
-			}
-			std::ostringstream what;
-			what << "scale " << s << " round " << round << " kind " << kind;
-			runPair(A, B, R, t, st, what.str());
-			if (::testing::Test::HasFatalFailure()) return;
-		}
-	}
+	std::mt19937 rng(20261213);
+	Stats        st;
+	forRandomPoses(rng, { 1e-6, 1e-3, 1.0, 1e3, 1e6 }, int(400000 * scaleFactor()),
+	               [&](const Poly& A, const Poly& B, const Mat3& R, const V3& t, const std::string& what) { runPair(A, B, R, t, st, what); });
+	if (::testing::Test::HasFatalFailure()) return;
 	RecordProperty("cases", int(st.cases));
 	std::printf("fuzz contacts: %ld cases, %ld contacts, %ld core contacts\n", st.cases, st.contacts, st.coreContacts);
 	EXPECT_GT(st.contacts, st.cases / 2);
 	EXPECT_GT(st.coreContacts, 0);
+}
+
+// The culling (bounding spheres of features, the slab along the best separating axis, the
+// support-gap rejection) and the reused workspace change no contact: on the poses of the fuzz
+// test, the finder with culling gives bit-identical contacts to the one that tests every feature
+// pair (infinite margin), with a fresh finder and with one workspace reused across all pairs
+// (carrying a stale axis from the previous pair, as the Ig2's per-pair workspace does).
+TEST(Fuzz, CullingChangesNoContact)
+{
+	std::mt19937           rng(8);
+	long                   contacts = 0, rejected = 0;
+	CandidateCache<double> work;
+	work.keepCandidates = false;
+	forRandomPoses(rng, { 1e-3, 1.0, 1e3 }, int(60000 * scaleFactor()), [&](const Poly& A, const Poly& B, const Mat3& R, const V3& t, const std::string& what) {
+		for (ContactSet set : { ContactSet::Unique, ContactSet::Paper }) {
+			CandidateCache<double> all;
+			all.margin = std::numeric_limits<double>::infinity();
+			std::vector<FeatureContact<double>> culled, reused, every;
+			FeatureContactFinder<double>(A, B, R, t, set).find(culled);
+			const long before = work.rejected;
+			FeatureContactFinder<double>(A, B, R, t, set, &work).find(reused);
+			rejected += work.rejected - before;
+			FeatureContactFinder<double>(A, B, R, t, set, &all).find(every);
+			ASSERT_EQ(all.rejected, 0);
+			for (const auto* cs : { &culled, &reused }) {
+				ASSERT_EQ(cs->size(), every.size()) << what << " set " << int(set);
+				for (std::size_t k = 0; k < every.size(); ++k) {
+					const auto &c = (*cs)[k], &e = every[k];
+					ASSERT_TRUE(c.key == e.key && c.depth == e.depth && c.distance == e.distance && c.pointA == e.pointA && c.pointB == e.pointB
+					            && c.normal == e.normal && c.coreContact == e.coreContact)
+					        << what << " set " << int(set) << " contact " << k;
+				}
+			}
+			contacts += long(every.size());
+		}
+	});
+	std::printf("culling: %ld contacts compared, %ld calls rejected by the support gap\n", contacts, rejected);
+	EXPECT_GT(contacts, 10000);
+	EXPECT_GT(rejected, 1000); // the rejection is exercised
 }
 
 // The distance queries alone, on degenerate segments and polygons (points on lines, parallel

@@ -38,6 +38,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace spheropoly {
@@ -83,20 +84,38 @@ struct ContactTolerances {
 	static constexpr double mergeDistance = 1e-8;
 	// Cores closer than this times the length scale "touch": the closest points give no normal.
 	static constexpr double coreTouch = 1e-12;
+	// Slack of the support-gap rejection and of the slab culling (see FeatureContactFinder::find),
+	// times the length scale of the pair: covers the rounding of the projections, so that a pair
+	// or feature that could hold a contact (distance < R_A + R_B) is never rejected.
+	static constexpr double cullSlack = 1e-9;
+	// Bodies with more faces than this do not offer their face normals as separating axes.
+	static constexpr int axisFaces = 32;
 };
 
 // Candidate features of a body pair, kept between steps (Verlet-style): the features of each body
-// within reach + margin of the other's bounding sphere, selected at one relative pose. They stay a
-// superset of the features that can touch while every point of B has moved, relative to A, by
-// less than the margin: |posB - pose's posB| + (rotation angle) * B.boundingRadius <= margin.
+// within reach + margin of the other's bounding sphere (and of its slab along the pair's best
+// separating axis), selected at one relative pose. They stay a superset of the features that can
+// touch while every point of B has moved, relative to A, by less than the margin:
+// |posB - pose's posB| + (rotation angle) * B.boundingRadius <= margin.
+// With keepCandidates false the object is only a workspace: its buffers are reused from one call
+// to the next (no allocation once grown), the candidates are selected anew at every call with no
+// margin, and the counters are not touched.
 template <class Real> struct CandidateCache {
 	std::vector<int>          aVertices, aEdges, aFaces, bVertices, bEdges, bFaces;
 	Eigen::Matrix<Real, 3, 3> rotB = Eigen::Matrix<Real, 3, 3>::Identity();
 	Eigen::Matrix<Real, 3, 1> posB = Eigen::Matrix<Real, 3, 1>::Zero();
-	Real                      margin  = 0;
-	bool                      valid   = false;
-	long                      refresh = 0; // how many times the candidates were selected
-	long                      reuse   = 0; // how many times they were reused
+	Real                      margin         = 0;
+	bool                      valid          = false;
+	bool                      keepCandidates = true;
+	long                      refresh        = 0; // how many times the candidates were selected
+	long                      reuse          = 0; // how many times they were reused
+	long                      rejected       = 0; // calls ended by the support-gap test (no contact possible; counted in either mode)
+	// Workspace: B's vertices in A's frame, projections on the slab axis, and the last best
+	// separating axis (A's frame; zero: none yet), tried first at the next call.
+	std::vector<Eigen::Matrix<Real, 3, 1>> vB, faceCentresB, faceNormalsB; // faces: of B's candidate faces
+	std::vector<Real>                      projA, projB;
+	Eigen::Matrix<Real, 3, 1>              axis     = Eigen::Matrix<Real, 3, 1>::Zero();
+	bool                                   touching = false; // the last call found contacts: the axis search is skipped
 };
 
 template <class Real> class FeatureContactFinder {
@@ -105,7 +124,8 @@ public:
 	using Mat3 = Eigen::Matrix<Real, 3, 3>;
 
 	// Pose of B in A's frame: x_A = rotB * x_B + posB. With a cache, candidates are reused while
-	// the pose stays within cache->margin (the cache's margin widens the selection).
+	// the pose stays within cache->margin (the cache's margin widens the selection); a cache with
+	// keepCandidates false only lends its buffers.
 	FeatureContactFinder(
 	        const Polytope<Real>& A, const Polytope<Real>& B, const Mat3& rotB, const Vec3& posB, ContactSet set, CandidateCache<Real>* cache = nullptr)
 	        : a(A)
@@ -114,7 +134,7 @@ public:
 	        , rotB_(rotB)
 	        , cB(posB)
 	        , touchRadius(A.radius + B.radius)
-	        , reach(A.radius + B.radius + (cache ? cache->margin : Real(0)))
+	        , reach(A.radius + B.radius + (cache && cache->keepCandidates ? cache->margin : Real(0)))
 	        , pairReach(std::isinf(double(reach)) ? reach : touchRadius)
 	        , cc(cache ? cache : &own_)
 	        , aVertices(cc->aVertices)
@@ -123,6 +143,9 @@ public:
 	        , bVertices(cc->bVertices)
 	        , bEdges(cc->bEdges)
 	        , bFaces(cc->bFaces)
+	        , vB(cc->vB)
+	        , fcB(cc->faceCentresB)
+	        , nfB(cc->faceNormalsB)
 	{
 		vB.resize(B.vertices.size());
 		for (std::size_t i = 0; i < B.vertices.size(); ++i)
@@ -133,16 +156,38 @@ public:
 	int find(std::vector<FeatureContact<Real>>& out)
 	{
 		const std::size_t start = out.size();
-		// Candidate features: those within reach of the other body's bounding sphere.
-		if (cc == &own_ || !cacheStillValid()) {
-			candidates(a, a.vertices.data(), cB, b.boundingRadius, aVertices, aEdges, aFaces);
-			candidates(b, vB.data(), Vec3::Zero(), a.boundingRadius, bVertices, bEdges, bFaces);
+		// Candidate features: those within reach of the other body's bounding sphere and of its
+		// slab along the best separating axis.
+		const bool keep = cc != &own_ && cc->keepCandidates;
+		if (!keep || !cacheStillValid()) {
+			// Cheap rejection: along any unit u, the cores are at least min_B u.x - max_A u.x
+			// apart (the vertices' convex hulls contain the cores, convex or not). If some axis
+			// shows a gap beyond the reach, no feature pair can touch.
+			Vec3       u   = centreNormal();
+			Real       loB = -std::numeric_limits<Real>::infinity(), hiA = std::numeric_limits<Real>::infinity();
+			const bool cull = !std::isinf(double(reach));
+			if (cull) {
+				if (bestAxis(u, hiA, loB) > touchRadius + slack()) {
+					++cc->rejected;
+					cc->touching = false;
+					return 0;
+				}
+				project(u);
+			}
+			candidates(a, a.vertices.data(), cB, b.boundingRadius, aVertices, aEdges, aFaces, cull ? cc->projA.data() : nullptr, loB - reach - slack(), 1);
+			candidates(b, vB.data(), Vec3::Zero(), a.boundingRadius, bVertices, bEdges, bFaces, cull ? cc->projB.data() : nullptr, -(hiA + reach + slack()), -1);
 			cc->rotB  = rotB_;
 			cc->posB  = cB;
-			cc->valid = true;
-			++cc->refresh;
+			cc->valid = keep;
+			if (keep) ++cc->refresh;
 		} else
 			++cc->reuse;
+		fcB.resize(b.faces.size());
+		nfB.resize(b.faces.size());
+		for (int f : bFaces) {
+			fcB[f] = faceCentre(b, vB.data(), f);
+			nfB[f] = rotB_ * b.faceNormals[f];
+		}
 		for (int f : bFaces)
 			for (int v : aVertices)
 				vertexFace(Side::A, v, f, out);
@@ -154,6 +199,7 @@ public:
 		vertexFreeEdge(Side::B, out);
 		isolatedPairs(out);
 		if (set_ == ContactSet::Unique) deduplicate(out, start);
+		cc->touching = out.size() > start;
 		return int(out.size() - start);
 	}
 
@@ -169,7 +215,6 @@ private:
 	Real                  touchRadius; // R_A + R_B: terms closer than this overlap
 	Real                  reach;       // touchRadius + margin: radius of the candidate selection
 	Real                  pairReach;   // radius of the feature-pair sphere test (infinite: no culling)
-	std::vector<Vec3>     vB;          // B's vertices in A's frame
 	CandidateCache<Real>  own_;        // used when the caller keeps no cache
 	CandidateCache<Real>* cc;
 	std::vector<int>&     aVertices;   // candidate features (in *cc)
@@ -178,6 +223,9 @@ private:
 	std::vector<int>&     bVertices;
 	std::vector<int>&     bEdges;
 	std::vector<int>&     bFaces;
+	std::vector<Vec3>&    vB;          // B's vertices in A's frame (in *cc)
+	std::vector<Vec3>&    fcB;         // centres of B's candidate faces in A's frame (in *cc)
+	std::vector<Vec3>&    nfB;         // normals of B's candidate faces in A's frame (in *cc)
 
 	// Has every point of B moved, relative to A, by less than the margin since the selection?
 	bool cacheStillValid() const
@@ -203,18 +251,85 @@ private:
 		return l > 0 ? Vec3(cB / l) : Vec3(0, 0, 1);
 	}
 
-	void candidates(const Polytope<Real>& p, const Vec3* v, const Vec3& c, Real r, std::vector<int>& vs, std::vector<int>& es, std::vector<int>& fs) const
+	// Features of p (vertices v) within reach of the sphere (c, r), and, with projections `proj`
+	// of the vertices on the slab axis, reaching the other body's slab: sign * proj >= slab at
+	// some vertex of the feature (sign 1: A's features against B's lowest projection, -1: B's
+	// against A's highest).
+	void candidates(const Polytope<Real>& p, const Vec3* v, const Vec3& c, Real r, std::vector<int>& vs, std::vector<int>& es, std::vector<int>& fs,
+	                const Real* proj, Real slab, int sign) const
 	{
 		vs.clear();
 		es.clear();
 		fs.clear();
-		const Real lim = r + reach;
+		const Real lim   = r + reach;
+		const auto inSlab = [&](int i) { return !proj || sign * proj[i] >= slab; };
 		for (int i = 0; i < int(p.vertices.size()); ++i)
-			if ((v[i] - c).squaredNorm() <= sqr(lim)) vs.push_back(i);
+			if (inSlab(i) && (v[i] - c).squaredNorm() <= sqr(lim)) vs.push_back(i);
 		for (int e = 0; e < int(p.edges.size()); ++e)
-			if (((v[p.edges[e][0]] + v[p.edges[e][1]]) / 2 - c).norm() <= lim + p.featureRadius[p.edgeSphere(e)]) es.push_back(e);
+			if ((inSlab(p.edges[e][0]) || inSlab(p.edges[e][1])) && ((v[p.edges[e][0]] + v[p.edges[e][1]]) / 2 - c).squaredNorm() <= sqr(lim + p.featureRadius[p.edgeSphere(e)]))
+				es.push_back(e);
 		for (int f = 0; f < int(p.faces.size()); ++f)
-			if ((faceCentre(p, v, f) - c).norm() <= lim + p.featureRadius[p.faceSphere(f)]) fs.push_back(f);
+			if (std::any_of(p.faces[f].begin(), p.faces[f].end(), inSlab) && (faceCentre(p, v, f) - c).squaredNorm() <= sqr(lim + p.featureRadius[p.faceSphere(f)]))
+				fs.push_back(f);
+	}
+	Real slack() const { return Real(ContactTolerances::cullSlack) * (a.lengthScale + b.lengthScale + cB.norm()); }
+	// Gap of the vertex supports along unit u (A to B): min_B u.x - max_A u.x.
+	Real gapAlong(const Vec3& u, Real& hiA, Real& loB) const
+	{
+		hiA = -std::numeric_limits<Real>::infinity();
+		loB = std::numeric_limits<Real>::infinity();
+		for (const Vec3& x : a.vertices)
+			hiA = std::max(hiA, u.dot(x));
+		for (const Vec3& x : vB)
+			loB = std::min(loB, u.dot(x));
+		return loB - hiA;
+	}
+	// The largest support gap over the candidate axes (the last call's best, the centre line, the
+	// face normals of both bodies), stopping at the first beyond the reach. u: in, the centre
+	// line; out, the best axis (also kept in the cache for the next call).
+	Real bestAxis(Vec3& u, Real& hiA, Real& loB) const
+	{
+		const Real beyond = touchRadius + slack();
+		Real       best   = -std::numeric_limits<Real>::infinity();
+		const auto tryAxis = [&](const Vec3& w) {
+			Real h, l;
+			const Real gap = gapAlong(w, h, l);
+			if (gap > best) {
+				best = gap;
+				u    = w;
+				hiA  = h;
+				loB  = l;
+			}
+			return gap > beyond;
+		};
+		const bool last = cc->axis.squaredNorm() > 0;
+		if (last && cc->touching) { // most likely still touching: the last axis, for the slab only
+			tryAxis(Vec3(cc->axis));
+			return best;
+		}
+		bool done = (last && tryAxis(Vec3(cc->axis))) || tryAxis(Vec3(u));
+		// Outward normals of A and inward ones of B point from A to B; an open mesh (a plate) may
+		// face either way, so both signs are tried.
+		if (!done && int(a.faces.size()) <= ContactTolerances::axisFaces)
+			for (std::size_t f = 0; f < a.faces.size() && !done; ++f)
+				done = tryAxis(a.faceNormals[f]) || (!a.closed && tryAxis(Vec3(-a.faceNormals[f])));
+		if (!done && int(b.faces.size()) <= ContactTolerances::axisFaces)
+			for (std::size_t f = 0; f < b.faces.size() && !done; ++f) {
+				const Vec3 n = rotB_ * b.faceNormals[f];
+				done         = tryAxis(Vec3(-n)) || (!b.closed && tryAxis(n));
+			}
+		cc->axis = u;
+		return best;
+	}
+	// Projections of both bodies' vertices on u (into the workspace).
+	void project(const Vec3& u)
+	{
+		cc->projA.resize(a.vertices.size());
+		cc->projB.resize(vB.size());
+		for (std::size_t i = 0; i < a.vertices.size(); ++i)
+			cc->projA[i] = u.dot(a.vertices[i]);
+		for (std::size_t i = 0; i < vB.size(); ++i)
+			cc->projB[i] = u.dot(vB[i]);
 	}
 	static Vec3 faceCentre(const Polytope<Real>& p, const Vec3* v, int f)
 	{
@@ -287,8 +402,9 @@ private:
 		const Polytope<Real>& fp = body(fs);
 		const Vec3*           fv = verts(fs);
 		const Vec3&           x  = verts(vs)[v];
-		const Vec3            nf = fs == Side::A ? fp.faceNormals[f] : Vec3(rotB_ * fp.faceNormals[f]);
-		if ((x - faceCentre(fp, fv, f)).norm() > pairReach + fp.featureRadius[fp.faceSphere(f)]) return;
+		const Vec3&           nf = fs == Side::A ? fp.faceNormals[f] : nfB[f];
+		const Vec3&           fc = fs == Side::A ? fp.featureCentre[fp.faceSphere(f)] : fcB[f]; // the mean of the face's vertices
+		if ((x - fc).squaredNorm() > sqr(pairReach + fp.featureRadius[fp.faceSphere(f)])) return;
 		const std::vector<int>&        loop = fp.faces[f];
 		const PointPolygonResult<Real> r    = distPointPolygon<Real>(x, fv, loop.data(), int(loop.size()), nf);
 		if (!(r.sqrDistance < sqr(touchRadius))) return;
@@ -327,7 +443,7 @@ private:
 			const Vec3  mb = (b0 + b1) / 2;
 			const Real  rb = b.featureRadius[b.edgeSphere(eb)];
 			for (int ea : aEdges) {
-				if ((a.featureCentre[a.edgeSphere(ea)] - mb).norm() > pairReach + rb + a.featureRadius[a.edgeSphere(ea)]) continue;
+				if ((a.featureCentre[a.edgeSphere(ea)] - mb).squaredNorm() > sqr(pairReach + rb + a.featureRadius[a.edgeSphere(ea)])) continue;
 				const Vec3&                      a0 = a.vertices[a.edges[ea][0]];
 				const Vec3&                      a1 = a.vertices[a.edges[ea][1]];
 				const SegmentSegmentResult<Real> r  = distSegmentSegment<Real>(a0, a1, b0, b1);
@@ -374,6 +490,7 @@ private:
 		const Vec3*           vx    = verts(vs);
 		const Vec3*           ex    = verts(es);
 		const bool            paper = set_ == ContactSet::Paper;
+		if (ep.freeEdges.empty()) return;
 		for (int e : candEdges(es)) {
 			if (ep.edgeKinds[e] != EdgeKind::Free) continue;
 			for (int v : candVertices(vs)) {
