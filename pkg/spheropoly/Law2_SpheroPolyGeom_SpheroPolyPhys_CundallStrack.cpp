@@ -17,6 +17,19 @@ namespace {
 		if (const auto* q = dynamic_cast<const Sphere*>(s)) return q->radius;
 		return std::numeric_limits<Real>::infinity();
 	}
+	// Buffers of one call, per thread (the functor is shared by the threads of the interaction
+	// loop): reused from call to call, so that a step allocates nothing once they have grown.
+	struct Scratch {
+		std::vector<Vector3r> xi, nOld, staleS, staleN, staleP;
+		std::vector<Vector2i> staleK;
+		std::vector<char>     inherited, used;
+		std::vector<int>      from;
+	};
+	Scratch& scratch()
+	{
+		thread_local Scratch s;
+		return s;
+	}
 }
 
 bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig, shared_ptr<IPhys>& ip, Interaction* I)
@@ -35,9 +48,17 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 	if (n == 0) return false; // every contact of the pair has separated: YADE erases the interaction
 
 	// ---- match this step's contacts to last step's springs ----
-	std::vector<Vector3r> xi(n, Vector3r::Zero()), nOld(g.normals);
-	std::vector<char>     inherited(n, 0), used(ph.springKeys.size(), 0);
-	std::vector<int>      from(n, -1);
+	Scratch&               w         = scratch();
+	std::vector<Vector3r>& xi        = w.xi;
+	std::vector<Vector3r>& nOld      = w.nOld;
+	std::vector<char>&     inherited = w.inherited;
+	std::vector<char>&     used      = w.used;
+	std::vector<int>&      from      = w.from;
+	xi.assign(n, Vector3r::Zero());
+	nOld.assign(g.normals.begin(), g.normals.end());
+	inherited.assign(n, 0);
+	used.assign(ph.springKeys.size(), 0);
+	from.assign(n, -1);
 	for (int i = 0; i < n; ++i)
 		for (std::size_t j = 0; j < ph.springKeys.size(); ++j)
 			if (!used[j] && ph.springKeys[j] == g.keys[i]) {
@@ -45,9 +66,10 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 				used[j] = 1;
 				break;
 			}
-	const Real follow = followRadius * math::min(spheroRadius(b1->shape.get()), spheroRadius(b2->shape.get()));
+	Real follow = -1; // computed when a contact is left without a spring by key
 	for (int i = 0; i < n; ++i) {
 		if (from[i] >= 0) continue;
+		if (follow < 0) follow = followRadius * math::min(spheroRadius(b1->shape.get()), spheroRadius(b2->shape.get()));
 		Real best = follow;
 		for (std::size_t j = 0; j < ph.springKeys.size(); ++j) {
 			// A spring no key matched: its contact vanished this step (or earlier, when stale
@@ -122,21 +144,28 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 	ph.normalForce = sumN;
 	ph.shearForce  = sumS;
 
-	// ---- keep this step's springs (and, for the paper's behaviour, the stale ones) ----
-	std::vector<Vector3r> keepS(xi), keepN(g.normals), keepP(g.points);
-	std::vector<Vector2i> keepK(g.keys);
+	// ---- keep this step's springs (and, for the paper's behaviour, the stale ones after them) ----
+	// Assigned in place: the vectors keep their capacity from step to step.
+	w.staleS.clear();
+	w.staleN.clear();
+	w.staleP.clear();
+	w.staleK.clear();
 	if (!resetSprings)
 		for (std::size_t j = 0; j < ph.springKeys.size(); ++j)
 			if (!used[j]) {
-				keepS.push_back(ph.springs[j]);
-				keepN.push_back(ph.springNormals[j]);
-				keepP.push_back(ph.springPoints[j]);
-				keepK.push_back(ph.springKeys[j]);
+				w.staleS.push_back(ph.springs[j]);
+				w.staleN.push_back(ph.springNormals[j]);
+				w.staleP.push_back(ph.springPoints[j]);
+				w.staleK.push_back(ph.springKeys[j]);
 			}
-	ph.springs.swap(keepS);
-	ph.springNormals.swap(keepN);
-	ph.springPoints.swap(keepP);
-	ph.springKeys.swap(keepK);
+	const auto keep = [](auto& dst, const auto& now, const auto& stale) {
+		dst.assign(now.begin(), now.end());
+		dst.insert(dst.end(), stale.begin(), stale.end());
+	};
+	keep(ph.springs, xi, w.staleS);
+	keep(ph.springNormals, g.normals, w.staleN);
+	keep(ph.springPoints, g.points, w.staleP);
+	keep(ph.springKeys, g.keys, w.staleK);
 
 	if (energy) {
 		scene->energy->add(elastic, "elastPotential", elastPotentialIx, /*reset*/ true);
