@@ -92,6 +92,12 @@ struct ContactTolerances {
 	static constexpr int axisFaces = 32;
 };
 
+// Axis-aligned box (in A's frame) of a feature's vertices: the per-pair culling compares boxes,
+// whose gap along an axis is a lower bound of the features' distance.
+template <class Real> struct FeatureBox {
+	Eigen::Matrix<Real, 3, 1> lo, hi;
+};
+
 // Candidate features of a body pair, kept between steps (Verlet-style): the features of each body
 // within reach + margin of the other's bounding sphere (and of its slab along the pair's best
 // separating axis), selected at one relative pose. They stay a superset of the features that can
@@ -114,6 +120,7 @@ template <class Real> struct CandidateCache {
 	// separating axis (A's frame; zero: none yet), tried first at the next call.
 	std::vector<Eigen::Matrix<Real, 3, 1>> vB, faceCentresB, faceNormalsB; // faces: of B's candidate faces
 	std::vector<Real>                      projA, projB;
+	std::vector<FeatureBox<Real>>          edgeBoxesA, edgeBoxesB, faceBoxesA, faceBoxesB; // of the candidate edges and faces
 	Eigen::Matrix<Real, 3, 1>              axis     = Eigen::Matrix<Real, 3, 1>::Zero();
 	bool                                   touching = false; // the last call found contacts: the axis search is skipped
 };
@@ -134,6 +141,7 @@ public:
 	        , rotB_(rotB)
 	        , cB(posB)
 	        , touchRadius(A.radius + B.radius)
+	        , cullSlack(Real(ContactTolerances::cullSlack) * (A.lengthScale + B.lengthScale + posB.norm()))
 	        , reach(A.radius + B.radius + (cache && cache->keepCandidates ? cache->margin : Real(0)))
 	        , pairReach(std::isinf(double(reach)) ? reach : touchRadius)
 	        , cc(cache ? cache : &own_)
@@ -167,15 +175,15 @@ public:
 			Real       loB = -std::numeric_limits<Real>::infinity(), hiA = std::numeric_limits<Real>::infinity();
 			const bool cull = !std::isinf(double(reach));
 			if (cull) {
-				if (bestAxis(u, hiA, loB) > touchRadius + slack()) {
+				if (bestAxis(u, hiA, loB) > touchRadius + cullSlack) {
 					++cc->rejected;
 					cc->touching = false;
 					return 0;
 				}
 				project(u);
 			}
-			candidates(a, a.vertices.data(), cB, b.boundingRadius, aVertices, aEdges, aFaces, cull ? cc->projA.data() : nullptr, loB - reach - slack(), 1);
-			candidates(b, vB.data(), Vec3::Zero(), a.boundingRadius, bVertices, bEdges, bFaces, cull ? cc->projB.data() : nullptr, -(hiA + reach + slack()), -1);
+			candidates(a, a.vertices.data(), cB, b.boundingRadius, aVertices, aEdges, aFaces, cull ? cc->projA.data() : nullptr, loB - reach - cullSlack, 1);
+			candidates(b, vB.data(), Vec3::Zero(), a.boundingRadius, bVertices, bEdges, bFaces, cull ? cc->projB.data() : nullptr, -(hiA + reach + cullSlack), -1);
 			cc->rotB  = rotB_;
 			cc->posB  = cB;
 			cc->valid = keep;
@@ -188,6 +196,8 @@ public:
 			fcB[f] = faceCentre(b, vB.data(), f);
 			nfB[f] = rotB_ * b.faceNormals[f];
 		}
+		boxes(a, a.vertices.data(), aEdges, aFaces, cc->edgeBoxesA, cc->faceBoxesA);
+		boxes(b, vB.data(), bEdges, bFaces, cc->edgeBoxesB, cc->faceBoxesB);
 		for (int f : bFaces)
 			for (int v : aVertices)
 				vertexFace(Side::A, v, f, out);
@@ -213,6 +223,7 @@ private:
 	Mat3                  rotB_;
 	Vec3                  cB;          // B's frame origin in A's frame
 	Real                  touchRadius; // R_A + R_B: terms closer than this overlap
+	Real                  cullSlack;   // rounding slack of the culling tests, a length (see ContactTolerances::cullSlack)
 	Real                  reach;       // touchRadius + margin: radius of the candidate selection
 	Real                  pairReach;   // radius of the feature-pair sphere test (infinite: no culling)
 	CandidateCache<Real>  own_;        // used when the caller keeps no cache
@@ -272,7 +283,30 @@ private:
 			if (std::any_of(p.faces[f].begin(), p.faces[f].end(), inSlab) && (faceCentre(p, v, f) - c).squaredNorm() <= sqr(lim + p.featureRadius[p.faceSphere(f)]))
 				fs.push_back(f);
 	}
-	Real slack() const { return Real(ContactTolerances::cullSlack) * (a.lengthScale + b.lengthScale + cB.norm()); }
+	// Boxes of the candidate edges and faces of p (vertices v).
+	static void boxes(const Polytope<Real>& p, const Vec3* v, const std::vector<int>& es, const std::vector<int>& fs, std::vector<FeatureBox<Real>>& eb,
+	                  std::vector<FeatureBox<Real>>& fb)
+	{
+		eb.resize(p.edges.size());
+		fb.resize(p.faces.size());
+		for (int e : es) {
+			const Vec3 &x = v[p.edges[e][0]], &y = v[p.edges[e][1]];
+			eb[e] = FeatureBox<Real> { x.cwiseMin(y), x.cwiseMax(y) };
+		}
+		for (int f : fs) {
+			FeatureBox<Real> box { v[p.faces[f][0]], v[p.faces[f][0]] };
+			for (int i : p.faces[f]) {
+				box.lo = box.lo.cwiseMin(v[i]);
+				box.hi = box.hi.cwiseMax(v[i]);
+			}
+			fb[f] = box;
+		}
+	}
+	// Largest per-axis gap of two boxes (a point is a box of zero size): <= their distance.
+	static Real boxGap(const Vec3& lo1, const Vec3& hi1, const Vec3& lo2, const Vec3& hi2)
+	{
+		return std::max((lo1 - hi2).maxCoeff(), (lo2 - hi1).maxCoeff());
+	}
 	// Gap of the vertex supports along unit u (A to B): min_B u.x - max_A u.x.
 	Real gapAlong(const Vec3& u, Real& hiA, Real& loB) const
 	{
@@ -289,7 +323,7 @@ private:
 	// line; out, the best axis (also kept in the cache for the next call).
 	Real bestAxis(Vec3& u, Real& hiA, Real& loB) const
 	{
-		const Real beyond = touchRadius + slack();
+		const Real beyond = touchRadius + cullSlack;
 		Real       best   = -std::numeric_limits<Real>::infinity();
 		const auto tryAxis = [&](const Vec3& w) {
 			Real h, l;
@@ -405,6 +439,8 @@ private:
 		const Vec3&           nf = fs == Side::A ? fp.faceNormals[f] : nfB[f];
 		const Vec3&           fc = fs == Side::A ? fp.featureCentre[fp.faceSphere(f)] : fcB[f]; // the mean of the face's vertices
 		if ((x - fc).squaredNorm() > sqr(pairReach + fp.featureRadius[fp.faceSphere(f)])) return;
+		const FeatureBox<Real>& fb = fs == Side::A ? cc->faceBoxesA[f] : cc->faceBoxesB[f];
+		if (boxGap(x, x, fb.lo, fb.hi) > pairReach + cullSlack) return;
 		const std::vector<int>&        loop = fp.faces[f];
 		const PointPolygonResult<Real> r    = distPointPolygon<Real>(x, fv, loop.data(), int(loop.size()), nf);
 		if (!(r.sqrDistance < sqr(touchRadius))) return;
@@ -442,8 +478,11 @@ private:
 			const Vec3& b1 = vB[b.edges[eb][1]];
 			const Vec3  mb = (b0 + b1) / 2;
 			const Real  rb = b.featureRadius[b.edgeSphere(eb)];
+			const FeatureBox<Real>& bb = cc->edgeBoxesB[eb];
 			for (int ea : aEdges) {
 				if ((a.featureCentre[a.edgeSphere(ea)] - mb).squaredNorm() > sqr(pairReach + rb + a.featureRadius[a.edgeSphere(ea)])) continue;
+				const FeatureBox<Real>& ba = cc->edgeBoxesA[ea];
+				if (boxGap(ba.lo, ba.hi, bb.lo, bb.hi) > pairReach + cullSlack) continue;
 				const Vec3&                      a0 = a.vertices[a.edges[ea][0]];
 				const Vec3&                      a1 = a.vertices[a.edges[ea][1]];
 				const SegmentSegmentResult<Real> r  = distSegmentSegment<Real>(a0, a1, b0, b1);
