@@ -1,6 +1,7 @@
 #include <pkg/spheropoly/SpheroPoly.hpp>
 
 #include <core/Body.hpp>
+#include <core/Omega.hpp>
 #include <core/Scene.hpp>
 #include <core/State.hpp>
 #include <spheropoly/kernel/MassProperties.hpp>
@@ -136,6 +137,10 @@ void Bo1_SpheroPoly_Aabb::go(const shared_ptr<Shape>& shape, shared_ptr<Bound>& 
 {
 	const SpheroPoly& s = static_cast<const SpheroPoly&>(*shape);
 	const auto&       p = s.poly();
+	// The current scene, not the member: YADE caches the bound functor in the Shape, and the
+	// factories share shapes across scenes (O.reset()), so this functor may belong to a scene
+	// that no longer exists and whose pointer dangles.
+	const Scene* current = Omega::instance().getScene().get();
 	if (!bound) bound = shared_ptr<Bound>(new Aabb);
 	Aabb& box = static_cast<Aabb&>(*bound);
 
@@ -162,7 +167,7 @@ void Bo1_SpheroPoly_Aabb::go(const shared_ptr<Shape>& shape, shared_ptr<Bound>& 
 		lo = mid - half;
 		hi = mid + half;
 	}
-	if (!scene->isPeriodic) {
+	if (!current->isPeriodic) {
 		box.min = se3.position + lo;
 		box.max = se3.position + hi;
 		return;
@@ -170,16 +175,16 @@ void Bo1_SpheroPoly_Aabb::go(const shared_ptr<Shape>& shape, shared_ptr<Bound>& 
 	// Periodic cell: bounds live in the unsheared frame; widen for the shear as Bo1_Sphere_Aabb does.
 	Vector3r half = (hi - lo) / 2;
 	const Vector3r mid = (hi + lo) / 2;
-	if (scene->cell->hasShear()) {
+	if (current->cell->hasShear()) {
 		const Vector3r  ref = half;
-		const Vector3r& cos = scene->cell->getCos();
+		const Vector3r& cos = current->cell->getCos();
 		for (int i = 0; i < 3; i++) {
 			const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
 			half[i1] += .5 * ref[i1] * (1 / cos[i] - 1);
 			half[i2] += .5 * ref[i2] * (1 / cos[i] - 1);
 		}
 	}
-	const Vector3r c = scene->cell->unshearPt(se3.position + mid);
+	const Vector3r c = current->cell->unshearPt(se3.position + mid);
 	box.min          = c - half;
 	box.max          = c + half;
 }

@@ -169,3 +169,31 @@ class TestStaleSprings(unittest.TestCase):
         # from (almost) nothing; paper: all four keep theirs.
         self.assertEqual(sum(1 for x in cundall if x < 1e-4), 2, cundall)
         self.assertTrue(all(x > 1.5e-4 for x in paper), paper)
+
+
+class TestShapeSharedAcrossScenes(unittest.TestCase):
+    """The factories share one SpheroPoly per geometry across scenes, and YADE caches the bound
+    functor in the shape: the Bo1 of a scene that O.reset() destroyed is called again. Its box must
+    follow the current scene (here a sheared periodic cell after an aperiodic one), not the
+    destroyed scene it was made for."""
+
+    def test_bound_follows_current_scene(self):
+        def oneCube(periodic):
+            reset()
+            O.materials.append(FrictMat(density=1.0, frictionAngle=0))
+            if periodic:
+                O.periodic = True
+                O.cell.hSize = ((6, 2, 0), (0, 6, 0), (0, 0, 6))  # sheared in xy
+            O.bodies.append(spheropoly.cube(edge=1.0, radius=0.1, center=(3, 3, 3)))
+            O.engines = spheropoly.engines(gravity=(0, 0, 0), kn=1e3, verletDist=0)
+            O.dt = 1e-4
+            O.step()
+            b = O.bodies[0].bound
+            return Vector3(b.max - b.min)
+
+        aperiodic = oneCube(False)
+        sheared = oneCube(True)
+        r = O.bodies[0].shape.boundingRadius
+        self.assertAlmostEqual(aperiodic[2], 2 * r, delta=1e-12)
+        # A sheared cell widens the box in the sheared directions (as Bo1_Sphere_Aabb does).
+        self.assertGreater(sheared[1] - aperiodic[1], 1e-3 * r, (aperiodic, sheared))
