@@ -1,0 +1,56 @@
+# encoding: utf-8
+"""The cube scene of cubes.py for profilers: save its state at a step, or load it and run.
+
+    build/bin/yade -j1 -n -x benchmarks/peers/cubes_profile.py --save=out/cubes2000.yade.gz [--step=2000]
+    build/bin/yade -j1 -n -x benchmarks/peers/cubes_profile.py --load=out/cubes2000.yade.gz [--steps=100]
+    valgrind --tool=callgrind --trace-children=yes build/bin/yade -j1 -n -x benchmarks/peers/cubes_profile.py --load=... --steps=100
+
+--load prints wall and CPU time per step and a fingerprint of the final state (sum of force norms,
+sum of heights) that two builds must share to the last digit when the physics is unchanged.
+"""
+import argparse
+import os
+import sys
+import time
+
+from yade.wrapper import Omega
+
+O = Omega()
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument('--save')
+    ap.add_argument('--load')
+    ap.add_argument('--step', type=int, default=2000)
+    ap.add_argument('--steps', type=int, default=100)
+    a = ap.parse_args([x for x in sys.argv[1:] if x.startswith('--')])
+    if bool(a.save) == bool(a.load):
+        raise ValueError('give exactly one of --save=PATH and --load=PATH')
+    if a.step < 0 or a.steps < 1:
+        raise ValueError('--step must be >= 0 and --steps >= 1')
+    if a.save:
+        here = os.path.dirname(os.path.abspath(sys.argv[0]))
+        src = open(os.path.join(here, 'cubes.py')).read().replace('\nmain()\n', '\n')  # the scene's functions, without running it
+        saved = sys.argv
+        sys.argv = [sys.argv[0], '--skip-lammps']
+        g = {'__name__': 'cubes'}
+        exec(compile(src, 'cubes.py', 'exec'), g)
+        g['buildYade'](g['args'](), 1e-3)
+        sys.argv = saved
+        O.run(a.step, True)
+        O.save(a.save)
+        print('saved step %d: %d interactions, %d real' % (O.iter, len(O.interactions.all(False)), sum(1 for i in O.interactions if i.isReal)))
+        return
+    O.load(a.load)
+    O.run(1, True)
+    t0, c0 = time.perf_counter(), time.process_time()
+    O.run(a.steps, True)
+    wall, cpu = (time.perf_counter() - t0) / a.steps, (time.process_time() - c0) / a.steps
+    forces = sum((O.forces.f(b.id).norm() for b in O.bodies), 0.0)
+    heights = sum(b.state.pos[2] for b in O.bodies if b.dynamic)
+    print('wall %.4f ms/step, cpu %.4f ms/step, real %d, sum|F| %.15g, sum z %.15g' %
+          (1e3 * wall, 1e3 * cpu, sum(1 for i in O.interactions if i.isReal), forces, heights))
+
+
+main()
