@@ -12,12 +12,11 @@ after the pile has formed):
 Reports time per step and per feature contact, and the ratio to the peer; writes CSV and JSON.
 """
 import argparse
-import json
-import math
 import os
 import sys
-import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
+from benchlib import options, stamp, write, pyplot, savefig, contacts, runTimed
 from yade import utils, spheropoly
 from yade.wrapper import (Omega, FrictMat, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator, Bo1_Sphere_Aabb,
                           Bo1_Wall_Aabb, Ig2_Sphere_Sphere_ScGeom, Ig2_Wall_Sphere_ScGeom, Ip2_FrictMat_FrictMat_FrictPhys,
@@ -32,7 +31,7 @@ def args():
     ap.add_argument('--steps', type=int, default=400)
     ap.add_argument('--settle', type=int, default=10000)
     ap.add_argument('--out', default=os.path.join('benchmarks', 'results'))
-    return ap.parse_args([a for a in sys.argv[1:] if a.startswith('--')])
+    return options(ap)
 
 
 def build(kind, n, cull=True, margin=1.0):
@@ -75,22 +74,11 @@ def build(kind, n, cull=True, margin=1.0):
     O.dt = 2e-4
 
 
-def contacts():
-    n = 0
-    for i in O.interactions:
-        if not i.isReal:
-            continue
-        n += i.geom.nContacts if hasattr(i.geom, 'nContacts') else 1
-    return n
-
-
 def measure(kind, a, **kw):
     build(kind, a.bodies, **kw)
     O.run(a.settle, True)
     c0 = contacts()
-    t0 = time.perf_counter()
-    O.run(a.steps, True)
-    dt = (time.perf_counter() - t0) / a.steps
+    dt = runTimed(a.steps)[0] / a.steps
     c = 0.5 * (c0 + contacts())
     return dict(scene=kind, bodies=a.bodies, steps=a.steps, secondsPerStep=dt, contacts=c, secondsPerContactStep=dt / max(c, 1), **kw)
 
@@ -107,14 +95,19 @@ def main():
         print('%-12s cull=%-5s margin=%-4s %8.2f us/step %7.0f contacts %8.3f us/contact/step  x%.2f of YADE spheres' %
               (r['scene'], r.get('cull', '-'), r.get('margin', '-'), 1e6 * r['secondsPerStep'], r['contacts'],
                1e6 * r['secondsPerContactStep'], r['ratioToYadeSpheres']))
-    stamp = time.strftime('%Y-%m-%d')
-    with open(os.path.join(a.out, 'contact_cost_%s.json' % stamp), 'w') as f:
-        json.dump(dict(date=stamp, threads=os.environ.get('OMP_NUM_THREADS', ''), rows=rows), f, indent=1)
-    with open(os.path.join(a.out, 'contact_cost_%s.csv' % stamp), 'w') as f:
-        keys = ['scene', 'cull', 'margin', 'bodies', 'steps', 'contacts', 'secondsPerStep', 'secondsPerContactStep', 'ratioToYadeSpheres']
-        f.write(','.join(keys) + '\n')
-        for r in rows:
-            f.write(','.join(str(r.get(k, '')) for k in keys) + '\n')
+    keys = ['scene', 'cull', 'margin', 'bodies', 'steps', 'contacts', 'secondsPerStep', 'secondsPerContactStep', 'ratioToYadeSpheres']
+    stem = write(a.out, 'contact_cost_%s' % stamp(), rows, keys)
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(6, 3.6))
+    labels = [r['scene'] + ('' if 'cull' not in r else '\ncull=%s margin=%g' % (r['cull'], r['margin'])) for r in rows]
+    ax.bar(range(len(rows)), [1e6 * r['secondsPerContactStep'] for r in rows], color=['C1', 'C0'] + ['C2'] * (len(rows) - 2))
+    for k, r in enumerate(rows):
+        ax.annotate('x%.2f' % r['ratioToYadeSpheres'], (k, 1e6 * r['secondsPerContactStep']), ha='center', va='bottom', fontsize=8)
+    ax.set_xticks(range(len(rows)))
+    ax.set_xticklabels(labels, fontsize=6)
+    ax.set_ylabel('µs per contact per step')
+    ax.set_title('%d bodies in a box, after settling (ratio to YADE spheres)' % a.bodies, fontsize=9)
+    savefig(fig, stem)
 
 
 main()

@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Install the Debian 12 packages the project needs (as root). Skips apt entirely when all are
 # already installed, so a second run costs nothing.
+#   bash scripts/install-deps.sh --benchmarks   also installs the optional benchmark dependency:
+#     lammps (/usr/bin/lmp), the peer of benchmarks/peers/cubes.py (doc/peers.md); nothing else
+#     needs it, and benchmarks/run.py skips that peer when it is missing.
 set -euo pipefail
 pkgs=(
   # compilers and build tools
@@ -12,6 +15,11 @@ pkgs=(
   # the project's own tests and benchmarks
   libgtest-dev googletest libbenchmark-dev
 )
+if [ "${1:-}" = "--benchmarks" ]; then
+  pkgs+=(lammps)
+elif [ -n "${1:-}" ]; then
+  echo "install-deps: unknown option $1 (known: --benchmarks)" >&2; exit 2
+fi
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -15,7 +15,7 @@ For every time step of --stability (the first one is the timed one, --dt) the sc
      separate process up to the window start, then the window as its own `run` (its "Loop time"
      is LAMMPS's time), then dumps positions and quaternions;
   2. builds the same bodies in YADE, runs up to the window start, times the window with
-     time.perf_counter around O.run(n, True);
+     time.perf_counter around the window's O.run (benchlib.runTimed);
   3. checks stability: LAMMPS's atom count (thermo, lost atoms ignored) and finite thermo; in
      YADE every position finite and inside the cell in z.
 Contacts: ours = sum of SpheroPolyGeom.nContacts over real interactions (mean of window start and
@@ -24,26 +24,19 @@ into YADE and counted with our definition (same count for both codes' per-contac
 Writes peers_<shape>s_<date>.csv/json into --out.
 """
 import argparse
-import json
 import math
 import os
-import random
 import re
 import subprocess
 import sys
 import time
 
-from yade import utils, spheropoly
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..'))
+from benchlib import (NX, NY, NZ, SPACING, RADIUS, DENSITY, KN, H, layout, makeBody, buildPile, contacts, dynamicBodies, timeWindow, window, options,
+                      stamp, write)
 from yade.wrapper import Omega, FrictMat
-from yade.minieigenHP import Vector3, Quaternion
 
 O = Omega()
-
-NX, NY, NZ, SPACING = 8, 8, 5, 2.3
-EDGE, RADIUS, DENSITY, KN = 1.0, 0.25, 1.0, 1000.0
-Z0 = 1.5  # centre height of the lowest layer (bounding radius 1.12: no contact at start)
-H = 40.0  # cell height in z (YADE) / box top (LAMMPS)
-SEED = 20091
 
 
 def args():
@@ -61,74 +54,21 @@ def args():
     ap.add_argument('--skip-lammps', action='store_true')
     ap.add_argument('--out', default=os.path.join('benchmarks', 'results'))
     ap.add_argument('--work', default=os.path.join('out', 'peers'), help='generated LAMMPS files and logs (not committed)')
-    a = ap.parse_args([x for x in sys.argv[1:] if x.startswith('--')])
-    w0, w1 = (int(s) for s in a.window.split(':'))
-    if not 0 <= w0 < w1:
-        raise ValueError('--window must be START:END with 0 <= START < END (got %r)' % a.window)
-    a.w0, a.w1 = w0, w1
+    a = options(ap)
+    a.w0, a.w1 = window(a.window)
     if a.lmp_skin is None:
         a.lmp_skin = a.verlet
     a.dts = [a.dt] + [float(s) for s in a.stability.split(',') if s.strip() and float(s) != a.dt]
     return a
 
 
-def randomQuaternion(rng):
-    """Uniform random rotation (Shoemake), as (w, x, y, z)."""
-    u1, u2, u3 = rng.random(), rng.random(), rng.random()
-    a, b = math.sqrt(1 - u1), math.sqrt(u1)
-    return (a * math.sin(2 * math.pi * u2), a * math.cos(2 * math.pi * u2), b * math.sin(2 * math.pi * u3), b * math.cos(2 * math.pi * u3))
-
-
-def layout():
-    """The 320 centres and orientations, the same for both codes."""
-    rng = random.Random(SEED)
-    out = []
-    for k in range(NZ):
-        for j in range(NY):
-            for i in range(NX):
-                c = ((i + 0.5) * SPACING, (j + 0.5) * SPACING, Z0 + k * SPACING)
-                w, x, y, z = randomQuaternion(rng)
-                out.append((c, (w, x, y, z)))
-    return out
-
-
-def makeBody(shape, center, q):
-    ori = Quaternion(q[0], q[1], q[2], q[3])
-    ori.normalize()
-    if shape == 'cube':
-        return spheropoly.cube(edge=EDGE, radius=RADIUS, center=center, orientation=ori)
-    return spheropoly.tetra(edge=EDGE, radius=RADIUS, center=center, orientation=ori)
-
-
 def buildYade(a, dt, bodies=None):
-    """The scene in YADE; bodies: list of (centre, quaternion) (default: the seeded layout)."""
-    O.reset()
-    O.materials.append(FrictMat(density=DENSITY, frictionAngle=0))
-    O.periodic = True
-    L = NX * SPACING
-    O.cell.setBox(L, NY * SPACING, H)
-    # Floor: a fixed plate (spheroradius RADIUS, top face at z = 0) five periods wide, so that the one
-    # periodic image the collider pairs with a body always lies under all of it. (YADE's infinite
-    # utils.wall hangs the periodic collider here: see doc/peers.md.)
-    W = 2.5 * L
-    O.bodies.append(spheropoly.polygon([(-W, -W, 0), (W, -W, 0), (W, W, 0), (-W, W, 0)], radius=RADIUS, center=(L / 2, L / 2, -RADIUS), fixed=True))
-    for c, q in (bodies if bodies is not None else layout()):
-        O.bodies.append(makeBody(a.shape, c, q))
-    O.engines = spheropoly.engines(gravity=(0, 0, -1), kn=KN, mu=0, gammaN=a.gamma, verletDist=a.verlet, withSpheres=False)
-    # The floor is larger than the period: the periodic collider must be told that this is intended.
-    O.engines[1].allowBiggerThanPeriod = True
-    O.dt = dt
-
-
-def contacts():
-    return sum(i.geom.nContacts for i in O.interactions if i.isReal and hasattr(i.geom, 'nContacts'))
+    buildPile(a.shape, dt, gamma=a.gamma, verlet=a.verlet, bodies=bodies)
 
 
 def yadeStable():
     n, bad = 0, 0
-    for b in O.bodies:
-        if b is None or not b.dynamic:
-            continue
+    for b in dynamicBodies():
         n += 1
         p = b.state.pos
         if not all(math.isfinite(p[i]) for i in range(3)) or not (-RADIUS < p[2] < H):
@@ -322,19 +262,13 @@ def countOurs(a, conf):
 
 def runYade(a, dt):
     buildYade(a, dt)
-    O.run(a.w0, True)
-    c0 = contacts()
-    t0, p0 = time.perf_counter(), time.process_time()
-    O.run(a.w1 - a.w0, True)
-    sec = time.perf_counter() - t0
-    cpu = time.process_time() - p0
-    c1 = contacts()
+    res = timeWindow(a.w0, a.w1)
     n, bad = yadeStable()
-    zs = [b.state.pos[2] for b in O.bodies if b is not None and b.dynamic]
-    ke = sum(0.5 * b.state.mass * b.state.vel.squaredNorm() for b in O.bodies if b is not None and b.dynamic)
-    return dict(code='yade', steps=a.w1 - a.w0, secondsPerStep=sec / (a.w1 - a.w0), cpuPercent=100 * cpu / sec, contactsStart=c0, contactsEnd=c1,
-                contacts=0.5 * (c0 + c1), kineticEnd=ke, interactions=sum(1 for i in O.interactions if i.isReal), bodies=n, badBodies=bad,
-                zmin=min(zs), zmax=max(zs), stable=(bad == 0), deepOverlaps=sum(f.deepOverlaps for f in O.engines[2].geomDispatcher.functors))
+    zs = [b.state.pos[2] for b in dynamicBodies()]
+    ke = sum(0.5 * b.state.mass * b.state.vel.squaredNorm() for b in dynamicBodies())
+    res.update(code='yade', kineticEnd=ke, interactions=sum(1 for i in O.interactions if i.isReal), bodies=n, badBodies=bad, zmin=min(zs), zmax=max(zs),
+               stable=(bad == 0), deepOverlaps=sum(f.deepOverlaps for f in O.engines[2].geomDispatcher.functors))
+    return res
 
 
 def main():
@@ -374,18 +308,11 @@ def main():
                    ('ratio LAMMPS/ours %.1f per step, %.1f per contact' % (r.get('ratioLammpsPerStep', float('nan')), r.get('ratioLammpsPerContact', float('nan'))))
                    if r['code'] == 'yade' and 'ratioLammpsPerStep' in r else ''))
             sys.stdout.flush()
-    stamp = time.strftime('%Y-%m-%d')
-    name = 'peers_%ss_%s_w%d-%d' % (a.shape, stamp, a.w0, a.w1) + ('_skin%g' % a.lmp_skin if a.lmp_skin != a.verlet else '')
-    with open(os.path.join(a.out, name + '.json'), 'w') as f:
-        json.dump(dict(date=stamp, command=' '.join(sys.argv), threads=os.environ.get('OMP_NUM_THREADS', ''), rows=rows), f, indent=1)
+    name = 'peers_%ss_%s_w%d-%d' % (a.shape, stamp(), a.w0, a.w1) + ('_skin%g' % a.lmp_skin if a.lmp_skin != a.verlet else '')
     keys = ['code', 'shape', 'bodies', 'dt', 'window', 'verletDist', 'lammpsSkin', 'gamma', 'steps', 'secondsPerStep', 'contacts', 'secondsPerContactStep',
             'ratioLammpsPerStep', 'ratioLammpsPerContact', 'stable', 'atomsMin', 'firstLossStep', 'badBodies', 'zmin', 'zmax', 'kineticEnd', 'neighborPairs',
             'pairSeconds', 'cpuPercent', 'deepOverlaps']
-    with open(os.path.join(a.out, name + '.csv'), 'w') as f:
-        f.write(','.join(keys) + '\n')
-        for r in rows:
-            f.write(','.join(str(r.get(k, '')) for k in keys) + '\n')
-    print('wrote', os.path.join(a.out, name + '.csv'))
+    write(a.out, name, rows, keys)
 
 
 main()

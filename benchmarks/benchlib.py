@@ -1,0 +1,226 @@
+# encoding: utf-8
+"""Shared parts of the benchmarks: the cube-pile scene (the one of benchmarks/peers/cubes.py, see
+doc/peers.md), window timing, and the CSV/JSON/PNG output. Imported by the scripts under
+benchmarks/ after they put this folder on sys.path (under ``yade -x``, ``__file__`` is YADE's
+launcher, so the scripts use sys.argv[0]).
+
+The pile: NX x NY x NZ bodies (core edge 1, spheroradius 0.25, density 1) on a grid of spacing 2.3
+with seeded uniform random orientations, gravity 1 along -z, a fixed plate floor with its top at
+z = 0, periodic in x and y (NX x NY x 2.3 wide), kn = 1000 per feature contact, no friction.
+"""
+import json
+import math
+import os
+import random
+import subprocess
+import sys
+import tempfile
+import time
+
+from yade import spheropoly
+from yade.wrapper import Omega, FrictMat
+from yade.minieigenHP import Quaternion
+
+O = Omega()
+
+NX, NY, NZ, SPACING = 8, 8, 5, 2.3
+EDGE, RADIUS, DENSITY, KN = 1.0, 0.25, 1.0, 1000.0
+Z0 = 1.5  # centre height of the lowest layer (bounding radius 1.12: no contact at start)
+H = 40.0  # cell height in z
+SEED = 20091
+HERE = os.path.dirname(os.path.abspath(__file__))
+RESULTS = os.path.join('benchmarks', 'results')
+
+
+def options(ap):
+    """Parse only the ``--`` arguments (YADE passes its own before the script's)."""
+    return ap.parse_args([x for x in sys.argv[1:] if x.startswith('--')])
+
+
+def window(text):
+    """'A:B' -> (A, B) with 0 <= A < B."""
+    try:
+        w0, w1 = (int(s) for s in text.split(':'))
+    except ValueError:
+        raise ValueError('window must be START:END, two integers (got %r)' % (text, ))
+    if not 0 <= w0 < w1:
+        raise ValueError('window must be START:END with 0 <= START < END (got %r)' % (text, ))
+    return w0, w1
+
+
+def intList(text, name, minimum=1):
+    try:
+        v = [int(float(s)) for s in text.split(',') if s.strip()]
+    except ValueError:
+        raise ValueError('%s must be comma-separated integers (got %r)' % (name, text))
+    if not v or min(v) < minimum:
+        raise ValueError('%s must be comma-separated integers >= %d (got %r)' % (name, minimum, text))
+    return v
+
+
+def randomQuaternion(rng):
+    """Uniform random rotation (Shoemake), as (w, x, y, z)."""
+    u1, u2, u3 = rng.random(), rng.random(), rng.random()
+    a, b = math.sqrt(1 - u1), math.sqrt(u1)
+    return (a * math.sin(2 * math.pi * u2), a * math.cos(2 * math.pi * u2), b * math.sin(2 * math.pi * u3), b * math.cos(2 * math.pi * u3))
+
+
+def layout(nx=NX, ny=NY, nz=NZ):
+    """Centres and orientations (w, x, y, z) of the pile, the same for every code."""
+    rng = random.Random(SEED)
+    out = []
+    for k in range(nz):
+        for j in range(ny):
+            for i in range(nx):
+                c = ((i + 0.5) * SPACING, (j + 0.5) * SPACING, Z0 + k * SPACING)
+                out.append((c, randomQuaternion(rng)))
+    return out
+
+
+def quaternion(q):
+    ori = Quaternion(q[0], q[1], q[2], q[3])
+    ori.normalize()
+    return ori
+
+
+def makeBody(shape, center, q):
+    if shape == 'cube':
+        return spheropoly.cube(edge=EDGE, radius=RADIUS, center=center, orientation=quaternion(q))
+    if shape == 'tetra':
+        return spheropoly.tetra(edge=EDGE, radius=RADIUS, center=center, orientation=quaternion(q))
+    raise ValueError("shape must be 'cube' or 'tetra' (got %r)" % (shape, ))
+
+
+def periodicFloor(nx=NX, ny=NY, material=None):
+    """Reset, define the material (default: frictionless FrictMat of density 1) and the periodic
+    cell; returns (Lx, Ly)."""
+    O.reset()
+    O.materials.append(material if material is not None else FrictMat(density=DENSITY, frictionAngle=0))
+    O.periodic = True
+    Lx, Ly = nx * SPACING, ny * SPACING
+    O.cell.setBox(Lx, Ly, H)
+    return Lx, Ly
+
+
+def floorHalfWidth(Lx, Ly):
+    """Half width of the floor: five periods wide, so that the one periodic image the collider pairs
+    with a body always lies under all of it."""
+    return 2.5 * max(Lx, Ly)
+
+
+def buildPile(shape='cube', dt=1e-3, gamma=20.0, verlet=0.2, bodies=None, nx=NX, ny=NY, nz=NZ, contactSet='unique'):
+    """The pile in YADE with our bodies; bodies: list of (centre, quaternion) (default: the seeded layout)."""
+    Lx, Ly = periodicFloor(nx, ny)
+    # Floor: a fixed plate (spheroradius RADIUS, top face at z = 0). YADE's infinite utils.wall hangs
+    # the periodic collider here (doc/peers.md).
+    W = floorHalfWidth(Lx, Ly)
+    O.bodies.append(spheropoly.polygon([(-W, -W, 0), (W, -W, 0), (W, W, 0), (-W, W, 0)], radius=RADIUS, center=(Lx / 2, Ly / 2, -RADIUS), fixed=True))
+    for c, q in (bodies if bodies is not None else layout(nx, ny, nz)):
+        O.bodies.append(makeBody(shape, c, q))
+    O.engines = spheropoly.engines(gravity=(0, 0, -1), kn=KN, mu=0, gammaN=gamma, verletDist=verlet, withSpheres=False, contactSet=contactSet)
+    # The floor is larger than the period: the periodic collider must be told that this is intended.
+    O.engines[1].allowBiggerThanPeriod = True
+    O.dt = dt
+
+
+def contacts():
+    """Feature contacts: sum of SpheroPolyGeom.nContacts over real interactions (1 per other real one)."""
+    return sum((i.geom.nContacts if hasattr(i.geom, 'nContacts') else 1) for i in O.interactions if i.isReal)
+
+
+def touchingPairs():
+    """Real interactions with at least one contact."""
+    return sum(1 for i in O.interactions if i.isReal and (not hasattr(i.geom, 'nContacts') or i.geom.nContacts > 0))
+
+
+def dynamicBodies():
+    return [b for b in O.bodies if b is not None and b.dynamic]
+
+
+def runTimed(n):
+    """Run n steps; returns (wall seconds, CPU seconds of the process). O.run(n, True) is not used for
+    timing: its wait polls every 40 ms, which adds up to 40 ms to any window."""
+    target = O.iter + n
+    t0, p0 = time.perf_counter(), time.process_time()
+    O.run(n)
+    while O.running or O.iter < target:
+        time.sleep(2e-4)
+    return time.perf_counter() - t0, time.process_time() - p0
+
+
+def timeWindow(w0, w1, count=contacts):
+    """Run to step w0, time the steps w0..w1 (runTimed); returns a dict
+    with secondsPerStep, cpuPercent and count() at both ends (mean in 'contacts'; count may return a
+    tuple of numbers, averaged item by item)."""
+    if O.iter < w0:
+        O.run(w0 - O.iter, True)
+    c0 = count()
+    sec, cpu = runTimed(w1 - w0)
+    c1 = count()
+    mean = tuple(0.5 * (x + y) for x, y in zip(c0, c1)) if isinstance(c0, tuple) else 0.5 * (c0 + c1)
+    return dict(steps=w1 - w0, secondsPerStep=sec / (w1 - w0), cpuPercent=100 * cpu / sec, contactsStart=c0, contactsEnd=c1, contacts=mean)
+
+
+def stamp():
+    return time.strftime('%Y-%m-%d')
+
+
+def write(out, name, rows, keys, **meta):
+    """rows (list of dicts) into out/name.json (with meta and the command) and out/name.csv (keys);
+    returns the path stem."""
+    os.makedirs(out, exist_ok=True)
+    stem = os.path.join(out, name)
+    meta = dict(date=stamp(), command=' '.join(sys.argv), threads=os.environ.get('OMP_NUM_THREADS', ''), **meta)
+    with open(stem + '.json', 'w') as f:
+        json.dump(dict(meta, rows=rows), f, indent=1)
+    with open(stem + '.csv', 'w') as f:
+        f.write(','.join(keys) + '\n')
+        for r in rows:
+            f.write(','.join(str(r.get(k, '')) for k in keys) + '\n')
+    print('wrote', stem + '.csv', stem + '.json')
+    return stem
+
+
+def pyplot():
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def savefig(fig, stem):
+    fig.tight_layout()
+    fig.savefig(stem + '.png', dpi=110)
+    print('wrote', stem + '.png')
+
+
+def slope(xs, ys):
+    """Least-squares slope of log(y) against log(x) (points with x, y > 0)."""
+    p = [(math.log(x), math.log(y)) for x, y in zip(xs, ys) if x > 0 and y > 0]
+    if len(p) < 2:
+        return float('nan')
+    mx = sum(a for a, _ in p) / len(p)
+    my = sum(b for _, b in p) / len(p)
+    den = sum((a - mx)**2 for a, _ in p)
+    return sum((a - mx) * (b - my) for a, b in p) / den if den > 0 else float('nan')
+
+
+def yadeCommand():
+    """The YADE launcher that runs this script (build/bin/yade of this tree by default), for child runs."""
+    return os.environ.get('SPHEROPOLY_YADE', os.path.join(os.path.dirname(HERE), 'build', 'bin', 'yade'))
+
+
+def runChild(threads, args):
+    """Run this script again in a child `yade -j<threads> -n -x <script> <args> --child-json=PATH`
+    (the child writes its result as JSON into PATH); returns the parsed result."""
+    with tempfile.NamedTemporaryFile(suffix='.json', delete=False) as tmp:
+        path = tmp.name
+    cmd = [yadeCommand(), '-j%d' % threads, '-n', '-x', os.path.abspath(sys.argv[0])] + list(args) + ['--child-json=' + path]
+    try:
+        p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+        if p.returncode != 0:
+            raise RuntimeError('child %s failed:\n%s' % (' '.join(cmd), p.stdout[-2000:]))
+        with open(path) as f:
+            return json.load(f)
+    finally:
+        os.unlink(path)

@@ -1,0 +1,68 @@
+#!/usr/bin/env python3
+"""Run every benchmark at its small default, one after the other (doc/benchmarks.md):
+
+    python3 benchmarks/run.py [--only=NAME,...] [--skip=NAME,...] [--yade=build/bin/yade] [--list]
+
+Each benchmark is `yade -j1 -n -x benchmarks/<script>` (the threads part of scaling.py starts its own
+-j1 and -j2 children) and writes CSV/JSON/PNG into benchmarks/results/. The LAMMPS peer runs only
+when /usr/bin/lmp exists (`apt-get install -y lammps`, the optional benchmark dependency of
+scripts/install-deps.sh). Stops at the first failure; prints the wall time of each.
+"""
+import argparse
+import os
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+BENCHMARKS = [  # name, script, arguments
+    ('contact_cost', 'contact_cost.py', []),
+    ('polyhedra', 'peers/polyhedra.py', []),
+    ('clumps', 'peers/clumps.py', []),
+    ('scaling', 'scaling.py', []),
+    ('memory', 'memory.py', []),
+    ('convergence', 'convergence.py', []),
+    ('lammps', 'peers/cubes.py', ['--window=2000:3000', '--dt=1e-3', '--lmp-skin=0.5']),
+]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument('--only', default='')
+    ap.add_argument('--skip', default='')
+    ap.add_argument('--yade', default=os.path.join(ROOT, 'build', 'bin', 'yade'))
+    ap.add_argument('--list', action='store_true')
+    a = ap.parse_args()
+    names = [b[0] for b in BENCHMARKS]
+    only = [s for s in a.only.split(',') if s]
+    skip = [s for s in a.skip.split(',') if s]
+    bad = [s for s in only + skip if s not in names]
+    if bad:
+        sys.exit('run.py: unknown benchmark(s) %s (known: %s)' % (', '.join(bad), ', '.join(names)))
+    if a.list:
+        print('\n'.join(names))
+        return
+    if not os.path.exists(a.yade):
+        sys.exit('run.py: %s not found: build first (bash scripts/setup.sh --no-demo)' % a.yade)
+    env = dict(os.environ, SPHEROPOLY_YADE=os.path.abspath(a.yade))
+    total = time.time()
+    for name, script, extra in BENCHMARKS:
+        if (only and name not in only) or name in skip:
+            continue
+        if name == 'lammps' and not os.path.exists('/usr/bin/lmp'):
+            print('== %s: skipped (/usr/bin/lmp not installed: apt-get install -y lammps)' % name)
+            continue
+        cmd = [a.yade, '-j1', '-n', '-x', os.path.join('benchmarks', script)] + extra
+        print('== %s: %s' % (name, ' '.join(cmd)))
+        sys.stdout.flush()
+        t0 = time.time()
+        rc = subprocess.call(cmd, cwd=ROOT, env=env)
+        print('== %s: %.0f s, exit %d' % (name, time.time() - t0, rc))
+        sys.stdout.flush()
+        if rc != 0:
+            sys.exit(rc)
+    print('== all: %.0f s' % (time.time() - total))
+
+
+main()

@@ -1,0 +1,199 @@
+# encoding: utf-8
+"""Scaling of our engine loop: time per step against body count, against feature count, and one
+against two OpenMP threads, in one run.
+
+    build/bin/yade -j1 -n -x benchmarks/scaling.py [--bodies=100,300,1000,3000] [--asperities=50,100,200,400,800]
+                   [--threads=1,2] [--parts=bodies,features,threads] [--out=benchmarks/results]
+
+* bodies: the cube pile of benchmarks/peers/cubes.py (benchmarks/benchlib.py) at fixed density
+  (the same grid spacing, 5 layers, the periodic cell widened: N rounded to nx x ny x 5), timed
+  over --window; time per step, per body and per feature contact.
+* features: a rough block on a rough base (spheropoly.experiments.roughblock.RoughBlock, the
+  paper's plates: asperity edges on a square face; the base has the same asperity density over a
+  longer face), settled under its load and pulled at --speed; timed over --feature-steps. The
+  cost must follow the touching feature contacts (sum of nContacts), not the product of the two
+  bodies' feature counts: the fitted log-log slopes of time per step against each are reported.
+* threads: the 320-cube pile timed in child processes `yade -jN` (this script with
+  --parts=pile); the ratio is time(1 thread) / time(N threads). The machine's 2 cores are shared:
+  read the ratio as a bound.
+
+Writes scaling_bodies_<date>, scaling_features_<date>, scaling_threads_<date> (.csv/.json/.png)
+into --out.
+"""
+import argparse
+import json
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
+from benchlib import NZ, buildPile, timeWindow, window, intList, options, stamp, write, pyplot, savefig, slope, runChild
+from yade import spheropoly
+from yade.spheropoly.experiments.roughblock import RoughBlock
+from yade.wrapper import Omega
+
+O = Omega()
+
+
+def args():
+    ap = argparse.ArgumentParser()
+    ap.add_argument('--parts', default='bodies,features,threads')
+    ap.add_argument('--bodies', default='100,300,1000,3000')
+    ap.add_argument('--window', default='2000:2200')
+    ap.add_argument('--asperities', default='50,100,200,400,800')
+    ap.add_argument('--feature-steps', type=int, default=300)
+    ap.add_argument('--speed', type=float, default=0.5, help='spring-tip speed of the rough block')
+    ap.add_argument('--threads', default='1,2')
+    ap.add_argument('--child-json', default='', help='(internal) where a --parts=pile child writes its timing')
+    ap.add_argument('--out', default=os.path.join('benchmarks', 'results'))
+    a = options(ap)
+    a.parts = [p.strip() for p in a.parts.split(',') if p.strip()]
+    bad = [p for p in a.parts if p not in ('bodies', 'features', 'threads', 'pile')]
+    if bad:
+        raise ValueError('--parts: unknown part(s) %s (known: bodies, features, threads)' % bad)
+    a.w0, a.w1 = window(a.window)
+    a.ns = intList(a.bodies, '--bodies', minimum=NZ)
+    a.asp = intList(a.asperities, '--asperities', minimum=1)
+    a.nthreads = intList(a.threads, '--threads')
+    if a.feature_steps < 1:
+        raise ValueError('--feature-steps must be >= 1 (got %d)' % a.feature_steps)
+    return a
+
+
+def grid(n):
+    """nx, ny with nx x ny x 5 closest to n."""
+    layer = max(1, int(round(n / float(NZ))))
+    nx = max(1, int(round(layer**0.5)))
+    ny = max(1, int(round(layer / float(nx))))
+    return nx, ny
+
+
+def pile(a, nx=8, ny=8):
+    buildPile('cube', 1e-3, nx=nx, ny=ny)
+    r = timeWindow(a.w0, a.w1)
+    r.update(bodies=nx * ny * NZ, nx=nx, ny=ny, window='%d:%d' % (a.w0, a.w1), threads=O.numThreads)
+    r['secondsPerBodyStep'] = r['secondsPerStep'] / r['bodies']
+    r['secondsPerContactStep'] = r['secondsPerStep'] / max(r['contacts'], 1)
+    return r
+
+
+def partBodies(a):
+    rows = []
+    for n in a.ns:
+        nx, ny = grid(n)
+        r = pile(a, nx, ny)
+        rows.append(r)
+        print('bodies %5d (%dx%dx%d): %9.1f us/step, %7.0f contacts, %.3f us/body/step, %.3f us/contact/step' %
+              (r['bodies'], nx, ny, NZ, 1e6 * r['secondsPerStep'], r['contacts'], 1e6 * r['secondsPerBodyStep'], 1e6 * r['secondsPerContactStep']))
+        sys.stdout.flush()
+    s = slope([r['bodies'] for r in rows], [r['secondsPerStep'] for r in rows])
+    print('fitted slope of log(time per step) against log(bodies): %.2f' % s)
+    keys = ['bodies', 'nx', 'ny', 'window', 'steps', 'secondsPerStep', 'contacts', 'secondsPerBodyStep', 'secondsPerContactStep', 'cpuPercent']
+    stem = write(a.out, 'scaling_bodies_%s' % stamp(), rows, keys, slopeTimeVsBodies=s)
+    plt = pyplot()
+    fig, ax = plt.subplots(1, 2, figsize=(8, 3.4))
+    N = [r['bodies'] for r in rows]
+    ax[0].loglog(N, [1e3 * r['secondsPerStep'] for r in rows], 'o-')
+    ax[0].loglog(N, [1e3 * rows[0]['secondsPerStep'] * n / N[0] for n in N], ':', color='gray', label='linear')
+    ax[0].set_xlabel('bodies')
+    ax[0].set_ylabel('ms per step')
+    ax[0].set_title('slope %.2f' % s, fontsize=9)
+    ax[0].legend(fontsize=8)
+    ax[1].semilogx(N, [1e6 * r['secondsPerBodyStep'] for r in rows], 'o-', label='per body')
+    ax[1].semilogx(N, [1e6 * r['secondsPerContactStep'] for r in rows], 's-', label='per feature contact')
+    ax[1].set_xlabel('bodies')
+    ax[1].set_ylabel('µs per step')
+    ax[1].set_ylim(bottom=0)
+    ax[1].legend(fontsize=8)
+    fig.suptitle('cube pile at fixed density, steps %s' % rows[0]['window'], fontsize=10)
+    savefig(fig, stem)
+
+
+def features(body):
+    s = body.shape
+    return len(s.vertices) + len(s.edges) + len(s.faces)
+
+
+def partFeatures(a):
+    rows = []
+    for n in a.asp:
+        rb = RoughBlock(asperities=n, speed=a.speed, travel=1.0, settleTime=0.3, quiet=True)
+        rb.build()
+        rb.settle()
+        rb.tipStart, rb.recordPeriod = O.time, 10**9
+        base, block = O.bodies[rb.baseId], O.bodies[rb.blockId]
+
+        def touching():
+            i = O.interactions[rb.baseId, rb.blockId] if O.interactions.has(rb.baseId, rb.blockId) else None
+            return i.geom.nContacts if i is not None and i.isReal else 0
+
+        r = timeWindow(O.iter, O.iter + a.feature_steps, count=touching)
+        r.update(asperities=n, baseAsperities=rb.nBase, blockFeatures=features(block), baseFeatures=features(base))
+        r['featureProduct'] = r['blockFeatures'] * r['baseFeatures']
+        r['secondsPerContactStep'] = r['secondsPerStep'] / max(r['contacts'], 1)
+        f = O.engines[2].geomDispatcher.functors[0]
+        r['cacheMinFeatures'], r['candidateMargin'] = f.cacheMinFeatures, f.candidateMargin
+        rows.append(r)
+        print('asperities %4d (base %4d): %6d x %6d features, %7.1f touching contacts, %9.1f us/step, %.3f us/contact/step' %
+              (n, rb.nBase, r['blockFeatures'], r['baseFeatures'], r['contacts'], 1e6 * r['secondsPerStep'], 1e6 * r['secondsPerContactStep']))
+        sys.stdout.flush()
+    sC = slope([r['contacts'] for r in rows], [r['secondsPerStep'] for r in rows])
+    sP = slope([r['featureProduct'] for r in rows], [r['secondsPerStep'] for r in rows])
+    sF = slope([r['blockFeatures'] + r['baseFeatures'] for r in rows], [r['secondsPerStep'] for r in rows])
+    print('fitted log-log slopes of time per step: %.2f against touching contacts, %.2f against the product of feature counts, '
+          '%.2f against their sum' % (sC, sP, sF))
+    keys = ['asperities', 'baseAsperities', 'blockFeatures', 'baseFeatures', 'featureProduct', 'steps', 'secondsPerStep', 'contacts', 'secondsPerContactStep',
+            'cacheMinFeatures', 'candidateMargin', 'cpuPercent']
+    stem = write(a.out, 'scaling_features_%s' % stamp(), rows, keys, slopeVsContacts=sC, slopeVsFeatureProduct=sP, slopeVsFeatureSum=sF, speed=a.speed)
+    plt = pyplot()
+    fig, ax = plt.subplots(1, 2, figsize=(8, 3.4))
+    A = [r['asperities'] for r in rows]
+    ax[0].loglog(A, [1e3 * r['secondsPerStep'] for r in rows], 'o-', label='time per step [ms]')
+    ax[0].loglog(A, [r['contacts'] for r in rows], 's-', label='touching feature contacts')
+    ax[0].loglog(A, [1e3 * rows[0]['secondsPerStep'] * r['featureProduct'] / rows[0]['featureProduct'] for r in rows], ':', color='gray',
+                 label='∝ product of feature counts')
+    ax[0].set_xlabel('asperities on the block')
+    ax[0].legend(fontsize=7)
+    ax[0].set_title('slopes: %.2f vs contacts, %.2f vs product' % (sC, sP), fontsize=9)
+    ax[1].semilogx(A, [1e6 * r['secondsPerContactStep'] for r in rows], 'o-')
+    ax[1].set_xlabel('asperities on the block')
+    ax[1].set_ylabel('µs per touching contact per step')
+    ax[1].set_ylim(bottom=0)
+    fig.suptitle('rough block sliding on a rough base (2 bodies)', fontsize=10)
+    savefig(fig, stem)
+
+
+def partThreads(a):
+    rows = [runChild(n, ['--parts=pile', '--window=%d:%d' % (a.w0, a.w1)]) for n in a.nthreads]
+    for r in rows:
+        r['speedup'] = rows[0]['secondsPerStep'] / r['secondsPerStep']
+        print('threads %d: %9.1f us/step, %7.0f contacts, speed-up %.2f (cpu %.0f %%)' % (r['threads'], 1e6 * r['secondsPerStep'], r['contacts'], r['speedup'],
+                                                                                       r['cpuPercent']))
+    keys = ['threads', 'bodies', 'window', 'steps', 'secondsPerStep', 'contacts', 'speedup', 'cpuPercent']
+    stem = write(a.out, 'scaling_threads_%s' % stamp(), rows, keys)
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(4.5, 3.4))
+    ax.bar([str(r['threads']) for r in rows], [1e3 * r['secondsPerStep'] for r in rows])
+    for k, r in enumerate(rows):
+        ax.annotate('×%.2f' % r['speedup'], (k, 1e3 * r['secondsPerStep']), ha='center', va='bottom', fontsize=9)
+    ax.set_xlabel('OpenMP threads')
+    ax.set_ylabel('ms per step')
+    ax.set_title('320-cube pile, steps %s' % rows[0]['window'], fontsize=10)
+    savefig(fig, stem)
+
+
+def main():
+    a = args()
+    if 'pile' in a.parts:
+        r = pile(a)
+        with open(a.child_json, 'w') as f:
+            json.dump(r, f)
+        return
+    if 'bodies' in a.parts:
+        partBodies(a)
+    if 'features' in a.parts:
+        partFeatures(a)
+    if 'threads' in a.parts:
+        partThreads(a)
+
+
+main()
