@@ -8,6 +8,7 @@ The pile: NX x NY x NZ bodies (core edge 1, spheroradius 0.25, density 1) on a g
 with seeded uniform random orientations, gravity 1 along -z, a fixed plate floor with its top at
 z = 0, periodic in x and y (NX x NY x 2.3 wide), kn = 1000 per feature contact, no friction.
 """
+import csv
 import json
 import math
 import os
@@ -173,10 +174,11 @@ def write(out, name, rows, keys, **meta):
     meta = dict(date=stamp(), command=' '.join(sys.argv), threads=os.environ.get('OMP_NUM_THREADS', ''), **meta)
     with open(stem + '.json', 'w') as f:
         json.dump(dict(meta, rows=rows), f, indent=1)
-    with open(stem + '.csv', 'w') as f:
-        f.write(','.join(keys) + '\n')
+    with open(stem + '.csv', 'w', newline='') as f:
+        w = csv.writer(f, lineterminator='\n')
+        w.writerow(keys)
         for r in rows:
-            f.write(','.join(str(r.get(k, '')) for k in keys) + '\n')
+            w.writerow([r.get(k, '') for k in keys])
     print('wrote', stem + '.csv', stem + '.json')
     return stem
 

@@ -1,7 +1,7 @@
 # encoding: utf-8
 """First timing of the contact code, measured side by side in one run (issue: multi-feature contacts).
 
-    build/bin/yade -j1 -n -x benchmarks/contact_cost.py [--bodies=216] [--steps=400] [--out=benchmarks/results]
+    build/bin/yade -j1 -n -x benchmarks/contact_cost.py [--bodies=216] [--steps=400] [--settle=10000] [--spheres-only] [--out=benchmarks/results]
 
 Scenes (the same packing of N bodies dropped into a box of walls, measured over a window of steps
 after the pile has formed):
@@ -30,8 +30,13 @@ def args():
     ap.add_argument('--bodies', type=int, default=216)
     ap.add_argument('--steps', type=int, default=400)
     ap.add_argument('--settle', type=int, default=10000)
+    ap.add_argument('--spheres-only', action='store_true', help='only the engine-loop floor: YADE spheres against one-vertex bodies '
+                    '(written as contact_cost_<date>_spheres<N>)')
     ap.add_argument('--out', default=os.path.join('benchmarks', 'results'))
-    return options(ap)
+    a = options(ap)
+    if a.bodies < 1 or a.steps < 1 or a.settle < 0:
+        raise ValueError('--bodies and --steps must be >= 1 and --settle >= 0 (got %d, %d, %d)' % (a.bodies, a.steps, a.settle))
+    return a
 
 
 def build(kind, n, cull=True, margin=1.0):
@@ -87,7 +92,7 @@ def main():
     a = args()
     os.makedirs(a.out, exist_ok=True)
     rows = [measure('yade-sphere', a), measure('one-vertex', a)]
-    for cull, margin in ((True, 1.0), (True, 0.2), (True, 0.0), (False, 0.0)):
+    for cull, margin in (() if a.spheres_only else ((True, 1.0), (True, 0.2), (True, 0.0), (False, 0.0))):
         rows.append(measure('cube', a, cull=cull, margin=margin))
     peer = rows[0]['secondsPerContactStep']
     for r in rows:
@@ -96,7 +101,7 @@ def main():
               (r['scene'], r.get('cull', '-'), r.get('margin', '-'), 1e6 * r['secondsPerStep'], r['contacts'],
                1e6 * r['secondsPerContactStep'], r['ratioToYadeSpheres']))
     keys = ['scene', 'cull', 'margin', 'bodies', 'steps', 'contacts', 'secondsPerStep', 'secondsPerContactStep', 'ratioToYadeSpheres']
-    stem = write(a.out, 'contact_cost_%s' % stamp(), rows, keys)
+    stem = write(a.out, 'contact_cost_%s' % stamp() + ('_spheres%d' % a.bodies if a.spheres_only else ''), rows, keys)
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(6, 3.6))
     labels = [r['scene'] + ('' if 'cull' not in r else '\ncull=%s margin=%g' % (r['cull'], r['margin'])) for r in rows]

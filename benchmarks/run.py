@@ -17,7 +17,8 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 BENCHMARKS = [  # name, script, arguments
-    ('contact_cost', 'contact_cost.py', []),
+    ('contact_cost', 'contact_cost.py', ['--bodies=125', '--steps=300']),  # the command of doc/measurements.md
+    ('floor', 'contact_cost.py', ['--spheres-only', '--bodies=1000', '--steps=500']),
     ('polyhedra', 'peers/polyhedra.py', []),
     ('clumps', 'peers/clumps.py', []),
     ('scaling', 'scaling.py', []),

@@ -2,7 +2,7 @@
 """Scaling of our engine loop: time per step against body count, against feature count, and one
 against two OpenMP threads, in one run.
 
-    build/bin/yade -j1 -n -x benchmarks/scaling.py [--bodies=100,300,1000,3000] [--asperities=50,100,200,400,800]
+    build/bin/yade -j1 -n -x benchmarks/scaling.py [--bodies=100,300,1000,3000] [--asperities=50,100,200,400]
                    [--threads=1,2] [--parts=bodies,features,threads] [--out=benchmarks/results]
 
 * bodies: the cube pile of benchmarks/peers/cubes.py (benchmarks/benchlib.py) at fixed density
@@ -39,8 +39,9 @@ def args():
     ap.add_argument('--parts', default='bodies,features,threads')
     ap.add_argument('--bodies', default='100,300,1000,3000')
     ap.add_argument('--window', default='2000:2200')
-    ap.add_argument('--asperities', default='50,100,200,400,800')
-    ap.add_argument('--feature-steps', type=int, default=300)
+    ap.add_argument('--asperities', default='50,100,200,400')
+    ap.add_argument('--feature-steps', type=int, default=60)
+    ap.add_argument('--feature-settle', type=float, default=0.03, help='time under the load before the timed steps (the block touches after about 0.01)')
     ap.add_argument('--speed', type=float, default=0.5, help='spring-tip speed of the rough block')
     ap.add_argument('--threads', default='1,2')
     ap.add_argument('--child-json', default='', help='(internal) where a --parts=pile child writes its timing')
@@ -54,8 +55,8 @@ def args():
     a.ns = intList(a.bodies, '--bodies', minimum=NZ)
     a.asp = intList(a.asperities, '--asperities', minimum=1)
     a.nthreads = intList(a.threads, '--threads')
-    if a.feature_steps < 1:
-        raise ValueError('--feature-steps must be >= 1 (got %d)' % a.feature_steps)
+    if a.feature_steps < 1 or not a.feature_settle > 0:
+        raise ValueError('--feature-steps must be >= 1 and --feature-settle > 0 (got %d, %r)' % (a.feature_steps, a.feature_settle))
     return a
 
 
@@ -116,7 +117,7 @@ def features(body):
 def partFeatures(a):
     rows = []
     for n in a.asp:
-        rb = RoughBlock(asperities=n, speed=a.speed, travel=1.0, settleTime=0.3, quiet=True)
+        rb = RoughBlock(asperities=n, speed=a.speed, travel=1.0, settleTime=a.feature_settle, quiet=True)
         rb.build()
         rb.settle()
         rb.tipStart, rb.recordPeriod = O.time, 10**9
