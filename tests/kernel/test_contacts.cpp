@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace spheropoly;
@@ -301,4 +302,57 @@ TEST(Contacts, CandidateCacheChangesNothing)
 	}
 	EXPECT_GT(total, 100);                       // the cube did touch asperities
 	EXPECT_GT(cache.reuse, 5 * cache.refresh); // and the candidates were mostly reused
+}
+
+// Large candidate lists are paired by a sort-and-sweep (FeatureContactFinder::sweepPairs) instead
+// of nested loops. Two rough plates (a face with 300 asperities each: free edges, and 100 small
+// tetrahedra for the vertex-face and edge-edge families) pressed into each other: the contacts
+// equal, bit for bit and in order, those of the finder that tests every feature pair.
+TEST(Contacts, SweepMatchesEveryPair)
+{
+	std::mt19937                           rng(12);
+	std::uniform_real_distribution<double> u(-1, 1);
+	const auto                             roughPlate = [&]() {
+                std::vector<V3> v { { -3, -3, 0 }, { 3, -3, 0 }, { 3, 3, 0 }, { -3, 3, 0 } };
+                Edges           e;
+                Faces           f { { 0, 1, 2, 3 } };
+                for (int k = 0; k < 300; ++k) {
+                        const V3 base(2.8 * u(rng), 2.8 * u(rng), 0);
+                        v.push_back(base);
+                        v.push_back(base + V3(0.05 * u(rng), 0.05 * u(rng), 0.2));
+                        e.push_back({ int(v.size()) - 2, int(v.size()) - 1 });
+                }
+                for (int k = 0; k < 100; ++k) { // tetrahedra standing on the plate
+                        const V3  c(2.7 * u(rng), 2.7 * u(rng), 0.01);
+                        const int o = int(v.size());
+                        v.push_back(c + V3(0.1, 0, 0));
+                        v.push_back(c + V3(-0.05, 0.087, 0));
+                        v.push_back(c + V3(-0.05, -0.087, 0));
+                        v.push_back(c + V3(0, 0, 0.15));
+                        for (const auto& t : Faces { { o, o + 2, o + 1 }, { o, o + 1, o + 3 }, { o + 1, o + 2, o + 3 }, { o + 2, o, o + 3 } })
+                                f.push_back(t);
+                }
+                return Poly::build(v, e, f, 0.03);
+	};
+	const Poly A = roughPlate(), B = roughPlate();
+	long       compared = 0;
+	for (int pose = 0; pose < 12; ++pose) {
+		const Mat3 R = rot(3.141592653589793, V3(1, 0, 0)) * rot(0.3 * u(rng), V3(0, 0, 1)); // B upside down, asperities facing A's
+		const V3   t(0.5 * u(rng), 0.5 * u(rng), 0.3 + 0.05 * u(rng));
+		for (ContactSet set : { ContactSet::Unique, ContactSet::Paper }) {
+			CandidateCache<double> all;
+			all.margin = std::numeric_limits<double>::infinity(); // no culling, no sweep: every pair
+			std::vector<FeatureContact<double>> swept, every;
+			FeatureContactFinder<double>(A, B, R, t, set).find(swept);
+			FeatureContactFinder<double>(A, B, R, t, set, &all).find(every);
+			ASSERT_EQ(swept.size(), every.size()) << "pose " << pose << " set " << int(set);
+			for (std::size_t k = 0; k < every.size(); ++k) {
+				const auto &c = swept[k], &e = every[k];
+				ASSERT_TRUE(c.key == e.key && c.depth == e.depth && c.pointA == e.pointA && c.pointB == e.pointB && c.normal == e.normal)
+				        << "pose " << pose << " set " << int(set) << " contact " << k;
+			}
+			compared += long(every.size());
+		}
+	}
+	EXPECT_GT(compared, 200); // the plates did touch, through many features
 }

@@ -39,6 +39,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numeric>
+#include <utility>
 #include <vector>
 
 namespace spheropoly {
@@ -88,6 +90,8 @@ struct ContactTolerances {
 	// times the length scale of the pair: covers the rounding of the projections, so that a pair
 	// or feature that could hold a contact (distance < R_A + R_B) is never rejected.
 	static constexpr double cullSlack = 1e-9;
+	// Candidate lists whose product of sizes reaches this are paired by a sweep, not by nested loops.
+	static constexpr std::size_t sweepPairs = 4096;
 	// Bodies with more faces than this do not offer their face normals as separating axes.
 	static constexpr int axisFaces = 32;
 };
@@ -121,6 +125,10 @@ template <class Real> struct CandidateCache {
 	std::vector<Eigen::Matrix<Real, 3, 1>> vB, faceCentresB, faceNormalsB; // faces: of B's candidate faces
 	std::vector<Real>                      projA, projB;
 	std::vector<FeatureBox<Real>>          edgeBoxesA, edgeBoxesB, faceBoxesA, faceBoxesB; // of the candidate edges and faces
+	// Sweep of large candidate sets (FeatureContactFinder::sweepPairs): orders, active lists, pairs.
+	std::vector<int>                 sweepOrderO, sweepOrderI, sweepActiveO, sweepActiveI;
+	std::vector<std::pair<int, int>> sweepPairs;
+	std::vector<int>                 freeEdgeList, freeVertexList; // of the vertex / free-edge family
 	Eigen::Matrix<Real, 3, 1>              axis     = Eigen::Matrix<Real, 3, 1>::Zero();
 	bool                                   touching = false; // the last call found contacts: the axis search is skipped
 };
@@ -198,13 +206,40 @@ public:
 		}
 		boxes(a, a.vertices.data(), aEdges, aFaces, cc->edgeBoxesA, cc->faceBoxesA);
 		boxes(b, vB.data(), bEdges, bFaces, cc->edgeBoxesB, cc->faceBoxesB);
-		for (int f : bFaces)
-			for (int v : aVertices)
-				vertexFace(Side::A, v, f, out);
-		for (int f : aFaces)
-			for (int v : bVertices)
-				vertexFace(Side::B, v, f, out);
-		edgeEdge(out);
+		// Feature pairs: every pair of the candidate lists, or, for large lists, the pairs that a
+		// sweep along the pairs' widest axis leaves (the same pairs pass the per-pair tests, in
+		// the same order): the cost then follows the features near the contact.
+		const bool sweep = !std::isinf(double(pairReach));
+		const Real pad   = (pairReach + cullSlack) * Real(1 + 1e-9) + cullSlack;
+		const auto big   = [&](std::size_t n, std::size_t m) { return sweep && n * m >= ContactTolerances::sweepPairs; };
+		const auto point = [](const Vec3* x, const std::vector<int>& ids) { return [x, &ids](int k, int d) { return x[ids[k]][d]; }; };
+		const auto boxLo = [](const std::vector<FeatureBox<Real>>& bx, const std::vector<int>& ids) { return [&bx, &ids](int k, int d) { return bx[ids[k]].lo[d]; }; };
+		const auto boxHi = [](const std::vector<FeatureBox<Real>>& bx, const std::vector<int>& ids) { return [&bx, &ids](int k, int d) { return bx[ids[k]].hi[d]; }; };
+		if (big(bFaces.size(), aVertices.size())) {
+			sweepPairs(int(bFaces.size()), boxLo(cc->faceBoxesB, bFaces), boxHi(cc->faceBoxesB, bFaces), int(aVertices.size()), point(a.vertices.data(), aVertices),
+			           point(a.vertices.data(), aVertices), pad);
+			for (const auto& p : cc->sweepPairs)
+				vertexFace(Side::A, aVertices[p.second], bFaces[p.first], out);
+		} else
+			for (int f : bFaces)
+				for (int v : aVertices)
+					vertexFace(Side::A, v, f, out);
+		if (big(aFaces.size(), bVertices.size())) {
+			sweepPairs(int(aFaces.size()), boxLo(cc->faceBoxesA, aFaces), boxHi(cc->faceBoxesA, aFaces), int(bVertices.size()), point(vB.data(), bVertices),
+			           point(vB.data(), bVertices), pad);
+			for (const auto& p : cc->sweepPairs)
+				vertexFace(Side::B, bVertices[p.second], aFaces[p.first], out);
+		} else
+			for (int f : aFaces)
+				for (int v : bVertices)
+					vertexFace(Side::B, v, f, out);
+		if (big(bEdges.size(), aEdges.size())) {
+			sweepPairs(int(bEdges.size()), boxLo(cc->edgeBoxesB, bEdges), boxHi(cc->edgeBoxesB, bEdges), int(aEdges.size()), boxLo(cc->edgeBoxesA, aEdges),
+			           boxHi(cc->edgeBoxesA, aEdges), pad);
+			for (const auto& p : cc->sweepPairs)
+				edgePair(aEdges[p.second], bEdges[p.first], out);
+		} else
+			edgeEdge(out);
 		vertexFreeEdge(Side::A, out);
 		vertexFreeEdge(Side::B, out);
 		isolatedPairs(out);
@@ -473,48 +508,122 @@ private:
 
 	void edgeEdge(std::vector<FeatureContact<Real>>& out) const
 	{
-		for (int eb : bEdges) {
-			const Vec3& b0 = vB[b.edges[eb][0]];
-			const Vec3& b1 = vB[b.edges[eb][1]];
-			const Vec3  mb = (b0 + b1) / 2;
-			const Real  rb = b.featureRadius[b.edgeSphere(eb)];
-			const FeatureBox<Real>& bb = cc->edgeBoxesB[eb];
-			for (int ea : aEdges) {
-				if ((a.featureCentre[a.edgeSphere(ea)] - mb).squaredNorm() > sqr(pairReach + rb + a.featureRadius[a.edgeSphere(ea)])) continue;
-				const FeatureBox<Real>& ba = cc->edgeBoxesA[ea];
-				if (boxGap(ba.lo, ba.hi, bb.lo, bb.hi) > pairReach + cullSlack) continue;
-				const Vec3&                      a0 = a.vertices[a.edges[ea][0]];
-				const Vec3&                      a1 = a.vertices[a.edges[ea][1]];
-				const SegmentSegmentResult<Real> r  = distSegmentSegment<Real>(a0, a1, b0, b1);
-				if (!(r.sqrDistance < sqr(touchRadius))) continue;
-				FeatureKey key { FeatureId::pack(FeatureType::Edge, ea), FeatureId::pack(FeatureType::Edge, eb) };
-				const Vec3 crossN   = (a1 - a0).cross(b1 - b0);
-				Vec3       fallback = crossN.norm() > 0 ? Vec3(crossN.normalized()) : centreNormal();
-				if (fallback.dot(cB) < 0) fallback = -fallback;
-				if (set_ == ContactSet::Unique) {
-					const Vec3 u   = r.closestB - r.closestA;
-					const Real d   = u.norm();
-					const Vec3 dir = d > 0 ? Vec3(u / d) : fallback;
-					const int  va  = r.featureA.type == FeatureType::Vertex ? a.edges[ea][r.featureA.index] : -1;
-					const int  vb  = r.featureB.type == FeatureType::Vertex ? b.edges[eb][r.featureB.index] : -1;
-					if (va < 0 && vb < 0 && r.overlap) continue; // parallel overlap: its ends are vertex terms
-					// Each side: a vertex must have no edge leading closer; an edge interior must
-					// see the other body inside its normal wedge. A vertex term found here carries
-					// the same key as the vertex queries give it, and is merged with it.
-					if (va >= 0) {
-						if (!vertexConeOk(Side::A, va, dir)) continue;
-						key.a = FeatureId::pack(FeatureType::Vertex, va);
-					} else if (!edgeWedgeOk(Side::A, ea, dir))
-						continue;
-					if (vb >= 0) {
-						if (!vertexConeOk(Side::B, vb, Vec3(-dir))) continue;
-						key.b = FeatureId::pack(FeatureType::Vertex, vb);
-					} else if (!edgeWedgeOk(Side::B, eb, Vec3(-dir)))
-						continue;
-				}
-				push(r.closestA, r.closestB, fallback, key, out);
+		for (int eb : bEdges)
+			for (int ea : aEdges)
+				edgePair(ea, eb, out);
+	}
+
+	// The two axes along which the candidate vertices of both bodies spread most (A's frame):
+	// the sweep runs along the first and also compares intervals along the second.
+	std::pair<int, int> sweepAxes() const
+	{
+		Vec3 lo = Vec3::Constant(std::numeric_limits<Real>::infinity()), hi = -lo;
+		for (int v : aVertices) {
+			lo = lo.cwiseMin(a.vertices[v]);
+			hi = hi.cwiseMax(a.vertices[v]);
+		}
+		for (int v : bVertices) {
+			lo = lo.cwiseMin(vB[v]);
+			hi = hi.cwiseMax(vB[v]);
+		}
+		const Vec3 span = hi - lo;
+		int        first = 0;
+		span.maxCoeff(&first);
+		const int second = span[(first + 1) % 3] >= span[(first + 2) % 3] ? (first + 1) % 3 : (first + 2) % 3;
+		return { first, second };
+	}
+	// Pairs (o, i) of positions in an outer and an inner list whose intervals lo(k, axis) ..
+	// hi(k, axis) are at most `pad` apart along both sweep axes, sorted as the nested loop
+	// "for o: for i" visits them; into cc->sweepPairs. Sort and sweep along the first axis:
+	// O((n + m) log(n + m) + active lists + pairs).
+	template <class LoO, class HiO, class LoI, class HiI> void sweepPairs(int nO, LoO loO, HiO hiO, int nI, LoI loI, HiI hiI, Real pad) const
+	{
+		const auto ax = sweepAxes();
+		const int  x = ax.first, y = ax.second;
+		auto&      oo = cc->sweepOrderO;
+		auto&      oi = cc->sweepOrderI;
+		auto&      ao = cc->sweepActiveO;
+		auto&      ai = cc->sweepActiveI;
+		auto&      pr = cc->sweepPairs;
+		oo.resize(nO);
+		oi.resize(nI);
+		std::iota(oo.begin(), oo.end(), 0);
+		std::iota(oi.begin(), oi.end(), 0);
+		std::sort(oo.begin(), oo.end(), [&](int p, int q) { return loO(p, x) < loO(q, x); });
+		std::sort(oi.begin(), oi.end(), [&](int p, int q) { return loI(p, x) < loI(q, x); });
+		ao.clear();
+		ai.clear();
+		pr.clear();
+		std::size_t io = 0, ii = 0;
+		while (io < oo.size() || ii < oi.size()) {
+			if (ii == oi.size() || (io < oo.size() && loO(oo[io], x) <= loI(oi[ii], x))) {
+				const int   o  = oo[io++];
+				const Real  lo = loO(o, x);
+				std::size_t k  = 0;
+				for (int i : ai) // inner intervals that started before: keep those still within reach
+					if (hiI(i, x) + pad >= lo) {
+						ai[k++] = i;
+						if (hiI(i, y) + pad >= loO(o, y) && hiO(o, y) + pad >= loI(i, y)) pr.emplace_back(o, i);
+					}
+				ai.resize(k);
+				ao.push_back(o);
+			} else {
+				const int   i  = oi[ii++];
+				const Real  lo = loI(i, x);
+				std::size_t k  = 0;
+				for (int o : ao)
+					if (hiO(o, x) + pad >= lo) {
+						ao[k++] = o;
+						if (hiI(i, y) + pad >= loO(o, y) && hiO(o, y) + pad >= loI(i, y)) pr.emplace_back(o, i);
+					}
+				ao.resize(k);
+				ai.push_back(i);
 			}
 		}
+		std::sort(pr.begin(), pr.end());
+	}
+
+	// Edge ea of A against edge eb of B.
+	void edgePair(int ea, int eb, std::vector<FeatureContact<Real>>& out) const
+	{
+		const Vec3& b0 = vB[b.edges[eb][0]];
+		const Vec3& b1 = vB[b.edges[eb][1]];
+		const Vec3  mb = (b0 + b1) / 2;
+		const Real  rb = b.featureRadius[b.edgeSphere(eb)];
+		const FeatureBox<Real>& bb = cc->edgeBoxesB[eb];
+		if ((a.featureCentre[a.edgeSphere(ea)] - mb).squaredNorm() > sqr(pairReach + rb + a.featureRadius[a.edgeSphere(ea)])) return;
+		const FeatureBox<Real>& ba = cc->edgeBoxesA[ea];
+		if (boxGap(ba.lo, ba.hi, bb.lo, bb.hi) > pairReach + cullSlack) return;
+		const Vec3&                      a0 = a.vertices[a.edges[ea][0]];
+		const Vec3&                      a1 = a.vertices[a.edges[ea][1]];
+		const SegmentSegmentResult<Real> r  = distSegmentSegment<Real>(a0, a1, b0, b1);
+		if (!(r.sqrDistance < sqr(touchRadius))) return;
+		FeatureKey key { FeatureId::pack(FeatureType::Edge, ea), FeatureId::pack(FeatureType::Edge, eb) };
+		const Vec3 crossN   = (a1 - a0).cross(b1 - b0);
+		Vec3       fallback = crossN.norm() > 0 ? Vec3(crossN.normalized()) : centreNormal();
+		if (fallback.dot(cB) < 0) fallback = -fallback;
+		if (set_ == ContactSet::Unique) {
+			const Vec3 u   = r.closestB - r.closestA;
+			const Real d   = u.norm();
+			const Vec3 dir = d > 0 ? Vec3(u / d) : fallback;
+			const int  va  = r.featureA.type == FeatureType::Vertex ? a.edges[ea][r.featureA.index] : -1;
+			const int  vb  = r.featureB.type == FeatureType::Vertex ? b.edges[eb][r.featureB.index] : -1;
+			if (va < 0 && vb < 0 && r.overlap) return; // parallel overlap: its ends are vertex terms
+			// Each side: a vertex must have no edge leading closer; an edge interior must
+			// see the other body inside its normal wedge. A vertex term found here carries
+			// the same key as the vertex queries give it, and is merged with it.
+			if (va >= 0) {
+				if (!vertexConeOk(Side::A, va, dir)) return;
+				key.a = FeatureId::pack(FeatureType::Vertex, va);
+			} else if (!edgeWedgeOk(Side::A, ea, dir))
+				return;
+			if (vb >= 0) {
+				if (!vertexConeOk(Side::B, vb, Vec3(-dir))) return;
+				key.b = FeatureId::pack(FeatureType::Vertex, vb);
+			} else if (!edgeWedgeOk(Side::B, eb, Vec3(-dir)))
+				return;
+		}
+		push(r.closestA, r.closestB, fallback, key, out);
 	}
 
 	// Vertices of body vs against free edges (bordering no face) of the other: what shapes
@@ -526,32 +635,59 @@ private:
 		const Side            es    = other(vs);
 		const Polytope<Real>& vp    = body(vs);
 		const Polytope<Real>& ep    = body(es);
-		const Vec3*           vx    = verts(vs);
-		const Vec3*           ex    = verts(es);
 		const bool            paper = set_ == ContactSet::Paper;
 		if (ep.freeEdges.empty()) return;
-		for (int e : candEdges(es)) {
-			if (ep.edgeKinds[e] != EdgeKind::Free) continue;
-			for (int v : candVertices(vs)) {
-				if (paper ? !vp.vertexEdges[v].empty() : !vp.vertexFaces[v].empty()) continue;
-				const Vec3&                    x = vx[v];
-				const PointSegmentResult<Real> r = distPointSegment<Real>(x, ex[ep.edges[e][0]], ex[ep.edges[e][1]]);
-				if (!(r.sqrDistance < sqr(touchRadius))) continue;
-				std::uint32_t edgeSide = FeatureId::pack(FeatureType::Edge, e);
-				const Vec3    u        = x - r.closest; // from the edge towards the vertex
-				const Real    d        = u.norm();
-				const Vec3    towardsV = d > 0 ? Vec3(u / d) : Vec3(vs == Side::A ? Vec3(-centreNormal()) : centreNormal());
-				if (!paper) {
-					if (!vertexConeOk(vs, v, Vec3(-towardsV))) continue;
-					if (r.feature.type == FeatureType::Vertex) {
-						const int ev = ep.edges[e][r.feature.index];
-						if (!vertexConeOk(es, ev, towardsV)) continue;
-						edgeSide = FeatureId::pack(FeatureType::Vertex, ev);
-					}
-				}
-				pushVertexTerm(vs, x, r.closest, FeatureId::pack(FeatureType::Vertex, v), edgeSide, Vec3(-towardsV), out);
+		// The candidates of each family, in the order of the candidate lists.
+		auto& freeEdges = cc->freeEdgeList;
+		auto& faceless = cc->freeVertexList;
+		freeEdges.clear();
+		faceless.clear();
+		for (int e : candEdges(es))
+			if (ep.edgeKinds[e] == EdgeKind::Free) freeEdges.push_back(e);
+		for (int v : candVertices(vs))
+			if (paper ? vp.vertexEdges[v].empty() : vp.vertexFaces[v].empty()) faceless.push_back(v);
+		if (!std::isinf(double(pairReach)) && freeEdges.size() * faceless.size() >= ContactTolerances::sweepPairs) {
+			const Vec3* ex  = verts(es);
+			const Vec3* vx  = verts(vs);
+			const Real  pad = (pairReach + cullSlack) * Real(1 + 1e-9) + cullSlack;
+			sweepPairs(
+			        int(freeEdges.size()),
+			        [&](int k, int d) { return std::min(ex[ep.edges[freeEdges[k]][0]][d], ex[ep.edges[freeEdges[k]][1]][d]); },
+			        [&](int k, int d) { return std::max(ex[ep.edges[freeEdges[k]][0]][d], ex[ep.edges[freeEdges[k]][1]][d]); },
+			        int(faceless.size()),
+			        [&](int k, int d) { return vx[faceless[k]][d]; },
+			        [&](int k, int d) { return vx[faceless[k]][d]; },
+			        pad);
+			for (const auto& p : cc->sweepPairs)
+				vertexFreeEdgePair(vs, faceless[p.second], freeEdges[p.first], out);
+		} else
+			for (int e : freeEdges)
+				for (int v : faceless)
+					vertexFreeEdgePair(vs, v, e, out);
+	}
+	// Vertex v of body vs (one with no face; isolated in the paper set) against free edge e of the other.
+	void vertexFreeEdgePair(Side vs, int v, int e, std::vector<FeatureContact<Real>>& out) const
+	{
+		const Side                     es    = other(vs);
+		const Polytope<Real>&          ep    = body(es);
+		const Vec3*                    ex    = verts(es);
+		const bool                     paper = set_ == ContactSet::Paper;
+		const Vec3&                    x     = verts(vs)[v];
+		const PointSegmentResult<Real> r     = distPointSegment<Real>(x, ex[ep.edges[e][0]], ex[ep.edges[e][1]]);
+		if (!(r.sqrDistance < sqr(touchRadius))) return;
+		std::uint32_t edgeSide = FeatureId::pack(FeatureType::Edge, e);
+		const Vec3    u        = x - r.closest; // from the edge towards the vertex
+		const Real    d        = u.norm();
+		const Vec3    towardsV = d > 0 ? Vec3(u / d) : Vec3(vs == Side::A ? Vec3(-centreNormal()) : centreNormal());
+		if (!paper) {
+			if (!vertexConeOk(vs, v, Vec3(-towardsV))) return;
+			if (r.feature.type == FeatureType::Vertex) {
+				const int ev = ep.edges[e][r.feature.index];
+				if (!vertexConeOk(es, ev, towardsV)) return;
+				edgeSide = FeatureId::pack(FeatureType::Vertex, ev);
 			}
 		}
+		pushVertexTerm(vs, x, r.closest, FeatureId::pack(FeatureType::Vertex, v), edgeSide, Vec3(-towardsV), out);
 	}
 
 	// Isolated vertices (on no edge) of both bodies: sphere against sphere.
