@@ -69,6 +69,28 @@ bool Ig2_SpheroPoly_Base::collide(
 		g.clear();
 		return force;
 	}
+	const Real deepFrom = A.radius > 0 && B.radius > 0 ? math::min(A.radius, B.radius) : math::max(A.radius, B.radius);
+	if (A.vertices.size() == 1 && B.vertices.size() == 1 && A.edges.empty() && B.edges.empty()) {
+		// Two one-vertex bodies (spheres): the finder's vertex-vertex term, without its set-up.
+		const Vector3r x1 = pos1 + ori1 * A.vertices[0], x2 = pos2 + ori2 * B.vertices[0];
+		const Vector3r u  = x2 - x1;
+		const Real     d  = u.norm();
+		g.clear();
+		g.deepContacts = 0;
+		if (d < reach) {
+			const Real     touch = Real(spheropoly::ContactTolerances::coreTouch) * math::max(A.lengthScale, B.lengthScale);
+			const bool     core  = !(d > touch);
+			const Vector3r c     = pos2 - pos1;
+			const Vector3r n     = core ? (c.norm() > 0 ? Vector3r(c.normalized()) : Vector3r(0, 0, 1)) : Vector3r(u / d);
+			g.points.push_back(radicalPoint(x1, n, d, A.radius, B.radius));
+			g.normals.push_back(n);
+			g.depths.push_back(reach - d);
+			g.keys.push_back(Vector2i(0, 0));
+			if (reach - d >= deepFrom || core) ++g.deepContacts;
+		}
+		if (countDeep) reportDeep(g);
+		return force || !g.depths.empty();
+	}
 	// Compute in the frame of the body with more vertices: the other one is transformed.
 	const bool     swap = B.vertices.size() > A.vertices.size();
 	const auto&    P    = swap ? B : A;
@@ -89,8 +111,7 @@ bool Ig2_SpheroPoly_Base::collide(
 
 	g.clear();
 	g.deepContacts      = 0;
-	// Deep: the depth reached the smaller spheroradius (a zero-thickness Facet does not count).
-	const Real deepFrom = A.radius > 0 && B.radius > 0 ? math::min(A.radius, B.radius) : math::max(A.radius, B.radius);
+	// Deep: the depth reached the smaller spheroradius (deepFrom; a zero-thickness Facet does not count).
 	for (const auto& c : g.scratch) {
 		Vector3r x1 = xP + RP * c.pointA, x2 = xP + RP * c.pointB, n = RP * c.normal;
 		Vector2i key(int(c.key.a), int(c.key.b));
