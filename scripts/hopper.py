@@ -20,20 +20,8 @@ import sys
 from yade import spheropoly
 
 
-def experiments():
-    """The experiments package, from this source tree when there is one (it may be newer than the
-    installed copy)."""
-    src = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..', 'py', 'spheropoly'))
-    if os.path.isdir(os.path.join(src, 'experiments')) and src not in spheropoly.__path__:
-        spheropoly.__path__.insert(0, src)
-        # yade.spheropoly imported the installed experiments already: drop them to load this tree's
-        for m in [m for m in sys.modules if m.startswith('yade.spheropoly.experiments')]:
-            del sys.modules[m]
-    import importlib
-    return importlib.import_module('yade.spheropoly.experiments')
-
-
-ex = experiments()
+# This tree's experiments (they may be newer than the installed copy).
+ex = spheropoly.experimentsFromTree(os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..'))
 SMALL = dict(shapes=('rice', 'tetra', 'yermis'), n=100, aspect=0.2, riceAspect=0.5, volume=0.3, opening=2.5, top=8.0, angle=35.0, kn=1e4, en=0.3,
              mu=0.0, gravity=9.81, fillTime=3.0, maxTime=10.0, jamTime=1.5, safety=0.15, seed=1, contactSet='unique')
 PAPER = dict(n=500, top=12.0, maxTime=30.0, fillTime=6.0)

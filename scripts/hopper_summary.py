@@ -29,18 +29,8 @@ import sys
 from yade import spheropoly
 
 
-def experiments():
-    src = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..', 'py', 'spheropoly'))
-    if os.path.isdir(os.path.join(src, 'experiments')) and src not in spheropoly.__path__:
-        spheropoly.__path__.insert(0, src)
-        # yade.spheropoly imported the installed experiments already: drop them to load this tree's
-        for m in [m for m in sys.modules if m.startswith('yade.spheropoly.experiments')]:
-            del sys.modules[m]
-    import importlib
-    return importlib.import_module('yade.spheropoly.experiments')
-
-
-ex = experiments()
+# This tree's experiments (they may be newer than the installed copy).
+ex = spheropoly.experimentsFromTree(os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..'))
 
 
 def main():

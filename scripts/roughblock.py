@@ -19,19 +19,8 @@ import sys
 from yade import spheropoly
 
 
-def experiments():
-    """The experiments package, from this source tree when there is one."""
-    src = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..', 'py', 'spheropoly'))
-    if os.path.isdir(os.path.join(src, 'experiments')) and src not in spheropoly.__path__:
-        spheropoly.__path__.insert(0, src)
-        # yade.spheropoly imported the installed experiments already: drop them to load this tree's
-        for m in [m for m in sys.modules if m.startswith('yade.spheropoly.experiments')]:
-            del sys.modules[m]
-    import importlib
-    return importlib.import_module('yade.spheropoly.experiments')
-
-
-ex = experiments()
+# This tree's experiments (they may be newer than the installed copy).
+ex = spheropoly.experimentsFromTree(os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..'))
 SMALL = dict(speeds=(0.1, 3.0), size=3.0, asperities=200, length=0.2, radius=0.05, tilt=10.0, load=400.0, mass=1.0, k=100.0, travel=2.0, kn=1e4,
              ks=5e3, mu=0.0, en=0.5, dt=1e-3, settleTime=0.5, stuckSpeed=0.1, dropThreshold=0.05, seed=1, contactSet='unique')
 PAPER = dict(speeds=(1e-4, 1e-2), asperities=200)

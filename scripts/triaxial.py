@@ -21,19 +21,8 @@ import sys
 from yade import spheropoly
 
 
-def experiments():
-    """The experiments package, from this source tree when there is one."""
-    src = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..', 'py', 'spheropoly'))
-    if os.path.isdir(os.path.join(src, 'experiments')) and src not in spheropoly.__path__:
-        spheropoly.__path__.insert(0, src)
-        # yade.spheropoly imported the installed experiments already: drop them to load this tree's
-        for m in [m for m in sys.modules if m.startswith('yade.spheropoly.experiments')]:
-            del sys.modules[m]
-    import importlib
-    return importlib.import_module('yade.spheropoly.experiments')
-
-
-ex = experiments()
+# This tree's experiments (they may be newer than the installed copy).
+ex = spheropoly.experimentsFromTree(os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..'))
 SMALL = dict(aspects=(0.3, ), pressures=(100.0, ), paths=('compression', 'extension'), n=27, volume=0.3, strainRate=0.1, maxStrain=0.1, kn=1e4,
              ks=8e3, kappa=1000.0, mu=0.25, consolidationMu=0.0, en=0.3, density=1.0, damping=0.2, gain=0.5, integralGain=0.05, wallSpeed=0.5, consolidationTime=4.0, safety=0.15, dt=0.0, seed=1,
              contactSet='unique')

@@ -38,4 +38,20 @@ __all__ = [
 # The paper's three experiments as scene builders (hopper, true triaxial test, rough block).
 from . import experiments  # noqa: E402
 from .experiments import Hopper, Triaxial, RoughBlock  # noqa: E402
-__all__ += ['experiments', 'Hopper', 'Triaxial', 'RoughBlock']
+__all__ += ['experiments', 'Hopper', 'Triaxial', 'RoughBlock', 'experimentsFromTree']
+
+
+def experimentsFromTree(root):
+    """The experiments package from the source tree at ``root`` (the repository: ``root/py/spheropoly``)
+    when it has one, else the installed one: the project's scripts and tests use the tree's copy,
+    which may be newer than the installed one. ``yade.spheropoly`` imported the installed
+    experiments already, so they are dropped from ``sys.modules`` and imported again."""
+    import importlib
+    import os
+    import sys
+    src = os.path.abspath(os.path.join(root, 'py', 'spheropoly'))
+    if os.path.isdir(os.path.join(src, 'experiments')) and src not in __path__:
+        __path__.insert(0, src)
+        for m in [m for m in sys.modules if m.startswith(__name__ + '.experiments')]:
+            del sys.modules[m]
+    return importlib.import_module(__name__ + '.experiments')

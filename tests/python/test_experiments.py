@@ -13,29 +13,16 @@ tolerances).
 import json
 import math
 import os
-import sys
 import unittest
 
-from common import O
+from common import O, spheropoly
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REFERENCE = os.path.join(HERE, 'data', 'experiments_reference.json')
 
 
-def experiments():
-    """The experiments package, from this source tree (it may be newer than the installed copy)."""
-    from yade import spheropoly
-    src = os.path.abspath(os.path.join(HERE, '..', '..', 'py', 'spheropoly'))
-    if os.path.isdir(os.path.join(src, 'experiments')) and src not in spheropoly.__path__:
-        spheropoly.__path__.insert(0, src)
-        # yade.spheropoly imported the installed experiments already: drop them to load this tree's
-        for m in [m for m in sys.modules if m.startswith('yade.spheropoly.experiments')]:
-            del sys.modules[m]
-    import importlib
-    return importlib.import_module('yade.spheropoly.experiments')
-
-
-ex = experiments()
+# This tree's experiments (they may be newer than the installed copy).
+ex = spheropoly.experimentsFromTree(os.path.join(HERE, '..', '..'))
 
 with open(REFERENCE) as f:
     REF = json.load(f)
