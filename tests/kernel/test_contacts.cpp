@@ -3,6 +3,8 @@
 // vertices, continuity across a convex edge, degenerate stacks, and capsule distances.
 #include <spheropoly/kernel/FeatureContacts.hpp>
 
+#include "tools/Shapes.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -19,19 +21,8 @@ using Faces = std::vector<std::vector<int>>;
 
 namespace {
 
-Poly box(double a, double b, double c, double R)
-{
-	const double x = a / 2, y = b / 2, z = c / 2;
-	return Poly::build({ { -x, -y, -z }, { x, -y, -z }, { x, y, -z }, { -x, y, -z }, { -x, -y, z }, { x, -y, z }, { x, y, z }, { -x, y, z } },
-	                   {},
-	                   { { 0, 3, 2, 1 }, { 4, 5, 6, 7 }, { 0, 1, 5, 4 }, { 1, 2, 6, 5 }, { 2, 3, 7, 6 }, { 3, 0, 4, 7 } },
-	                   R);
-}
-Poly tetra(double edge, double R)
-{
-	const double a = edge / (2 * std::sqrt(2.0));
-	return Poly::build({ { a, a, a }, { a, -a, -a }, { -a, a, -a }, { -a, -a, a } }, {}, { { 0, 1, 2 }, { 0, 3, 1 }, { 0, 2, 3 }, { 1, 3, 2 } }, R);
-}
+using spheropoly_test::box;
+using spheropoly_test::tetra;
 Poly plate(double size, double R)
 {
 	const double h = size / 2;

@@ -5,6 +5,8 @@
 // of the sanitizer build (doc/stress.md); FUZZ_SCALE (environment, e.g. 0.1) multiplies the case count.
 #include <spheropoly/kernel/FeatureContacts.hpp>
 
+#include "tools/Shapes.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -29,19 +31,8 @@ double scaleFactor()
 	return k > 0 ? k : 1.0;
 }
 
-Poly box(double a, double b, double c, double R)
-{
-	const double x = a / 2, y = b / 2, z = c / 2;
-	return Poly::build({ { -x, -y, -z }, { x, -y, -z }, { x, y, -z }, { -x, y, -z }, { -x, -y, z }, { x, -y, z }, { x, y, z }, { -x, y, z } },
-	                   {},
-	                   { { 0, 3, 2, 1 }, { 4, 5, 6, 7 }, { 0, 1, 5, 4 }, { 1, 2, 6, 5 }, { 2, 3, 7, 6 }, { 3, 0, 4, 7 } },
-	                   R);
-}
-Poly tetra(double e, double R)
-{
-	const double a = e / (2 * std::sqrt(2.0));
-	return Poly::build({ { a, a, a }, { a, -a, -a }, { -a, a, -a }, { -a, -a, a } }, {}, { { 0, 1, 2 }, { 0, 3, 1 }, { 0, 2, 3 }, { 1, 3, 2 } }, R);
-}
+using spheropoly_test::box;
+using spheropoly_test::tetra;
 Poly plate(double a, double b, double R)
 {
 	return Poly::build({ { -a / 2, -b / 2, 0 }, { a / 2, -b / 2, 0 }, { a / 2, b / 2, 0 }, { -a / 2, b / 2, 0 } }, {}, { { 0, 1, 2, 3 } }, R);
