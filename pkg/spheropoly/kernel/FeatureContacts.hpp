@@ -207,39 +207,20 @@ public:
 		boxes(a, a.vertices.data(), aEdges, aFaces, cc->edgeBoxesA, cc->faceBoxesA);
 		boxes(b, vB.data(), bEdges, bFaces, cc->edgeBoxesB, cc->faceBoxesB);
 		// Feature pairs: every pair of the candidate lists, or, for large lists, the pairs that a
-		// sweep along the pairs' widest axis leaves (the same pairs pass the per-pair tests, in
-		// the same order): the cost then follows the features near the contact.
-		const bool sweep = !std::isinf(double(pairReach));
-		const Real pad   = (pairReach + cullSlack) * Real(1 + 1e-9) + cullSlack;
-		const auto big   = [&](std::size_t n, std::size_t m) { return sweep && n * m >= ContactTolerances::sweepPairs; };
-		const auto point = [](const Vec3* x, const std::vector<int>& ids) { return [x, &ids](int k, int d) { return x[ids[k]][d]; }; };
-		const auto boxLo = [](const std::vector<FeatureBox<Real>>& bx, const std::vector<int>& ids) { return [&bx, &ids](int k, int d) { return bx[ids[k]].lo[d]; }; };
-		const auto boxHi = [](const std::vector<FeatureBox<Real>>& bx, const std::vector<int>& ids) { return [&bx, &ids](int k, int d) { return bx[ids[k]].hi[d]; }; };
-		if (big(bFaces.size(), aVertices.size())) {
-			sweepPairs(int(bFaces.size()), boxLo(cc->faceBoxesB, bFaces), boxHi(cc->faceBoxesB, bFaces), int(aVertices.size()), point(a.vertices.data(), aVertices),
-			           point(a.vertices.data(), aVertices), pad);
-			for (const auto& p : cc->sweepPairs)
-				vertexFace(Side::A, aVertices[p.second], bFaces[p.first], out);
-		} else
-			for (int f : bFaces)
-				for (int v : aVertices)
-					vertexFace(Side::A, v, f, out);
-		if (big(aFaces.size(), bVertices.size())) {
-			sweepPairs(int(aFaces.size()), boxLo(cc->faceBoxesA, aFaces), boxHi(cc->faceBoxesA, aFaces), int(bVertices.size()), point(vB.data(), bVertices),
-			           point(vB.data(), bVertices), pad);
-			for (const auto& p : cc->sweepPairs)
-				vertexFace(Side::B, bVertices[p.second], aFaces[p.first], out);
-		} else
-			for (int f : aFaces)
-				for (int v : bVertices)
-					vertexFace(Side::B, v, f, out);
-		if (big(bEdges.size(), aEdges.size())) {
-			sweepPairs(int(bEdges.size()), boxLo(cc->edgeBoxesB, bEdges), boxHi(cc->edgeBoxesB, bEdges), int(aEdges.size()), boxLo(cc->edgeBoxesA, aEdges),
-			           boxHi(cc->edgeBoxesA, aEdges), pad);
-			for (const auto& p : cc->sweepPairs)
-				edgePair(aEdges[p.second], bEdges[p.first], out);
-		} else
-			edgeEdge(out);
+		// sweep leaves (forPairs). Intervals along axis d of a feature id: a vertex's coordinate,
+		// an edge's or face's box.
+		const auto point = [](const Vec3* x) { return [x](int id, int d) { return x[id][d]; }; };
+		const auto boxLo = [](const std::vector<FeatureBox<Real>>& bx) { return [&bx](int id, int d) { return bx[id].lo[d]; }; };
+		const auto boxHi = [](const std::vector<FeatureBox<Real>>& bx) { return [&bx](int id, int d) { return bx[id].hi[d]; }; };
+		forPairs(bFaces, boxLo(cc->faceBoxesB), boxHi(cc->faceBoxesB), aVertices, point(a.vertices.data()), point(a.vertices.data()), [&](int f, int v) {
+			vertexFace(Side::A, v, f, out);
+		});
+		forPairs(aFaces, boxLo(cc->faceBoxesA), boxHi(cc->faceBoxesA), bVertices, point(vB.data()), point(vB.data()), [&](int f, int v) {
+			vertexFace(Side::B, v, f, out);
+		});
+		forPairs(bEdges, boxLo(cc->edgeBoxesB), boxHi(cc->edgeBoxesB), aEdges, boxLo(cc->edgeBoxesA), boxHi(cc->edgeBoxesA), [&](int eb, int ea) {
+			edgePair(ea, eb, out);
+		});
 		vertexFreeEdge(Side::A, out);
 		vertexFreeEdge(Side::B, out);
 		isolatedPairs(out);
@@ -506,13 +487,6 @@ private:
 		pushVertexTerm(vs, x, r.closest, FeatureId::pack(FeatureType::Vertex, v), faceSide, Vec3(-towardsVert), out);
 	}
 
-	void edgeEdge(std::vector<FeatureContact<Real>>& out) const
-	{
-		for (int eb : bEdges)
-			for (int ea : aEdges)
-				edgePair(ea, eb, out);
-	}
-
 	// The two axes along which the candidate vertices of both bodies spread most (A's frame):
 	// the sweep runs along the first and also compares intervals along the second.
 	std::pair<int, int> sweepAxes() const
@@ -531,6 +505,33 @@ private:
 		span.maxCoeff(&first);
 		const int second = span[(first + 1) % 3] >= span[(first + 2) % 3] ? (first + 1) % 3 : (first + 2) % 3;
 		return { first, second };
+	}
+	// visit(o, i) for the pairs of feature ids of an outer and an inner list that can be within
+	// reach, in the order of the nested loop "for o: for i": every pair of small lists; for large
+	// lists (product >= ContactTolerances::sweepPairs) only the pairs whose intervals lo(id, axis)
+	// .. hi(id, axis) a sweep finds within reach on both sweep axes: a superset of the pairs that
+	// pass the per-pair box tests, so the contacts are the same, and the cost follows the features
+	// near the contact. No sweep without culling (infinite reach).
+	template <class LoO, class HiO, class LoI, class HiI, class Visit>
+	void forPairs(const std::vector<int>& outer, LoO loO, HiO hiO, const std::vector<int>& inner, LoI loI, HiI hiI, Visit visit) const
+	{
+		if (std::isinf(double(pairReach)) || outer.size() * inner.size() < ContactTolerances::sweepPairs) {
+			for (int o : outer)
+				for (int i : inner)
+					visit(o, i);
+			return;
+		}
+		const Real pad = (pairReach + cullSlack) * Real(1 + 1e-9) + cullSlack; // a little wider than the per-pair tests
+		sweepPairs(
+		        int(outer.size()),
+		        [&](int k, int d) { return loO(outer[k], d); },
+		        [&](int k, int d) { return hiO(outer[k], d); },
+		        int(inner.size()),
+		        [&](int k, int d) { return loI(inner[k], d); },
+		        [&](int k, int d) { return hiI(inner[k], d); },
+		        pad);
+		for (const auto& p : cc->sweepPairs)
+			visit(outer[p.first], inner[p.second]);
 	}
 	// Pairs (o, i) of positions in an outer and an inner list whose intervals lo(k, axis) ..
 	// hi(k, axis) are at most `pad` apart along both sweep axes, sorted as the nested loop
@@ -646,24 +647,16 @@ private:
 			if (ep.edgeKinds[e] == EdgeKind::Free) freeEdges.push_back(e);
 		for (int v : candVertices(vs))
 			if (paper ? vp.vertexEdges[v].empty() : vp.vertexFaces[v].empty()) faceless.push_back(v);
-		if (!std::isinf(double(pairReach)) && freeEdges.size() * faceless.size() >= ContactTolerances::sweepPairs) {
-			const Vec3* ex  = verts(es);
-			const Vec3* vx  = verts(vs);
-			const Real  pad = (pairReach + cullSlack) * Real(1 + 1e-9) + cullSlack;
-			sweepPairs(
-			        int(freeEdges.size()),
-			        [&](int k, int d) { return std::min(ex[ep.edges[freeEdges[k]][0]][d], ex[ep.edges[freeEdges[k]][1]][d]); },
-			        [&](int k, int d) { return std::max(ex[ep.edges[freeEdges[k]][0]][d], ex[ep.edges[freeEdges[k]][1]][d]); },
-			        int(faceless.size()),
-			        [&](int k, int d) { return vx[faceless[k]][d]; },
-			        [&](int k, int d) { return vx[faceless[k]][d]; },
-			        pad);
-			for (const auto& p : cc->sweepPairs)
-				vertexFreeEdgePair(vs, faceless[p.second], freeEdges[p.first], out);
-		} else
-			for (int e : freeEdges)
-				for (int v : faceless)
-					vertexFreeEdgePair(vs, v, e, out);
+		const Vec3* ex = verts(es);
+		const Vec3* vx = verts(vs);
+		forPairs(
+		        freeEdges,
+		        [&](int e, int d) { return std::min(ex[ep.edges[e][0]][d], ex[ep.edges[e][1]][d]); },
+		        [&](int e, int d) { return std::max(ex[ep.edges[e][0]][d], ex[ep.edges[e][1]][d]); },
+		        faceless,
+		        [vx](int v, int d) { return vx[v][d]; },
+		        [vx](int v, int d) { return vx[v][d]; },
+		        [&](int e, int v) { vertexFreeEdgePair(vs, v, e, out); });
 	}
 	// Vertex v of body vs (one with no face; isolated in the paper set) against free edge e of the other.
 	void vertexFreeEdgePair(Side vs, int v, int e, std::vector<FeatureContact<Real>>& out) const
