@@ -31,6 +31,18 @@ namespace {
 		thread_local Scratch s;
 		return s;
 	}
+	// Depth and offset of last step's contact j (0 when unknown: a stale spring, or a state saved
+	// before these were kept).
+	Real lastDepth(const SpheroPolyPhys& ph, std::size_t j) { return j < ph.springDepths.size() ? ph.springDepths[j] : Real(0); }
+	Real lastOffset(const SpheroPolyPhys& ph, std::size_t j) { return j < ph.depthOffsets.size() ? ph.depthOffsets[j] : Real(0); }
+	// Potential of last step's normal springs that vanished loaded (all of them, or those not used).
+	Real vanishedPotential(const SpheroPolyPhys& ph, const std::vector<char>* used)
+	{
+		Real e = 0;
+		for (std::size_t j = 0; j < ph.springKeys.size(); ++j)
+			if ((!used || !(*used)[j]) && lastDepth(ph, j) > lastOffset(ph, j)) e += 0.5 * ph.kn * math::pow(lastDepth(ph, j) - lastOffset(ph, j), 2);
+		return e;
+	}
 }
 
 bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig, shared_ptr<IPhys>& ip, Interaction* I)
@@ -48,9 +60,7 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 	const int       n  = g.size();
 	if (n == 0) { // every contact of the pair has separated: YADE erases the interaction
 		if (scene->trackEnergy) {
-			Real switched = 0;
-			for (std::size_t j = 0; j < ph.springDepths.size() && j < ph.depthOffsets.size(); ++j)
-				if (ph.springDepths[j] > ph.depthOffsets[j]) switched += 0.5 * ph.kn * math::pow(ph.springDepths[j] - ph.depthOffsets[j], 2);
+			const Real switched = vanishedPotential(ph, nullptr);
 			if (switched > 0) scene->energy->add(switched, "contactSwitch", contactSwitchIx, /*reset*/ false);
 		}
 		return false;
@@ -100,10 +110,6 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 			xi[i]   = ph.springs[from[i]];
 			nOld[i] = ph.springNormals[from[i]];
 		}
-	// Depth and offset of last step's contact j (0 when unknown: a stale spring, or a state saved
-	// before these were kept).
-	const auto lastDepth  = [&ph](std::size_t j) { return j < ph.springDepths.size() ? ph.springDepths[j] : Real(0); };
-	const auto lastOffset = [&ph](std::size_t j) { return j < ph.depthOffsets.size() ? ph.depthOffsets[j] : Real(0); };
 	std::vector<Real>& offsets = w.offsets;
 	offsets.assign(n, 0);
 
@@ -138,11 +144,11 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 		if (offsetDeepBirths && !ph.springKeys.empty()) {
 			// How much deeper than last step the approach speed explains.
 			const Real approach  = birthTolerance * math::max(Real(0), -vn) * dt;
-			const bool continued = from[i] >= 0 && lastDepth(from[i]) > 0;
-			if (continued && !inherited[i]) off = lastOffset(from[i]); // the same contact
+			const bool continued = from[i] >= 0 && lastDepth(ph, from[i]) > 0;
+			if (continued && !inherited[i]) off = lastOffset(ph, from[i]); // the same contact
 			else if (continued) {
 				// Handed over from a vanished neighbour: keep its force, not more.
-				const Real before = lastDepth(from[i]) - lastOffset(from[i]);
+				const Real before = lastDepth(ph, from[i]) - lastOffset(ph, from[i]);
 				off               = math::max(Real(0), d - before - approach);
 				if (d < before) switched += 0.5 * ph.kn * (before * before - d * d);
 			} else // born: as deep as the approach explains at most
@@ -180,9 +186,7 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 
 	// Contacts of last step that vanished with their normal spring still loaded: that potential
 	// leaves the system (a switch of the count-once set, or the last step of a separation).
-	if (energy)
-		for (std::size_t j = 0; j < ph.springKeys.size(); ++j)
-			if (!used[j] && lastDepth(j) > lastOffset(j)) switched += 0.5 * ph.kn * math::pow(lastDepth(j) - lastOffset(j), 2);
+	if (energy) switched += vanishedPotential(ph, &used);
 
 	// ---- keep this step's springs (and, for the paper's behaviour, the stale ones after them) ----
 	// Assigned in place: the vectors keep their capacity from step to step.

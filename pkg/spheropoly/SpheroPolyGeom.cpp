@@ -69,49 +69,51 @@ bool Ig2_SpheroPoly_Base::collide(
 		g.clear();
 		return force;
 	}
-	const Real deepFrom = A.radius > 0 && B.radius > 0 ? math::min(A.radius, B.radius) : math::max(A.radius, B.radius);
+	// The contacts, in the frame of the body with more vertices (P; the other one, Q, is
+	// transformed), or in the world frame for two one-vertex bodies.
+	bool     swap = false;
+	Matrix3r RP   = Matrix3r::Identity();
+	Vector3r xP   = Vector3r::Zero();
+	g.scratch.clear();
 	if (A.vertices.size() == 1 && B.vertices.size() == 1 && A.edges.empty() && B.edges.empty()) {
 		// Two one-vertex bodies (spheres): the finder's vertex-vertex term, without its set-up.
 		const Vector3r x1 = pos1 + ori1 * A.vertices[0], x2 = pos2 + ori2 * B.vertices[0];
 		const Vector3r u  = x2 - x1;
 		const Real     d  = u.norm();
-		g.clear();
-		g.deepContacts = 0;
 		if (d < reach) {
-			const Real     touch = Real(spheropoly::ContactTolerances::coreTouch) * math::max(A.lengthScale, B.lengthScale);
-			const bool     core  = !(d > touch);
-			const Vector3r c     = pos2 - pos1;
-			const Vector3r n     = core ? (c.norm() > 0 ? Vector3r(c.normalized()) : Vector3r(0, 0, 1)) : Vector3r(u / d);
-			g.points.push_back(radicalPoint(x1, n, d, A.radius, B.radius));
-			g.normals.push_back(n);
-			g.depths.push_back(reach - d);
-			g.keys.push_back(Vector2i(0, 0));
-			if (reach - d >= deepFrom || core) ++g.deepContacts;
+			spheropoly::FeatureContact<Real> c;
+			c.pointA         = x1;
+			c.pointB         = x2;
+			c.distance       = d;
+			c.depth          = reach - d;
+			c.key            = spheropoly::FeatureKey {};
+			c.coreContact    = !(d > Real(spheropoly::ContactTolerances::coreTouch) * math::max(A.lengthScale, B.lengthScale));
+			const Vector3r l = pos2 - pos1;
+			c.normal         = c.coreContact ? (l.norm() > 0 ? Vector3r(l.normalized()) : Vector3r(0, 0, 1)) : Vector3r(u / d);
+			g.scratch.push_back(c);
 		}
-		if (countDeep) reportDeep(g);
-		return force || !g.depths.empty();
+	} else {
+		swap                = B.vertices.size() > A.vertices.size();
+		const auto&    P    = swap ? B : A;
+		const auto&    Q    = swap ? A : B;
+		const Matrix3r RQ   = (swap ? ori1 : ori2).toRotationMatrix();
+		const Vector3r xQ   = swap ? pos1 : pos2;
+		RP                  = (swap ? ori2 : ori1).toRotationMatrix();
+		xP                  = swap ? pos2 : pos1;
+		// The cache pays off for bodies with many features (hoppers, rough plates); for small ones
+		// selecting the candidates anew is cheaper than testing the wider cached set.
+		const auto features = [](const SpheroPoly::Core& c) { return int(c.vertices.size() + c.edges.size() + c.faces.size()); };
+		const bool cached   = !cullFeatures || (candidateMargin > 0 && features(A) + features(B) >= cacheMinFeatures);
+		g.cache.margin      = cullFeatures ? candidateMargin * reach : std::numeric_limits<Real>::infinity(); // infinite: every feature, selected once
+		if (g.cache.keepCandidates != cached) g.cache.valid = false;
+		g.cache.keepCandidates = cached; // not cached: the cache only lends its buffers (no allocation per step)
+		spheropoly::FeatureContactFinder<Real>(P, Q, RP.transpose() * RQ, RP.transpose() * (xQ - xP), set(), &g.cache).find(g.scratch);
 	}
-	// Compute in the frame of the body with more vertices: the other one is transformed.
-	const bool     swap = B.vertices.size() > A.vertices.size();
-	const auto&    P    = swap ? B : A;
-	const auto&    Q    = swap ? A : B;
-	const Matrix3r RP   = (swap ? ori2 : ori1).toRotationMatrix();
-	const Matrix3r RQ   = (swap ? ori1 : ori2).toRotationMatrix();
-	const Vector3r xP   = swap ? pos2 : pos1;
-	const Vector3r xQ   = swap ? pos1 : pos2;
-	g.scratch.clear();
-	// The cache pays off for bodies with many features (hoppers, rough plates); for small ones
-	// selecting the candidates anew is cheaper than testing the wider cached set.
-	const auto features = [](const SpheroPoly::Core& c) { return int(c.vertices.size() + c.edges.size() + c.faces.size()); };
-	const bool cached   = !cullFeatures || (candidateMargin > 0 && features(A) + features(B) >= cacheMinFeatures);
-	g.cache.margin      = cullFeatures ? candidateMargin * reach : std::numeric_limits<Real>::infinity(); // infinite: every feature, selected once
-	if (g.cache.keepCandidates != cached) g.cache.valid = false;
-	g.cache.keepCandidates = cached; // not cached: the cache only lends its buffers (no allocation per step)
-	spheropoly::FeatureContactFinder<Real>(P, Q, RP.transpose() * RQ, RP.transpose() * (xQ - xP), set(), &g.cache).find(g.scratch);
 
 	g.clear();
 	g.deepContacts      = 0;
-	// Deep: the depth reached the smaller spheroradius (deepFrom; a zero-thickness Facet does not count).
+	// Deep: the depth reached the smaller spheroradius (a zero-thickness Facet does not count).
+	const Real deepFrom = A.radius > 0 && B.radius > 0 ? math::min(A.radius, B.radius) : math::max(A.radius, B.radius);
 	for (const auto& c : g.scratch) {
 		Vector3r x1 = xP + RP * c.pointA, x2 = xP + RP * c.pointB, n = RP * c.normal;
 		Vector2i key(int(c.key.a), int(c.key.b));
