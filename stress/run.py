@@ -65,7 +65,8 @@ def elastic():
         if i.isReal and isinstance(i.phys, SpheroPolyPhys) and (O.bodies[i.id1].dynamic or O.bodies[i.id2].dynamic):
             # Each normal spring acts on the depth minus its offset (a contact born deep).
             offs = list(i.phys.depthOffsets)
-            e += 0.5 * i.phys.kn * sum((d - (offs[k] if k < len(offs) else 0.0))**2 for k, d in enumerate(i.geom.depths))
+            wts = list(i.geom.weights) or [1] * len(i.geom.depths)
+            e += 0.5 * i.phys.kn * sum(wts[k] * (d - (offs[k] if k < len(offs) else 0.0))**2 for k, d in enumerate(i.geom.depths))
             if i.phys.ks > 0:
                 e += 0.5 * i.phys.ks * sum(s.squaredNorm() for s in i.phys.springs)
     return e

@@ -22,7 +22,7 @@ namespace {
 	struct Scratch {
 		std::vector<Vector3r> xi, nOld, staleS, staleN, staleP;
 		std::vector<Vector2i> staleK;
-		std::vector<Real>     offsets, staleZero;
+		std::vector<Real>     offsets, staleZero, staleOne, weightsNow;
 		std::vector<char>     inherited, used;
 		std::vector<int>      from;
 	};
@@ -31,16 +31,18 @@ namespace {
 		thread_local Scratch s;
 		return s;
 	}
-	// Depth and offset of last step's contact j (0 when unknown: a stale spring, or a state saved
-	// before these were kept).
+	// Depth, offset and weight of last step's contact j (0, 0, 1 when unknown: a stale spring, or
+	// a state saved before these were kept).
 	Real lastDepth(const SpheroPolyPhys& ph, std::size_t j) { return j < ph.springDepths.size() ? ph.springDepths[j] : Real(0); }
 	Real lastOffset(const SpheroPolyPhys& ph, std::size_t j) { return j < ph.depthOffsets.size() ? ph.depthOffsets[j] : Real(0); }
-	// Potential of last step's normal springs that vanished loaded (all of them, or those not used).
+	Real lastWeight(const SpheroPolyPhys& ph, std::size_t j) { return j < ph.springWeights.size() ? ph.springWeights[j] : Real(1); }
+	// Potential of last step's normal springs that vanished loaded (all of them, or those not used),
+	// each with its weight.
 	Real vanishedPotential(const SpheroPolyPhys& ph, const std::vector<char>* used)
 	{
 		Real e = 0;
 		for (std::size_t j = 0; j < ph.springKeys.size(); ++j)
-			if ((!used || !(*used)[j]) && lastDepth(ph, j) > lastOffset(ph, j)) e += 0.5 * ph.kn * math::pow(lastDepth(ph, j) - lastOffset(ph, j), 2);
+			if ((!used || !(*used)[j]) && lastDepth(ph, j) > lastOffset(ph, j)) e += 0.5 * lastWeight(ph, j) * ph.kn * math::pow(lastDepth(ph, j) - lastOffset(ph, j), 2);
 		return e;
 	}
 }
@@ -110,6 +112,28 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 			xi[i]   = ph.springs[from[i]];
 			nOld[i] = ph.springNormals[from[i]];
 		}
+	// A contact that starts to push (new, or of weight <= 0 until now, so with no spring) next to
+	// one that pushed last step starts from a copy of that one's spring: the default set hands a
+	// contact over gradually, both terms sharing it for a while, and the friction they carry
+	// together must not restart from zero.
+	for (int i = 0; i < n; ++i) {
+		if (!(g.weight(i) > 0) || (from[i] >= 0 && lastWeight(ph, from[i]) > 0)) continue; // has its own, or a vanished neighbour's
+		if (follow < 0) follow = followRadius * math::min(spheroRadius(b1->shape.get()), spheroRadius(b2->shape.get()));
+		Real best = follow;
+		int  src  = -1;
+		for (std::size_t j = 0; j < ph.springKeys.size(); ++j) {
+			if (int(j) == from[i] || lastWeight(ph, j) <= 0 || ph.springNormals[j].dot(g.normals[i]) < 0.5) continue;
+			const Real d = (ph.springPoints[j] - g.points[i]).norm();
+			if (d <= best) {
+				best = d;
+				src  = int(j);
+			}
+		}
+		if (src >= 0) {
+			xi[i]        = ph.springs[src];
+			inherited[i] = 1;
+		}
+	}
 	std::vector<Real>& offsets = w.offsets;
 	offsets.assign(n, 0);
 
@@ -156,33 +180,46 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 			off = math::min(off, d);
 		}
 		const Real de = d - off;
-		Real       fn = ph.kn * de - ph.gammaN * vn;
-		if (!allowAttraction && fn < 0) fn = 0;
-		// Coulomb: |ks xi| <= mu kn delta.
-		const Real fsMax = ph.tangensOfFrictionAngle * ph.kn * de;
-		Vector3r   fs    = -ph.ks * s;
+		// Weight w of the contact in the pair's potential (see SpheroPolyGeom): the elastic force
+		// is w kn delta. A contact of w > 0 is damped and carries friction as w contacts; one of
+		// w < 0 is a correction of the elastic potential only (no damping: it would feed energy
+		// in; no spring: friction acts at the contacts that push).
+		const Real wt = g.weight(i);
+		Real       fn = wt * ph.kn * de;
+		if (wt > 0) {
+			fn -= wt * ph.gammaN * vn;
+			if (!allowAttraction && fn < 0) fn = 0;
+		} else
+			s = Vector3r::Zero();
+		// Coulomb: |ks xi| <= mu w kn delta.
+		const Real fsMax = wt > 0 ? ph.tangensOfFrictionAngle * wt * ph.kn * de : Real(0);
+		Vector3r   fs    = -wt * ph.ks * s;
 		if (fs.squaredNorm() > fsMax * fsMax) {
 			const Real     ratio = fsMax / fs.norm();
 			const Vector3r trial = fs;
 			fs *= ratio;
 			s *= ratio;
-			if (energy) plast += math::max(Real(0), ((trial - fs) / ph.ks).dot(fs));
+			if (energy) plast += math::max(Real(0), ((trial - fs) / (wt * ph.ks)).dot(fs));
 		}
-		const Vector3r F = fn * nn + fs - ph.gammaT * vt;
-		ph.forces[i]     = F;
+		const Real     gt = wt > 0 ? wt * ph.gammaT : Real(0);
+		const Vector3r F  = fn * nn + fs - gt * vt;
+		ph.forces[i]      = F;
 		sumN += fn * nn;
-		sumS += fs - ph.gammaT * vt;
+		sumS += fs - gt * vt;
 		scene->forces.addForce(b1->id, -F);
 		scene->forces.addForce(b2->id, F);
 		scene->forces.addTorque(b1->id, (c - x1).cross(-F));
 		scene->forces.addTorque(b2->id, (c - x2).cross(F));
 		if (energy) {
-			elastic += 0.5 * ph.kn * de * de + (ph.ks > 0 ? 0.5 * fs.squaredNorm() / ph.ks : 0);
-			visc += (ph.gammaN * vn * vn + ph.gammaT * vt.squaredNorm()) * dt;
+			// The normal springs' potential is the pair's (kn/2 potential, added below), less what
+			// an offset takes off this contact's spring.
+			elastic += 0.5 * wt * ph.kn * (de * de - d * d) + (ph.ks > 0 && wt > 0 ? 0.5 * fs.squaredNorm() / (wt * ph.ks) : 0);
+			if (wt > 0) visc += wt * (ph.gammaN * vn * vn + ph.gammaT * vt.squaredNorm()) * dt;
 		}
 	}
 	ph.normalForce = sumN;
 	ph.shearForce  = sumS;
+	if (energy) elastic += 0.5 * ph.kn * g.potential;
 
 	// Contacts of last step that vanished with their normal spring still loaded: that potential
 	// leaves the system (a switch of the count-once set, or the last step of a separation).
@@ -213,6 +250,9 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 	w.staleZero.assign(w.staleK.size(), 0); // stale springs touch again as new contacts
 	keep(ph.springDepths, g.depths, w.staleZero);
 	keep(ph.depthOffsets, offsets, w.staleZero);
+	w.staleOne.assign(w.staleK.size(), 1);
+	if (g.weights.empty()) w.weightsNow.assign(n, 1);
+	keep(ph.springWeights, g.weights.empty() ? w.weightsNow : g.weights, w.staleOne);
 
 	if (energy) {
 		scene->energy->add(elastic, "elastPotential", elastPotentialIx, /*reset*/ true);

@@ -14,14 +14,25 @@ SpheroPolyGeom::~SpheroPolyGeom() { }
 
 void Ig2_SpheroPoly_Base::postLoad(Ig2_SpheroPoly_Base&)
 {
-	if (contactSet == "unique") paperSet = false;
+	using spheropoly::ContactSet;
+	const auto name = [](ContactSet s) { return s == ContactSet::Paper ? "paper" : s == ContactSet::Voronoi ? "voronoi" : "unique"; };
+	if (contactSet == "unique") setId = ContactSet::Unique;
 	else if (contactSet == "paper")
-		paperSet = true;
+		setId = ContactSet::Paper;
+	else if (contactSet == "voronoi")
+		setId = ContactSet::Voronoi;
 	else {
 		const std::string bad = contactSet;
-		contactSet            = paperSet ? "paper" : "unique";
-		throw std::invalid_argument("Ig2 contactSet must be 'unique' or 'paper' (got '" + bad + "')");
+		contactSet            = name(setId);
+		throw std::invalid_argument("Ig2 contactSet must be 'unique', 'paper' or 'voronoi' (got '" + bad + "')");
 	}
+	paperSet = setId == ContactSet::Paper;
+	if (!(handoverBlend >= 0 && handoverBlend < 1)) {
+		const Real bad = handoverBlend;
+		handoverBlend  = lastBlend;
+		throw std::invalid_argument("Ig2 handoverBlend must be in [0, 1) (got " + std::to_string(double(bad)) + ")");
+	}
+	lastBlend = handoverBlend;
 }
 
 bool Ig2_SpheroPoly_Base::goReverse(
@@ -75,6 +86,7 @@ bool Ig2_SpheroPoly_Base::collide(
 	Matrix3r RP   = Matrix3r::Identity();
 	Vector3r xP   = Vector3r::Zero();
 	g.scratch.clear();
+	Real potential = 0; // of the contacts, / (kn / 2)
 	if (A.vertices.size() == 1 && B.vertices.size() == 1 && A.edges.empty() && B.edges.empty()) {
 		// Two one-vertex bodies (spheres): the finder's vertex-vertex term, without its set-up.
 		const Vector3r x1 = pos1 + ori1 * A.vertices[0], x2 = pos2 + ori2 * B.vertices[0];
@@ -91,6 +103,7 @@ bool Ig2_SpheroPoly_Base::collide(
 			const Vector3r l = pos2 - pos1;
 			c.normal         = c.coreContact ? (l.norm() > 0 ? Vector3r(l.normalized()) : Vector3r(0, 0, 1)) : Vector3r(u / d);
 			g.scratch.push_back(c);
+			potential = c.depth * c.depth;
 		}
 	} else {
 		swap                = B.vertices.size() > A.vertices.size();
@@ -107,10 +120,13 @@ bool Ig2_SpheroPoly_Base::collide(
 		g.cache.margin      = cullFeatures ? candidateMargin * reach : std::numeric_limits<Real>::infinity(); // infinite: every feature, selected once
 		if (g.cache.keepCandidates != cached) g.cache.valid = false;
 		g.cache.keepCandidates = cached; // not cached: the cache only lends its buffers (no allocation per step)
-		spheropoly::FeatureContactFinder<Real>(P, Q, RP.transpose() * RQ, RP.transpose() * (xQ - xP), set(), &g.cache).find(g.scratch);
+		spheropoly::FeatureContactFinder<Real> finder(P, Q, RP.transpose() * RQ, RP.transpose() * (xQ - xP), set(), &g.cache);
+		finder.blend(handoverBlend).find(g.scratch);
+		potential = finder.potential();
 	}
 
 	g.clear();
+	g.potential = potential;
 	g.deepContacts      = 0;
 	// Deep: the depth reached the smaller spheroradius (a zero-thickness Facet does not count).
 	const Real deepFrom = A.radius > 0 && B.radius > 0 ? math::min(A.radius, B.radius) : math::max(A.radius, B.radius);
@@ -126,6 +142,7 @@ bool Ig2_SpheroPoly_Base::collide(
 		g.normals.push_back(n);
 		g.depths.push_back(c.depth);
 		g.keys.push_back(key);
+		g.weights.push_back(c.weight);
 		if (c.depth >= deepFrom || c.coreContact) ++g.deepContacts;
 	}
 	if (countDeep) reportDeep(g);
@@ -226,6 +243,8 @@ bool Ig2_Wall_SpheroPoly_SpheroPolyGeom::go(
 		g.normals.push_back(n);
 		g.depths.push_back(depth);
 		g.keys.push_back(Vector2i(int(spheropoly::FeatureId::pack(spheropoly::FeatureType::Face, 0)), int(spheropoly::FeatureId::pack(spheropoly::FeatureType::Vertex, v))));
+		g.weights.push_back(1); // a plane: each vertex's term is its only one
+		g.potential += depth * depth;
 		if (depth >= B.radius) ++g.deepContacts;
 	}
 	if (!bothFixed(state1, state2)) reportDeep(g);

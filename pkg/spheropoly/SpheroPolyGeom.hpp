@@ -28,7 +28,11 @@ public:
 		normals.clear();
 		depths.clear();
 		keys.clear();
+		weights.clear();
+		potential = 0;
 	}
+	// Weight of contact i (1 when the list is absent: a state saved before weights were kept).
+	Real weight(int i) const { return i < int(weights.size()) ? weights[i] : Real(1); }
 	// Proxies of non-SpheroPoly shapes (Sphere, Facet), built once per interaction.
 	std::shared_ptr<const SpheroPoly::Core> proxy;
 	Real                                    proxyRadius = -1;
@@ -44,11 +48,15 @@ public:
 		"The normal points from body 1 to body 2; the depth is $\\delta=R_1+R_2-d$ with $d$ the distance of the closest points of the cores; "
 		"the point lies on the radical plane of the two spheres centred at the closest points [GalindoTorres2009]_. "
 		"Each key names the feature pair: ``(id1, id2)`` with ``id >> 29`` the feature type (0 vertex, 1 edge, 2 face) and ``id & 0x1fffffff`` its index in the shape; "
-		"it persists while the contact stays on the same features and carries the tangential spring.",
+		"it persists while the contact stays on the same features and carries the tangential spring. "
+		"Each contact has a weight $w$: contact $i$ pushes with $w_i k_n\\delta_i$, and these forces are the gradient of the pair's elastic potential $k_n\\Phi/2$ (:yref:`potential<SpheroPolyGeom.potential>`). "
+		"In the default count-once set the weights come from an inclusion-exclusion over the feature pairs: integers, fractional where one term hands over to another, negative for a correction where two contacts share a boundary pair; in the paper set they are all 1 and $\\Phi=\\sum_i\\delta_i^2$. See doc/contact-model.md.",
 		((vector<Vector3r>,points,,Attr::readonly,"Contact points (world frame) [m]."))
 		((vector<Vector3r>,normals,,Attr::readonly,"Unit normals, from body 1 to body 2."))
 		((vector<Real>,depths,,Attr::readonly,"Overlap depths $\\delta>0$ [m]."))
 		((vector<Vector2i>,keys,,Attr::readonly,"Feature-pair keys (see the class description)."))
+		((vector<Real>,weights,,Attr::readonly,"Weight of each contact in the pair's potential (see the class description)."))
+		((Real,potential,0,Attr::readonly,"The pair's elastic potential divided by $k_n/2$ [m²]: $\\sum_i\\delta_i^2$ in the paper set, the inclusion-exclusion sum in the default set (see the class description)."))
 		((int,deepContacts,0,Attr::readonly,"Contacts of this step whose depth reached the smaller spheroradius (the cores may pass through each other: reduce the time step).")),
 		/*ctor*/ createIndex();,
 		/*py*/ .add_property("nContacts",&SpheroPolyGeom::size,"Number of feature contacts.")
@@ -65,7 +73,9 @@ REGISTER_SERIALIZABLE(SpheroPolyGeom);
 // conversion of kernel contacts (in body 1's frame) to the world.
 class Ig2_SpheroPoly_Base : public IGeomFunctor {
 public:
-	spheropoly::ContactSet set() const { return paperSet ? spheropoly::ContactSet::Paper : spheropoly::ContactSet::Unique; }
+	spheropoly::ContactSet set() const { return setId; }
+	spheropoly::ContactSet setId     = spheropoly::ContactSet::Unique; // from contactSet
+	Real                   lastBlend = spheropoly::ContactTolerances::exclusionBlend; // the last valid handoverBlend
 	void                   postLoad(Ig2_SpheroPoly_Base&);
 	int                    getDeep() const { return deepCount.get(); }
 	void                   resetDeep() { deepCount.reset(); }
@@ -100,7 +110,8 @@ protected:
 public:
 	// clang-format off
 	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(Ig2_SpheroPoly_Base,IGeomFunctor,"Common base of the spheropolytope Ig2 functors (not used directly).",
-		((string,contactSet,"unique",Attr::triggerPostLoad,"Which feature contacts are summed: ``'unique'`` (default): each physical contact counted once, the total force continuous as a vertex slides from a face over a convex edge to the next face; ``'paper'``: the published sum of every edge-edge, vertex-face and face-vertex pair (with vertex-edge and vertex-vertex pairs for shapes without faces), duplicates included, as in [GalindoTorres2009]_. See doc/contact-model.md."))
+		((string,contactSet,"unique",Attr::triggerPostLoad,"Which feature contacts are summed: ``'unique'`` (default): each physical contact counted once, by inclusion-exclusion over the vertex-vertex, vertex-edge, edge-edge and vertex-face pairs, with a potential that is continuous in the poses (elastic collisions conserve energy) and forces that are its gradient; ``'paper'``: the published sum of every edge-edge, vertex-face and face-vertex pair (with vertex-edge and vertex-vertex pairs for shapes without faces), duplicates included, as in [GalindoTorres2009]_; ``'voronoi'``: the former count-once set of hard Voronoi-region rules, kept for comparison (its terms appear and vanish at finite depth: elastic collisions gain energy). See doc/contact-model.md."))
+		((Real,handoverBlend,spheropoly::ContactTolerances::exclusionBlend,Attr::triggerPostLoad,"Default contact set: where one feature term hands over to another (a vertex leaving a face for its edge), the excess of the term is rounded over this relative band, so that the potential is C1 and the integrator's energy error stays second order in the time step; there the term counts up to handoverBlend x 4/27 of its depth squared less. 0: the sharp rule, exactly once but with a kink at each hand-over. In [0, 1)."))
 		((bool,paperSet,false,(Attr::readonly | Attr::noSave),"True when :yref:`contactSet<Ig2_SpheroPoly_Base.contactSet>` is ``'paper'``."))
 		((bool,warnDeep,true,,"Log a warning (once per functor) when a contact's depth reaches the smaller spheroradius."))
 		((Real,candidateMargin,1.0,,"Candidate features of a pair are selected with a margin of candidateMargin x (R1 + R2) and reused, Verlet-style, until some point of one body has moved (translation and rotation) by the margin relative to the other. 0 selects them anew at every step."))

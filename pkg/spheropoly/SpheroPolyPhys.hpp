@@ -24,6 +24,7 @@ public:
 		((vector<Vector3r>,springNormals,,(Attr::readonly),"Normal of each spring's contact at the last step (to rotate the spring with the contact frame)."))
 		((vector<Vector3r>,springPoints,,(Attr::readonly),"Point of each spring's contact at the last step (to follow a contact across feature pairs)."))
 		((vector<Real>,springDepths,,(Attr::readonly),"Depth $\\delta$ of each spring's contact at the last step [m] (0 for a stale spring kept by resetSprings=False)."))
+		((vector<Real>,springWeights,,(Attr::readonly),"Weight of each spring's contact at the last step (:yref:`SpheroPolyGeom.weights`), for the energy of a contact that vanishes."))
 		((vector<Real>,depthOffsets,,(Attr::readonly),"Depth offset $\\delta_0$ of each contact [m]: its normal spring acts on $\\delta-\\delta_0$. Non-zero only for a contact that appeared at a finite depth (a switch of the count-once contact set), see :yref:`Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.offsetDeepBirths`."))
 		((vector<Vector3r>,forces,,Attr::readonly,"Total force on body 2 of each contact at the last step [N], in the order of :yref:`SpheroPolyGeom.keys`.")),
 		createIndex();

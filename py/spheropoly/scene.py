@@ -14,7 +14,7 @@ from yade.wrapper import (Omega, ForceResetter, InsertionSortCollider, Interacti
 
 O = Omega()
 
-_CONTACT_SETS = ('unique', 'paper')
+_CONTACT_SETS = ('unique', 'paper', 'voronoi')
 
 
 def _smallestRadius():
@@ -33,10 +33,11 @@ def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks
 
     :param gravity: gravity vector.
     :param damping: YADE's non-viscous damping of NewtonIntegrator (0: none).
-    :param contactSet: ``'unique'`` (each physical contact once) or ``'paper'`` (the published sum,
-        continuous by construction, conserves energy). The unique set switches between feature
-        terms at finite depths (doc/contact-model.md, "Known failure") and gains energy there:
-        prefer ``'paper'`` where energy must be conserved.
+    :param contactSet: ``'unique'`` (default: each physical contact once, by inclusion-exclusion
+        over the feature pairs; continuous potential, conserves energy), ``'paper'`` (the published
+        sum, duplicates included; continuous too) or ``'voronoi'`` (the former count-once rules,
+        kept for comparison: its terms appear at finite depth and elastic collisions gain energy).
+        See doc/contact-model.md.
     :param kn, ks, mu, en, gammaN: contact parameters (see
         :yref:`Ip2_FrictMat_FrictMat_SpheroPolyPhys`); None: from the materials.
     :param resetSprings: Cundall reset of a separated contact's spring (False: the paper's code).
@@ -170,13 +171,16 @@ def checkTimeStep(dt=None):
 
 def contactsOf(interaction):
     """The feature contacts of an interaction as a list of dicts (point, normal, depth, key, force,
-    offset: the depth offset of a contact born deep, see Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.offsetDeepBirths)."""
+    weight: the contact's integer weight in the pair's potential sum w kn depth^2 / 2 (see
+    SpheroPolyGeom.weights), offset: the depth offset of a contact born deep, see
+    Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.offsetDeepBirths)."""
     g, p = interaction.geom, interaction.phys
     phys = isinstance(p, SpheroPolyPhys)
     forces = p.forces if phys else [None] * len(g.depths)
     offsets = p.depthOffsets if phys else []
+    weights = list(g.weights) or [1] * len(g.depths)
     return [dict(point=g.points[k], normal=g.normals[k], depth=g.depths[k], key=tuple(g.keys[k]), force=forces[k] if k < len(forces) else None,
-                 offset=offsets[k] if k < len(offsets) else 0.0)
+                 weight=weights[k], offset=offsets[k] if k < len(offsets) else 0.0)
             for k in range(len(g.depths))]
 
 

@@ -23,13 +23,9 @@ namespace {
 
 using spheropoly_test::box;
 using spheropoly_test::tetra;
-Poly plate(double size, double R)
-{
-	const double h = size / 2;
-	return Poly::build({ { -h, -h, 0 }, { h, -h, 0 }, { h, h, 0 }, { -h, h, 0 } }, {}, { { 0, 1, 2, 3 } }, R);
-}
-Poly rice(double length, double R) { return Poly::build({ { -length / 2, 0, 0 }, { length / 2, 0, 0 } }, { { 0, 1 } }, {}, R); }
-Poly point(double R) { return Poly::build({ V3::Zero() }, {}, {}, R); }
+using spheropoly_test::point;
+using spheropoly_test::rice;
+Poly plate(double size, double R) { return spheropoly_test::plate(size, size, R); }
 
 std::vector<FeatureContact<double>> contacts(const Poly& A, const Poly& B, const Mat3& R, const V3& t, ContactSet s = ContactSet::Unique)
 {
@@ -39,7 +35,7 @@ V3 totalForce(const std::vector<FeatureContact<double>>& cs)
 {
 	V3 f = V3::Zero();
 	for (const auto& c : cs)
-		f += c.depth * c.normal;
+		f += c.weight * c.depth * c.normal;
 	return f;
 }
 Mat3 rot(double angle, V3 axis) { return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix(); }
@@ -182,33 +178,52 @@ TEST(Contacts, VertexSlidingOverConvexEdgeIsContinuous)
 	const double R = 0.1, r = 0.1, delta = 0.01;
 	const Poly   cube = box(1, 1, 1, R);
 	const Poly   probe = point(r);
-	V3         last = V3::Zero();
-	double       maxJump = 0;
-	const int    n       = 4001;
-	int          maxCount = 0;
-	for (int i = 0; i < n; ++i) {
-		// Angle around the edge x = 0.5, z = 0.5 from the top face (0) to the side face (pi/2),
-		// with the probe beyond each face's plane on the far ends.
-		const double s   = -0.2 + 0.4 * i / (n - 1);
-		V3         pos;
-		const double h = R + r - delta;
-		if (s < 0) pos = V3(0.5 + s, 0, 0.5 + h);
-		else if (s > 0.2)
-			pos = V3(0.5 + h, 0, 0.5 - (s - 0.2));
-		else {
-			const double a = (s / 0.2) * M_PI / 2;
-			pos            = V3(0.5 + h * std::sin(a), 0, 0.5 + h * std::cos(a));
+	// The largest change of the total force between neighbouring samples of n along the path.
+	const auto slide = [&](int n, double eta) {
+		V3     last     = V3::Zero();
+		double maxJump  = 0;
+		int    maxCount = 0;
+		for (int i = 0; i < n; ++i) {
+			// Angle around the edge x = 0.5, z = 0.5 from the top face (0) to the side face (pi/2),
+			// with the probe beyond each face's plane on the far ends.
+			const double s = -0.2 + 0.4 * i / (n - 1);
+			V3           pos;
+			const double h = R + r - delta;
+			if (s < 0) pos = V3(0.5 + s, 0, 0.5 + h);
+			else if (s > 0.2)
+				pos = V3(0.5 + h, 0, 0.5 - (s - 0.2));
+			else {
+				const double a = (s / 0.2) * M_PI / 2;
+				pos            = V3(0.5 + h * std::sin(a), 0, 0.5 + h * std::cos(a));
+			}
+			std::vector<FeatureContact<double>> cs;
+			FeatureContactFinder<double>(cube, probe, Mat3::Identity(), pos, ContactSet::Unique).blend(eta).find(cs);
+			const V3 f = totalForce(cs);
+			// Exactly one contact of the full force, but where the face term hands over to the
+			// edge term (the vertex over the face, within ~0.02 of the edge here) with a rounded
+			// excess (ContactTolerances::exclusionBlend): there the force is lower by less than
+			// eta / 4, and carried by the two terms.
+			if (eta == 0 || s < -0.03 || s >= 0) {
+				EXPECT_NEAR(f.norm(), delta, 1e-9) << "s=" << s;
+				maxCount = std::max(maxCount, int(cs.size()));
+			} else {
+				EXPECT_LE(f.norm(), delta * (1 + 1e-9)) << "s=" << s;
+				EXPECT_GE(f.norm(), delta * (1 - eta / 4)) << "s=" << s;
+				EXPECT_LE(cs.size(), 2u) << "s=" << s;
+			}
+			if (i > 0) maxJump = std::max(maxJump, (f - last).norm());
+			last = f;
 		}
-		const auto cs = contacts(cube, probe, Mat3::Identity(), pos);
-		maxCount      = std::max(maxCount, int(cs.size()));
-		const V3 f  = totalForce(cs);
-		EXPECT_NEAR(f.norm(), delta, 1e-9) << "s=" << s;
-		if (i > 0) maxJump = std::max(maxJump, (f - last).norm());
-		last = f;
-	}
-	EXPECT_EQ(maxCount, 1);
-	// Between samples the force direction turns by at most (pi/2)/(n/2): no jump beyond that.
-	EXPECT_LT(maxJump, delta * M_PI / (n - 1) * 1.5);
+		EXPECT_EQ(maxCount, 1);
+		return maxJump;
+	};
+	const int n = 4001;
+	// Sharp: between samples the force direction turns by at most (pi/2)/(n/2): no jump beyond that.
+	EXPECT_LT(slide(n, 0), delta * M_PI / (n - 1) * 1.5);
+	// Rounded (the default): continuous, so the largest change halves with the sample spacing.
+	const double coarse = slide(n, ContactTolerances::exclusionBlend), fine = slide(2 * n - 1, ContactTolerances::exclusionBlend);
+	EXPECT_LT(fine, 0.6 * coarse);
+	EXPECT_LT(coarse, 0.01 * delta);
 }
 
 // A cube resting exactly aligned on a cube of the same size, and slightly offset: the contact
@@ -218,9 +233,21 @@ TEST(Contacts, AlignedFaceOnFaceStack)
 	const double R = 0.1, d = 1e-3;
 	const Poly   c = box(1, 1, 1, R);
 	for (const V3& off : { V3(0, 0, 0), V3(1e-3, 0, 0), V3(1e-3, 2e-3, 0), V3(1e-12, 0, 0), V3(0.3, 0.2, 0) }) {
-		const auto cs = contacts(c, c, Mat3::Identity(), V3(off.x(), off.y(), 1 + 2 * R - d));
+		const V3 pos(off.x(), off.y(), 1 + 2 * R - d);
+		// Sharp: the 4 corners, exactly.
+		std::vector<FeatureContact<double>> cs;
+		FeatureContactFinder<double>(c, c, Mat3::Identity(), pos, ContactSet::Unique).blend(0).find(cs);
 		EXPECT_EQ(cs.size(), 4u) << off.transpose();
 		EXPECT_NEAR(totalForce(cs).z(), 4 * d, 1e-9) << off.transpose();
+		// Rounded (the default): exact when aligned (coincident terms are no hand-over); offset by
+		// about the depth, the corners' terms are near hand-overs and share the force, which
+		// stays within exclusionBlend / 4 of the sharp one.
+		const auto rounded = contacts(c, c, Mat3::Identity(), pos);
+		if (off.norm() < 1e-9 || off.norm() > 0.1) {
+			EXPECT_EQ(rounded.size(), 4u) << off.transpose();
+			EXPECT_NEAR(totalForce(rounded).z(), 4 * d, 1e-9) << off.transpose();
+		} else
+			EXPECT_NEAR(totalForce(rounded).z(), 4 * d, 4 * d * ContactTolerances::exclusionBlend / 4) << off.transpose();
 	}
 }
 
@@ -230,11 +257,14 @@ TEST(Contacts, CapsuleCapsuleMatchesAnalyticDistance)
 	std::mt19937                           rng(7);
 	std::uniform_real_distribution<double> u(-1, 1);
 	const Poly                             a = rice(1.0, 0.3), b = rice(0.8, 0.25);
-	int                                    checked = 0;
+	int                                    checked = 0, single = 0;
 	for (int k = 0; k < 2000; ++k) {
 		const Mat3 R = rot(M_PI * u(rng), V3(u(rng), u(rng), u(rng)));
 		const V3 t(0.6 * u(rng), 0.6 * u(rng), 0.6 * u(rng));
-		const auto cs = contacts(a, b, R, t);
+		const auto                   paper = contacts(a, b, R, t, ContactSet::Paper);
+		std::vector<FeatureContact<double>> unique;
+		FeatureContactFinder<double>        finder(a, b, R, t, ContactSet::Unique);
+		finder.find(unique);
 		// Analytic: minimise |P(s) - Q(t)| over the unit square by dense sampling + refinement.
 		const V3 p0 = a.vertices[0], p1 = a.vertices[1], q0 = R * b.vertices[0] + t, q1 = R * b.vertices[1] + t;
 		double     best = 1e9;
@@ -243,17 +273,26 @@ TEST(Contacts, CapsuleCapsuleMatchesAnalyticDistance)
 				best = std::min(best, ((p0 + (p1 - p0) * (i / 200.0)) - (q0 + (q1 - q0) * (j / 200.0))).norm());
 		const double depth = 0.55 - best;
 		if (depth > 0.01) {
-			ASSERT_GE(cs.size(), 1u);
-			double deepest = 0;
-			for (const auto& c : cs)
-				deepest = std::max(deepest, c.depth);
-			EXPECT_NEAR(deepest, depth, 2e-3); // the sampled minimum is within ~grid/2 of the true one
+			// The paper set's single edge-edge term is the capsules' depth.
+			ASSERT_EQ(paper.size(), 1u);
+			EXPECT_NEAR(paper[0].depth, depth, 2e-3); // the sampled minimum is within ~grid/2 of the true one
+			// The count-once set: never less than that one term (its potential is at least the
+			// deepest pair's, less the rounding of hand-overs), and that very term when the ends
+			// do not touch.
+			EXPECT_GE(finder.potential(), paper[0].depth * paper[0].depth * (1 - ContactTolerances::exclusionBlend * 4 / 27 - 1e-8));
+			if (unique.size() == 1) {
+				EXPECT_EQ(unique[0].weight, 1.0);
+				EXPECT_NEAR(unique[0].depth, paper[0].depth, 1e-12);
+				++single;
+			}
 			++checked;
 		} else if (depth < -0.01) {
-			EXPECT_TRUE(cs.empty());
+			EXPECT_TRUE(paper.empty());
+			EXPECT_TRUE(unique.empty());
 		}
 	}
 	EXPECT_GT(checked, 200);
+	EXPECT_GT(single, checked / 4);
 }
 
 // The candidate cache (Verlet-style) changes no contact: a cube tumbling over a rough plate gives
@@ -330,7 +369,7 @@ TEST(Contacts, SweepMatchesEveryPair)
 	for (int pose = 0; pose < 12; ++pose) {
 		const Mat3 R = rot(3.141592653589793, V3(1, 0, 0)) * rot(0.3 * u(rng), V3(0, 0, 1)); // B upside down, asperities facing A's
 		const V3   t(0.5 * u(rng), 0.5 * u(rng), 0.3 + 0.05 * u(rng));
-		for (ContactSet set : { ContactSet::Unique, ContactSet::Paper }) {
+		for (ContactSet set : { ContactSet::Unique, ContactSet::Paper, ContactSet::Voronoi }) {
 			CandidateCache<double> all;
 			all.margin = std::numeric_limits<double>::infinity(); // no culling, no sweep: every pair
 			std::vector<FeatureContact<double>> swept, every;

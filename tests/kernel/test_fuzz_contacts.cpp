@@ -33,20 +33,10 @@ double scaleFactor()
 
 using spheropoly_test::box;
 using spheropoly_test::tetra;
-Poly plate(double a, double b, double R)
-{
-	return Poly::build({ { -a / 2, -b / 2, 0 }, { a / 2, -b / 2, 0 }, { a / 2, b / 2, 0 }, { -a / 2, b / 2, 0 } }, {}, { { 0, 1, 2, 3 } }, R);
-}
-Poly rice(double l, double R) { return Poly::build({ { -l / 2, 0, 0 }, { l / 2, 0, 0 } }, { { 0, 1 } }, {}, R); }
-Poly point(double R) { return Poly::build({ V3::Zero() }, {}, {}, R); }
-Poly yermis(double l, double R)
-{
-	const double h = l / 2;
-	return Poly::build({ { 0, 0, 0 }, { h, 0, 0 }, { -h, 0, 0 }, { 0, h, 0 }, { 0, -h, 0 }, { 0, 0, h }, { 0, 0, -h } },
-	                   { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 0, 4 }, { 0, 5 }, { 0, 6 } },
-	                   {},
-	                   R);
-}
+using spheropoly_test::plate;
+using spheropoly_test::point;
+using spheropoly_test::rice;
+using spheropoly_test::yermis;
 // A sliver tetrahedron: one vertex barely above the opposite face.
 Poly sliver(double e, double R, double h)
 {
@@ -134,6 +124,8 @@ struct Stats {
 			why << "normal not unit: |n| = " << c.normal.norm();
 		else if (!range(c.key.a, A) || !range(c.key.b, B))
 			why << "key out of range (" << c.key.a << ", " << c.key.b << ")";
+		else if (!std::isfinite(c.weight) || c.weight == 0 || std::abs(c.weight) > 64)
+			why << "weight " << c.weight << " not finite, zero, or beyond 64";
 		else
 			continue;
 		return ::testing::AssertionFailure() << "contact " << k << " of " << cs.size() << ": " << why.str();
@@ -143,9 +135,12 @@ struct Stats {
 
 void runPair(const Poly& A, const Poly& B, const Mat3& R, const V3& t, Stats& st, const std::string& what)
 {
-	for (ContactSet set : { ContactSet::Unique, ContactSet::Paper }) {
+	for (ContactSet set : { ContactSet::Unique, ContactSet::Paper, ContactSet::Voronoi }) {
 		std::vector<FeatureContact<double>> cs;
-		FeatureContactFinder<double>(A, B, R, t, set).find(cs);
+		FeatureContactFinder<double>        finder(A, B, R, t, set);
+		finder.find(cs);
+		// The pair's potential (/ k/2): finite, >= 0, and 0 without contacts.
+		EXPECT_TRUE(std::isfinite(finder.potential()) && finder.potential() >= 0 && (!cs.empty() || finder.potential() == 0)) << what << " potential " << finder.potential();
 		++st.cases;
 		st.contacts += long(cs.size());
 		for (const auto& c : cs)
@@ -254,7 +249,7 @@ TEST(Fuzz, CullingChangesNoContact)
 	CandidateCache<double> work;
 	work.keepCandidates = false;
 	forRandomPoses(rng, { 1e-3, 1.0, 1e3 }, int(60000 * scaleFactor()), [&](const Poly& A, const Poly& B, const Mat3& R, const V3& t, const std::string& what) {
-		for (ContactSet set : { ContactSet::Unique, ContactSet::Paper }) {
+		for (ContactSet set : { ContactSet::Unique, ContactSet::Paper, ContactSet::Voronoi }) {
 			CandidateCache<double> all;
 			all.margin = std::numeric_limits<double>::infinity();
 			std::vector<FeatureContact<double>> culled, reused, every;

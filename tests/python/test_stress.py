@@ -114,33 +114,36 @@ class TestRegressions(unittest.TestCase):
         O.step()
         self.assertEqual(sum(f.deepOverlaps for f in stress.ig2s()), 0)
 
-    @unittest.expectedFailure
-    def test_no_deep_contact_born_in_elastic_box(self):
-        """Full elastic box (27 bodies, safety 0.2), plain springs (offsetDeepBirths off): at step 783 two flat boxes (ids 9 and 21,
-        (0.4, 0.25, 0.1), R 0.04) in one edge-edge contact (keys edge 1 / edge 2, depth 0.024 =
-        0.6 R) gain a second contact, face 0 of body 9 / vertex 2 of body 21, born at depth 0.0224:
-        its spring energy 0.5 kn d^2 appears from nothing and the total energy jumps by 3.4 % of E0
-        in one step. Such jumps, not the integrator, make the 27-body box gain 20-47 % of its
-        energy whatever the time step (stress/results/stress.csv). Code outside this test's owner
-        (kernel FeatureContacts / SpheroPolyGeom); expected to fail until contacts appear at zero
-        depth or hand over continuously (offsetDeepBirths removes the gain, not the birth)."""
-        stress.elasticBoxScene(27, 0.2)
+    def worstStepGain(self, contactSet, steps=1500):
+        """The largest one-step energy gain of the full elastic box (27 bodies, safety 0.2, plain
+        springs), relative to E0."""
+        stress.elasticBoxScene(27, 0.2, contactSet=contactSet)
         law = [f for e in O.engines if hasattr(e, 'lawDispatcher') for f in e.lawDispatcher.functors][0]
         self.assertFalse(law.offsetDeepBirths)  # the default: plain springs
         E0 = stress.kinetic() + stress.elastic()
-        for _ in range(782):
+        E, worst = E0, 0.0
+        for _ in range(steps):
             O.step()
-        before = stress.kinetic() + stress.elastic()
-        O.step()
-        after = stress.kinetic() + stress.elastic()
-        self.assertLess(abs(after - before) / E0, 0.005)
+            E1 = stress.kinetic() + stress.elastic()
+            worst, E = max(worst, E1 - E), E1
+        return worst / E0
+
+    def test_no_energy_jump_in_elastic_box(self):
+        """Full elastic box: with the former count-once rules ('voronoi') two flat boxes (ids 9 and
+        21, (0.4, 0.25, 0.1), R 0.04) in one edge-edge contact gain a second contact at step 783,
+        face 0 of body 9 / vertex 2 of body 21, born at depth 0.0224 (0.56 R): its spring energy
+        appears from nothing and the total energy jumps by 3.4 % of E0 in one step; such jumps
+        made the box gain 21 % in 20 s. The default set's potential is continuous (inclusion-
+        exclusion, kernel FeatureContacts.hpp `exclude`): no step gains more than 0.05 %."""
+        self.assertGreater(self.worstStepGain('voronoi'), 0.03)
+        self.assertLess(self.worstStepGain('unique'), 5e-4)
 
     def test_deep_birth_offset_adds_no_energy(self):
-        """The same scene with Law2.offsetDeepBirths on: contacts born deep (the
+        """The same scene with the former count-once rules ('voronoi') and Law2.offsetDeepBirths on: contacts born deep (the
         face-vertex one near step 783 of the plain run) start at zero force (a positive depth
         offset), no step gains more than 0.5 % of E0 where the plain run gains 3.4 % in one step,
         and O.energy's books balance (kinetic + elastic + contactSwitch = E0 within 1 %)."""
-        stress.elasticBoxScene(27, 0.2)
+        stress.elasticBoxScene(27, 0.2, contactSet='voronoi')  # the set whose switches the offsets are for
         law = [f for e in O.engines if hasattr(e, 'lawDispatcher') for f in e.lawDispatcher.functors][0]
         law.offsetDeepBirths = True
         O.trackEnergy = True

@@ -3,31 +3,40 @@
 // A pure function of two validated polytopes and the pose of B in A's frame; no world, no YADE.
 // Each returned contact is one term of the paper's multi-contact force (Galindo-Torres et al.
 // 2009, eq. 1): closest points X_A, X_B of a feature pair of the cores, unit normal n from A to B,
-// depth delta = R_A + R_B - |X_B - X_A| > 0, and a persistent key naming the feature pair.
+// depth delta = R_A + R_B - |X_B - X_A| > 0, a persistent key naming the feature pair, and an
+// weight w: the force of the term is w k delta n, the gradient of the pair's potential
+// k/2 Phi (`FeatureContactFinder::potential`; w = 1 and Phi = sum delta^2 but in the Unique set).
 //
-// Two contact sets:
+// Three contact sets:
 //  * ContactSet::Paper -- the published sum: every vertex-face pair (both ways; when the
 //    projection leaves the face, the closest point on the face's boundary, as the authors' code
 //    does), every edge-edge pair, and, for shapes without faces or edges, the vertex-edge and
 //    vertex-vertex pairs of isolated vertices. A touching vertex near an edge is counted by up to
 //    2 + deg(v) terms, as published. Keys name the queried pair.
-//  * ContactSet::Unique (default) -- each physical contact counted once, with the total force
-//    continuous as a vertex slides from a face over a convex edge onto the next face. Every
-//    closest-point pair is reduced to its minimal features (vertex, edge interior, face interior)
-//    and kept only when it is locally closest on the side(s) where a neighbouring term exists to
-//    take over (a Voronoi-region test, see `voronoiOk`):
+//  * ContactSet::Unique (default) -- each physical contact counted once, by inclusion-exclusion
+//    over the lattice of closed feature pairs (see `exclude`): the terms are those of every
+//    vertex-vertex, vertex-edge, edge-vertex, edge-edge, vertex-face and face-vertex pair, keyed by
+//    the queried pair; D(t) = delta_t^2 of a pair t is never less than that of a pair of its
+//    boundary features (a closed feature contains its boundary), and the excess
+//    X(t) = max(0, D(t) - sum of X over the pairs of boundary features of t) is what t adds.
+//    The potential sum_t X(t) is a continuous function of the pose (every term is, and so are
+//    max and sums), so no contact is born or dies at a finite depth; where nothing is clamped it
+//    telescopes to the top term (a vertex over a face: that one term; a vertex beyond an edge:
+//    the vertex-edge term; cube corner on cube corner: the vertex-vertex term). Expanded, it is
+//    sum_t w_t D(t) with integer weights w_t; the terms of weight 0 are dropped. The min in X is
+//    smoothed near hand-overs (ContactTolerances::exclusionBlend) so that the potential is C1;
+//    there the weights are fractional.
+//  * ContactSet::Voronoi -- the former count-once set, kept to measure against: closest points
+//    reduced to their minimal features and kept when locally closest (Voronoi-region tests):
 //      - vertex / face interior: always kept (no edge-face family could take it over);
 //      - vertex / edge: kept if the vertex lies in the edge's normal wedge (outside the bordering
 //        faces' regions) and no edge at the vertex leads closer (else the edge-edge term has it);
 //      - vertex / vertex: kept if no edge at either vertex leads closer;
 //      - edge / edge (interiors): kept if n lies in both edges' normal wedges; a parallel
-//        overlapping pair is dropped: its overlap ends are vertex terms, found by the vertex
-//        queries, so aligned face-on-face stacks get the corners of their contact patch.
-//    Terms with the same minimal key are one contact. At a reflex (concave) edge or vertex the
-//    face's boundary fallback is kept under the face's key, as the paper does: dropping it would
-//    make the force jump there.
-//    Known discontinuity (documented in doc/contact-model.md): two faceless edges that become
-//    exactly parallel switch from one crossing term to the two overlap-end terms.
+//        overlapping pair is dropped: its overlap ends are vertex terms.
+//    Terms with the same minimal key are one contact. Its hard rules drop or add terms at finite
+//    depth (doc/contact-model.md, "the Voronoi set"): the potential jumps, and elastic
+//    collisions gain energy.
 #pragma once
 
 #include "DistPointPolygon.hpp"
@@ -45,7 +54,7 @@
 
 namespace spheropoly {
 
-enum class ContactSet : std::uint8_t { Unique = 0, Paper = 1 };
+enum class ContactSet : std::uint8_t { Unique = 0, Paper = 1, Voronoi = 2 };
 
 // A feature of one body, packed in 31 bits (so that it stays a positive int in YADE's Vector2i):
 // 2 bits of type (FeatureType) above 29 bits of index.
@@ -72,6 +81,7 @@ template <class Real> struct FeatureContact {
 	Real       distance;       // |pointB - pointA|
 	FeatureKey key;
 	bool       coreContact; // the cores touch (distance ~ 0): normal taken from the features, not the points
+	Real       weight = 1;  // coefficient of d(delta^2) in the change of the pair's potential / (k/2): the force is weight k delta n (Unique set: any sign, never 0)
 };
 
 // Named tolerances of the contact set, relative (dimensionless).
@@ -94,6 +104,19 @@ struct ContactTolerances {
 	static constexpr std::size_t sweepPairs = 4096;
 	// Bodies with more faces than this do not offer their face normals as separating axes.
 	static constexpr int axisFaces = 32;
+	// Unique set: the excess X = D - (its boundary pairs' excesses) of a term is lowered by
+	// 2 delta * this * the length scale of the pair * (1 + its level: 0 vertex-vertex, 1
+	// vertex-edge, 2 edge-edge and vertex-face) before it is clamped at 0, so that the
+	// rounding of coincident terms (a corner exactly over a corner) does not make several weights
+	// for one contact. X stays continuous; the potential differs from the unlowered one by at
+	// most 3 k delta * this * length scale per term, relative 3e-9.
+	static constexpr double exclusionSlack = 1e-9;
+	// Unique set: the excess max(0, D - S) of a term is rounded where 1 - this < S/D < 1
+	// (relative, dimensionless): there the term adds less than D - S, by at most 4/27 of this
+	// times D; elsewhere (and wherever a boundary pair is as deep as the term) the count is
+	// exact. Smaller values sharpen the hand-over, whose force change the integrator must
+	// resolve (width ~ exclusionBlend * delta / 2 in position).
+	static constexpr double exclusionBlend = 0.05;
 };
 
 // Axis-aligned box (in A's frame) of a feature's vertices: the per-pair culling compares boxes,
@@ -128,7 +151,12 @@ template <class Real> struct CandidateCache {
 	// Sweep of large candidate sets (FeatureContactFinder::sweepPairs): orders, active lists, pairs.
 	std::vector<int>                 sweepOrderO, sweepOrderI, sweepActiveO, sweepActiveI;
 	std::vector<std::pair<int, int>> sweepPairs;
-	std::vector<int>                 freeEdgeList, freeVertexList; // of the vertex / free-edge family
+	std::vector<int>                 freeEdgeList, freeVertexList; // of the vertex / edge family
+	// Unique set's inclusion-exclusion (FeatureContactFinder::exclude): terms by key, by level,
+	// their excesses and weights.
+	std::vector<std::pair<std::uint64_t, int>> exclusionIndex;
+	std::vector<std::size_t>                   exclusionOrder;
+	std::vector<Real>                          exclusionExcess, exclusionByDepth, exclusionByBoundary, exclusionWeight;
 	Eigen::Matrix<Real, 3, 1>              axis     = Eigen::Matrix<Real, 3, 1>::Zero();
 	bool                                   touching = false; // the last call found contacts: the axis search is skipped
 };
@@ -223,11 +251,33 @@ public:
 		});
 		vertexFreeEdge(Side::A, out);
 		vertexFreeEdge(Side::B, out);
-		isolatedPairs(out);
-		if (set_ == ContactSet::Unique) deduplicate(out, start);
+		if (set_ == ContactSet::Unique) {
+			forPairs(bVertices, point(vB.data()), point(vB.data()), aVertices, point(a.vertices.data()), point(a.vertices.data()), [&](int vb, int va) {
+				vertexPair(va, vb, out);
+			});
+			exclude(out, start);
+		} else
+			isolatedPairs(out);
+		if (set_ == ContactSet::Voronoi) deduplicate(out, start);
+		if (set_ != ContactSet::Unique) {
+			potential_ = 0;
+			for (std::size_t t = start; t < out.size(); ++t)
+				potential_ += sqr(out[t].depth);
+		}
 		cc->touching = out.size() > start;
 		return int(out.size() - start);
 	}
+
+	// Unique set: the rounding of the excess (default ContactTolerances::exclusionBlend; 0: the
+	// sharp max, exact count-once but a kink at every hand-over). Must be in [0, 1).
+	FeatureContactFinder& blend(Real eta)
+	{
+		blend_ = eta;
+		return *this;
+	}
+	// The potential of the contacts of the last find(), divided by k/2: sum_t X(t) in the Unique
+	// set, sum of delta^2 in the others [length^2]. Their forces w k delta n are its gradient.
+	Real potential() const { return potential_; }
 
 private:
 	// Which body owns the vertex of a vertex-feature term.
@@ -243,6 +293,8 @@ private:
 	Real                  reach;       // touchRadius + margin: radius of the candidate selection
 	Real                  pairReach;   // radius of the feature-pair sphere test (infinite: no culling)
 	CandidateCache<Real>  own_;        // used when the caller keeps no cache
+	Real                  potential_ = 0; // see potential()
+	Real                  blend_     = Real(ContactTolerances::exclusionBlend);
 	CandidateCache<Real>* cc;
 	std::vector<int>&     aVertices;   // candidate features (in *cc)
 	std::vector<int>&     aEdges;
@@ -416,7 +468,7 @@ private:
 			push(y, x, Vec3(-fallbackFromVertex), FeatureKey { otherId, vertexId }, out);
 	}
 
-	// ---------------------------------------------------------------- Voronoi tests (Unique set)
+	// ---------------------------------------------------------------- Voronoi tests (Voronoi set)
 	// Is `out` (unit, pointing away from body s at edge e, in A's frame) inside the edge's normal
 	// wedge: not pointing over any face that borders the edge?
 	bool edgeWedgeOk(Side s, int e, const Vec3& out) const
@@ -462,7 +514,7 @@ private:
 		if (!(r.sqrDistance < sqr(touchRadius))) return;
 		std::uint32_t faceSide    = FeatureId::pack(FeatureType::Face, f);
 		const Vec3    towardsVert = r.height >= 0 ? nf : Vec3(-nf); // from the face towards the vertex
-		if (set_ == ContactSet::Unique && r.feature.type != FeatureType::Face) {
+		if (set_ == ContactSet::Voronoi && r.feature.type != FeatureType::Face) {
 			const int  edge   = r.feature.type == FeatureType::Edge ? fp.faceEdges[f][r.feature.index] : -1;
 			const int  vertex = r.feature.type == FeatureType::Vertex ? loop[r.feature.index] : -1;
 			const bool convex = edge >= 0 ? fp.edgeKinds[edge] != EdgeKind::Reflex : fp.vertexIsConvex(vertex);
@@ -603,7 +655,7 @@ private:
 		const Vec3 crossN   = (a1 - a0).cross(b1 - b0);
 		Vec3       fallback = crossN.norm() > 0 ? Vec3(crossN.normalized()) : centreNormal();
 		if (fallback.dot(cB) < 0) fallback = -fallback;
-		if (set_ == ContactSet::Unique) {
+		if (set_ == ContactSet::Voronoi) {
 			const Vec3 u   = r.closestB - r.closestA;
 			const Real d   = u.norm();
 			const Vec3 dir = d > 0 ? Vec3(u / d) : fallback;
@@ -627,52 +679,56 @@ private:
 		push(r.closestA, r.closestB, fallback, key, out);
 	}
 
-	// Vertices of body vs against free edges (bordering no face) of the other: what shapes
-	// without faces need. Paper set: only isolated vertices (edges meet edges through the
-	// edge-edge family). Unique set: every vertex with no face, so that faceless edges get their
-	// end-cap terms; face-bearing vertices get theirs from vertex-face and edge-edge.
+	// Vertices of body vs against edges of the other. Paper set: isolated vertices against free
+	// edges (bordering no face): what shapes without faces need; edges meet edges through the
+	// edge-edge family. Voronoi set: every vertex with no face against free edges, so that
+	// faceless edges get their end-cap terms. Unique set: every vertex against every edge (the
+	// lattice's vertex-edge level, see `exclude`).
 	void vertexFreeEdge(Side vs, std::vector<FeatureContact<Real>>& out) const
 	{
 		const Side            es    = other(vs);
 		const Polytope<Real>& vp    = body(vs);
 		const Polytope<Real>& ep    = body(es);
-		const bool            paper = set_ == ContactSet::Paper;
-		if (ep.freeEdges.empty()) return;
+		const bool            every = set_ == ContactSet::Unique;
+		if (!every && ep.freeEdges.empty()) return;
 		// The candidates of each family, in the order of the candidate lists.
-		auto& freeEdges = cc->freeEdgeList;
-		auto& faceless = cc->freeVertexList;
-		freeEdges.clear();
-		faceless.clear();
+		auto& edges    = cc->freeEdgeList;
+		auto& vertices = cc->freeVertexList;
+		edges.clear();
+		vertices.clear();
 		for (int e : candEdges(es))
-			if (ep.edgeKinds[e] == EdgeKind::Free) freeEdges.push_back(e);
+			if (every || ep.edgeKinds[e] == EdgeKind::Free) edges.push_back(e);
 		for (int v : candVertices(vs))
-			if (paper ? vp.vertexEdges[v].empty() : vp.vertexFaces[v].empty()) faceless.push_back(v);
+			if (every || (set_ == ContactSet::Paper ? vp.vertexEdges[v].empty() : vp.vertexFaces[v].empty())) vertices.push_back(v);
 		const Vec3* ex = verts(es);
 		const Vec3* vx = verts(vs);
 		forPairs(
-		        freeEdges,
+		        edges,
 		        [&](int e, int d) { return std::min(ex[ep.edges[e][0]][d], ex[ep.edges[e][1]][d]); },
 		        [&](int e, int d) { return std::max(ex[ep.edges[e][0]][d], ex[ep.edges[e][1]][d]); },
-		        faceless,
+		        vertices,
 		        [vx](int v, int d) { return vx[v][d]; },
 		        [vx](int v, int d) { return vx[v][d]; },
-		        [&](int e, int v) { vertexFreeEdgePair(vs, v, e, out); });
+		        [&](int e, int v) { vertexEdgePair(vs, v, e, out); });
 	}
-	// Vertex v of body vs (one with no face; isolated in the paper set) against free edge e of the other.
-	void vertexFreeEdgePair(Side vs, int v, int e, std::vector<FeatureContact<Real>>& out) const
+	// Vertex v of body vs against edge e of the other.
+	void vertexEdgePair(Side vs, int v, int e, std::vector<FeatureContact<Real>>& out) const
 	{
-		const Side                     es    = other(vs);
-		const Polytope<Real>&          ep    = body(es);
-		const Vec3*                    ex    = verts(es);
-		const bool                     paper = set_ == ContactSet::Paper;
-		const Vec3&                    x     = verts(vs)[v];
-		const PointSegmentResult<Real> r     = distPointSegment<Real>(x, ex[ep.edges[e][0]], ex[ep.edges[e][1]]);
+		const Side                     es = other(vs);
+		const Polytope<Real>&          ep = body(es);
+		const Vec3*                    ex = verts(es);
+		const Vec3&                    x  = verts(vs)[v];
+		const Vec3&                    e0 = ex[ep.edges[e][0]];
+		const Vec3&                    e1 = ex[ep.edges[e][1]];
+		const Real                     dx = boxGap(x, x, e0.cwiseMin(e1), e0.cwiseMax(e1));
+		if (dx > pairReach + cullSlack) return;
+		const PointSegmentResult<Real> r  = distPointSegment<Real>(x, e0, e1);
 		if (!(r.sqrDistance < sqr(touchRadius))) return;
 		std::uint32_t edgeSide = FeatureId::pack(FeatureType::Edge, e);
 		const Vec3    u        = x - r.closest; // from the edge towards the vertex
 		const Real    d        = u.norm();
 		const Vec3    towardsV = d > 0 ? Vec3(u / d) : Vec3(vs == Side::A ? Vec3(-centreNormal()) : centreNormal());
-		if (!paper) {
+		if (set_ == ContactSet::Voronoi) {
 			if (!vertexConeOk(vs, v, Vec3(-towardsV))) return;
 			if (r.feature.type == FeatureType::Vertex) {
 				const int ev = ep.edges[e][r.feature.index];
@@ -681,6 +737,12 @@ private:
 			}
 		}
 		pushVertexTerm(vs, x, r.closest, FeatureId::pack(FeatureType::Vertex, v), edgeSide, Vec3(-towardsV), out);
+	}
+	// Vertex va of A against vertex vb of B (Unique set: every pair; the other sets take the
+	// isolated ones, `isolatedPairs`).
+	void vertexPair(int va, int vb, std::vector<FeatureContact<Real>>& out) const
+	{
+		push(a.vertices[va], vB[vb], centreNormal(), FeatureKey { FeatureId::pack(FeatureType::Vertex, va), FeatureId::pack(FeatureType::Vertex, vb) }, out);
 	}
 
 	// Isolated vertices (on no edge) of both bodies: sphere against sphere.
@@ -691,7 +753,117 @@ private:
 				push(a.vertices[va], vB[vb], centreNormal(), FeatureKey { FeatureId::pack(FeatureType::Vertex, va), FeatureId::pack(FeatureType::Vertex, vb) }, out);
 	}
 
-	// Unique set: one contact per minimal key, and one per vertex where a face-interior term and
+	// ---------------------------------------------------------------- Unique set: inclusion-exclusion
+	// The features a closed feature of body s contains (itself first): a vertex; an edge and its
+	// two ends; a face, its edges and its vertices.
+	template <class Fn> void closure(Side s, std::uint32_t id, Fn fn) const
+	{
+		const Polytope<Real>& p = body(s);
+		const int             i = FeatureId::index(id);
+		fn(id);
+		if (FeatureId::type(id) == FeatureType::Edge) {
+			fn(FeatureId::pack(FeatureType::Vertex, p.edges[i][0]));
+			fn(FeatureId::pack(FeatureType::Vertex, p.edges[i][1]));
+		} else if (FeatureId::type(id) == FeatureType::Face) {
+			for (int e : p.faceEdges[i])
+				fn(FeatureId::pack(FeatureType::Edge, e));
+			for (int v : p.faces[i])
+				fn(FeatureId::pack(FeatureType::Vertex, v));
+		}
+	}
+	static int dimension(std::uint32_t id) { return FeatureId::type(id) == FeatureType::Vertex ? 0 : FeatureId::type(id) == FeatureType::Edge ? 1 : 2; }
+	// Visit the terms (indices into out, from `start`) of the pairs of boundary features of term t:
+	// every (x, y) with x in the closure of t's A feature, y in that of its B feature, other than t.
+	template <class Fn> void boundaryTerms(const std::vector<FeatureContact<Real>>& out, std::size_t t, Fn fn) const
+	{
+		const FeatureKey k = out[t].key;
+		const auto&      m = cc->exclusionIndex;
+		closure(Side::A, k.a, [&](std::uint32_t x) {
+			closure(Side::B, k.b, [&](std::uint32_t y) {
+				if (x == k.a && y == k.b) return;
+				const std::uint64_t key = FeatureKey { x, y }.packed();
+				const auto          it  = std::lower_bound(m.begin(), m.end(), std::make_pair(key, 0));
+				if (it != m.end() && it->first == key) fn(std::size_t(it->second));
+			});
+		});
+	}
+	// Weights of the Unique set. D(t) = delta_t^2; for the pairs in order of rising dimension
+	// (vertex-vertex, vertex-edge, then edge-edge and vertex-face), the excess of t over the sum
+	// S(t) of the excesses of its boundary pairs, X(t) = max(0, D(t) - S(t)), with the corner of
+	// the max rounded for 1 - ContactTolerances::exclusionBlend < S/D < 1 so that X, and the
+	// potential k/2 sum_t X(t), are C1 (a sharp max puts a kink in the potential wherever a term
+	// hands over, and the integrator's energy error at a kink is first order in dt). Terms absent
+	// from the list have D = 0, and so X = 0: only pairs within touching distance take part.
+	// The force is the potential's gradient: expanded from the top down, dPhi = sum_t w_t dD(t),
+	// w_t = a_t dX/dD, with a_t = 1 + sum over the pairs u whose boundary holds t of a_u dX_u/dS_u
+	// (-1 each where the min is sharp: integer weights). Terms of weight 0 are dropped.
+	void exclude(std::vector<FeatureContact<Real>>& out, std::size_t start)
+	{
+		const std::size_t n = out.size() - start;
+		if (n == 0) return;
+		auto& m = cc->exclusionIndex;
+		m.clear();
+		for (std::size_t t = start; t < out.size(); ++t)
+			m.emplace_back(out[t].key.packed(), int(t));
+		std::sort(m.begin(), m.end());
+		auto& order = cc->exclusionOrder;
+		order.resize(n);
+		std::iota(order.begin(), order.end(), start);
+		const auto level = [&](std::size_t t) { return dimension(out[t].key.a) + dimension(out[t].key.b); };
+		std::stable_sort(order.begin(), order.end(), [&](std::size_t p, std::size_t q) { return level(p) < level(q); });
+		auto& x  = cc->exclusionExcess;
+		auto& dD = cc->exclusionByDepth; // dX/dD
+		auto& dS = cc->exclusionByBoundary; // dX/dS
+		auto& w  = cc->exclusionWeight;
+		x.assign(out.size(), 0);
+		dD.assign(out.size(), 0);
+		dS.assign(out.size(), 0);
+		w.assign(out.size(), 0);
+		const Real slack = Real(2 * ContactTolerances::exclusionSlack) * (a.lengthScale + b.lengthScale + cB.norm());
+		const Real eta   = blend_;
+		for (std::size_t t : order) {
+			// S is raised by the slack times (1 + level): of terms that coincide to rounding (all
+			// holding the lowest one in their boundary) only the lowest keeps an excess.
+			Real s = Real(1 + level(t)) * slack * out[t].depth;
+			boundaryTerms(out, t, [&](std::size_t q) { s += x[q]; });
+			// X = D f(S / D): f(r) = 1 - r up to 1 - eta, 0 from 1 on (a boundary pair as deep as t
+			// takes all of it), between them the cubic eta (1 - u)^2 (1 + u), u = (r - 1 + eta) / eta,
+			// which joins both with matching slopes (C1) and never exceeds 1 - r.
+			const Real D = sqr(out[t].depth), r = s / D;
+			Real       f = 1 - r, df = -1;
+			if (r >= 1) {
+				f  = 0;
+				df = 0;
+			} else if (r > 1 - eta) {
+				const Real u = (r - 1 + eta) / eta;
+				f            = eta * sqr(1 - u) * (1 + u);
+				df           = (3 * u + 1) * (u - 1);
+			}
+			x[t]  = D * f;
+			dD[t] = f - r * df;
+			dS[t] = df;
+		}
+		potential_ = 0;
+		for (auto it = order.rbegin(); it != order.rend(); ++it) {
+			const std::size_t t = *it;
+			potential_ += x[t];
+			if (!(x[t] > 0)) continue;
+			const Real at = 1 + w[t]; // w holds the supers' contributions until here
+			w[t]          = at * dD[t];
+			const Real to = at * dS[t];
+			boundaryTerms(out, t, [&](std::size_t q) { w[q] += to; });
+		}
+		std::size_t keep = start;
+		for (std::size_t t = start; t < out.size(); ++t)
+			if (x[t] > 0 && w[t] != 0) {
+				out[keep]        = out[t];
+				out[keep].weight = w[t];
+				++keep;
+			}
+		out.resize(keep);
+	}
+
+	// Voronoi set: one contact per minimal key, and one per vertex where a face-interior term and
 	// a boundary term of the same vertex coincide (the Voronoi boundary band).
 	void deduplicate(std::vector<FeatureContact<Real>>& out, std::size_t start) const
 	{
