@@ -66,6 +66,8 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 		return false;
 	}
 
+	if (continuesSingle(g, ph)) return goSingle(g, ph, *b1, *b2, x1, x2, shiftVel);
+
 	// ---- match this step's contacts to last step's springs ----
 	Scratch&               w         = scratch();
 	std::vector<Vector3r>& xi        = w.xi;
@@ -219,6 +221,73 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 		if (visc > 0) scene->energy->add(visc, "viscDamp", viscDampIx, /*reset*/ false);
 		if (plast > 0) scene->energy->add(plast, "plastDissip", plastDissipIx, /*reset*/ false);
 		if (switched > 0) scene->energy->add(switched, "contactSwitch", contactSwitchIx, /*reset*/ false);
+	}
+	return true;
+}
+
+// ---- the fast path of a pair with one contact on an unchanged feature pair ----
+// (a sphere on a sphere or a wall, a vertex resting on a face): what the general loop above does
+// for a contact that kept its key, without the matching, the scratch buffers and the stale
+// springs; the same operations in the same order, so the same numbers.
+
+bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::continuesSingle(const SpheroPolyGeom& g, const SpheroPolyPhys& ph)
+{
+	// (A spring of depth 0 is a stale one, touching again: the general loop's birth.)
+	return g.size() == 1 && ph.springKeys.size() == 1 && ph.springKeys[0] == g.keys[0] && ph.springs.size() == 1 && ph.springNormals.size() == 1
+	        && ph.springPoints.size() == 1 && ph.springDepths.size() == 1 && ph.depthOffsets.size() == 1 && ph.springDepths[0] > 0;
+}
+
+bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::goSingle(
+        const SpheroPolyGeom& g, SpheroPolyPhys& ph, const Body& b1, const Body& b2, const Vector3r& x1, const Vector3r& x2, const Vector3r& shiftVel)
+{
+	const State&    s1   = *b1.state;
+	const State&    s2   = *b2.state;
+	const Real      dt   = scene->dt;
+	const Vector3r& nn   = g.normals[0];
+	const Vector3r& c    = g.points[0];
+	const Real      d    = g.depths[0];
+	const Vector3r& nOld = ph.springNormals[0];
+	Vector3r        s    = ph.springs[0];
+	// Rotate with the contact frame, then the tangential increment.
+	s -= s.cross(nOld.cross(nn));
+	s -= s.cross((dt * 0.5 * nOld.dot(s1.angVel + s2.angVel)) * nOld);
+	const Vector3r vRel = (s2.vel + s2.angVel.cross(c - x2)) - (s1.vel + s1.angVel.cross(c - x1)) + shiftVel;
+	const Real     vn   = nn.dot(vRel);
+	const Vector3r vt   = vRel - vn * nn;
+	s += vt * dt;
+	const Real off = offsetDeepBirths ? math::min(ph.depthOffsets[0], d) : Real(0); // the same contact keeps its offset
+	const Real de  = d - off;
+	Real       fn  = ph.kn * de - ph.gammaN * vn;
+	if (!allowAttraction && fn < 0) fn = 0;
+	const Real fsMax = ph.tangensOfFrictionAngle * ph.kn * de;
+	Vector3r   fs    = -ph.ks * s;
+	Real       plast = 0;
+	if (fs.squaredNorm() > fsMax * fsMax) {
+		const Real     ratio = fsMax / fs.norm();
+		const Vector3r trial = fs;
+		fs *= ratio;
+		s *= ratio;
+		plast = math::max(Real(0), ((trial - fs) / ph.ks).dot(fs));
+	}
+	const Vector3r F = fn * nn + fs - ph.gammaT * vt;
+	ph.forces.resize(1);
+	ph.forces[0]        = F;
+	ph.normalForce      = fn * nn;
+	ph.shearForce       = fs - ph.gammaT * vt;
+	ph.springs[0]       = s;
+	ph.springNormals[0] = nn;
+	ph.springPoints[0]  = c;
+	ph.springDepths[0]  = d;
+	ph.depthOffsets[0]  = off;
+	scene->forces.addForce(b1.id, -F);
+	scene->forces.addForce(b2.id, F);
+	scene->forces.addTorque(b1.id, (c - x1).cross(-F));
+	scene->forces.addTorque(b2.id, (c - x2).cross(F));
+	if (scene->trackEnergy) { // no contact vanished, none switched
+		scene->energy->add(0.5 * ph.kn * de * de + (ph.ks > 0 ? 0.5 * fs.squaredNorm() / ph.ks : 0), "elastPotential", elastPotentialIx, /*reset*/ true);
+		const Real visc = (ph.gammaN * vn * vn + ph.gammaT * vt.squaredNorm()) * dt;
+		if (visc > 0) scene->energy->add(visc, "viscDamp", viscDampIx, /*reset*/ false);
+		if (plast > 0) scene->energy->add(plast, "plastDissip", plastDissipIx, /*reset*/ false);
 	}
 	return true;
 }

@@ -42,6 +42,11 @@ public:
 	// clang-format on
 	FUNCTOR2D(SpheroPolyGeom, SpheroPolyPhys);
 	DECLARE_LOGGER;
+
+private:
+	// The fast path: the pair's only contact is on last step's only spring's feature pair.
+	static bool continuesSingle(const SpheroPolyGeom& g, const SpheroPolyPhys& ph);
+	bool        goSingle(const SpheroPolyGeom& g, SpheroPolyPhys& ph, const Body& b1, const Body& b2, const Vector3r& x1, const Vector3r& x2, const Vector3r& shiftVel);
 };
 REGISTER_SERIALIZABLE(Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack);
 

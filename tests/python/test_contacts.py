@@ -57,9 +57,10 @@ class TestYadeSphereTwin(unittest.TestCase):
     (Ig2_Sphere_Sphere_ScGeom without ratcheting correction + Law2_ScGeom_FrictPhys_CundallStrack):
     the same force and shear history, step by step."""
 
-    def history(self, spheres):
+    def history(self, spheres, energy=False):
         r = 0.1
         O.reset()
+        O.trackEnergy = energy
         O.materials.append(FrictMat(density=1000, young=1e7, poisson=0.3, frictionAngle=0.4))
         if spheres:
             a, b = utils.sphere((0, 0, 0), r), utils.sphere((0.195, 0.03, 0.01), r)
@@ -83,18 +84,33 @@ class TestYadeSphereTwin(unittest.TestCase):
             O.step()
             i = O.interactions[0, 1] if O.interactions.has(0, 1) else None
             real = i is not None and i.isReal
-            out.append((Vector3(O.forces.f(0)), Vector3(O.forces.t(0)), Vector3(i.phys.shearForce) if real else Vector3.Zero))
+            e = dict(O.energy.items())
+            out.append((Vector3(O.forces.f(0)), Vector3(O.forces.t(0)), Vector3(i.phys.shearForce) if real else Vector3.Zero,
+                        e.get('elastPotential', 0.0) if real else 0.0, e.get('plastDissip', 0.0)))
         return out
 
     def test_same_force_and_shear_history(self):
         ys, sp = self.history(True), self.history(False)
-        scale = max(f.norm() for f, t, s in ys)
+        scale = max(f.norm() for f, t, s, _, _ in ys)
         self.assertGreater(scale, 0)
-        self.assertGreater(max(s.norm() for f, t, s in ys), 0.05 * scale)  # friction was active
-        for (f1, t1, s1), (f2, t2, s2) in zip(ys, sp):
+        self.assertGreater(max(s.norm() for f, t, s, _, _ in ys), 0.05 * scale)  # friction was active
+        for (f1, t1, s1, _, _), (f2, t2, s2, _, _) in zip(ys, sp):
             self.assertLess((f1 - f2).norm(), 1e-9 * scale)
             self.assertLess((s1 - s2).norm(), 1e-9 * scale)
             self.assertLess((t1 - t2).norm(), 1e-9 * scale * 0.1)
+
+    def test_same_energy_history(self):
+        """With O.trackEnergy (the law's energy branch, also on the one-contact fast path): the
+        same elastic potential and plastic dissipation at every step, and the same forces."""
+        ys, sp = self.history(True, energy=True), self.history(False, energy=True)
+        scale = max(e for _, _, _, e, _ in ys)
+        self.assertGreater(scale, 0)
+        self.assertGreater(ys[-1][4], 0.01 * scale)  # the contact slid (dissipated 3 % of the peak potential)
+        self.assertGreater(sum(1 for _, _, _, e, _ in ys if e > 0), 100)  # many steps in contact
+        for (f1, _, _, e1, p1), (f2, _, _, e2, p2) in zip(ys, sp):
+            self.assertLess(abs(e1 - e2), 1e-9 * scale)
+            self.assertLess(abs(p1 - p2), 1e-9 * scale)
+            self.assertLess((f1 - f2).norm(), 1e-9 * max(f.norm() for f, _, _, _, _ in ys))
 
 
 class TestRestitution(unittest.TestCase):
