@@ -50,6 +50,31 @@ namespace {
 		t      = math::min(math::max(t, d - r2), r1);
 		return x1 + n * t;
 	}
+
+	// ---- the fast path of two one-vertex bodies (spheres) ----
+	// The finder's vertex-vertex term written straight into g: no bounding-sphere test, no kernel
+	// contact, no frame conversion; the same numbers as the general path.
+
+	// A one-vertex body's vertex relative to its position (at the origin, the factories' spheres: no rotation).
+	Vector3r vertexOffset(const SpheroPoly::Core& c, const Quaternionr& ori) { return c.vertices[0].isZero() ? Vector3r::Zero() : Vector3r(ori * c.vertices[0]); }
+
+	// The contact of the vertices x1 of A and x2 of B, l the line of the bodies' positions.
+	void vertexContact(const SpheroPoly::Core& A, const SpheroPoly::Core& B, const Vector3r& x1, const Vector3r& x2, const Vector3r& l, SpheroPolyGeom& g)
+	{
+		g.clear();
+		g.deepContacts       = 0;
+		const Vector3r u     = x2 - x1;
+		const Real     d     = u.norm();
+		const Real     reach = A.radius + B.radius;
+		if (!(d < reach)) return;
+		const bool     core = !(d > Real(spheropoly::ContactTolerances::coreTouch) * math::max(A.lengthScale, B.lengthScale));
+		const Vector3r n    = core ? (l.norm() > 0 ? Vector3r(l.normalized()) : Vector3r(0, 0, 1)) : Vector3r(u / d);
+		g.points.push_back(radicalPoint(x1, n, d, A.radius, B.radius));
+		g.normals.push_back(n);
+		g.depths.push_back(reach - d);
+		g.keys.push_back(Vector2i(0, 0)); // vertex 0 with vertex 0
+		if (reach - d >= math::min(A.radius, B.radius) || core) g.deepContacts = 1;
+	}
 }
 
 bool Ig2_SpheroPoly_Base::collide(
@@ -63,6 +88,11 @@ bool Ig2_SpheroPoly_Base::collide(
         bool                    force,
         bool                    countDeep)
 {
+	if (A.vertices.size() == 1 && B.vertices.size() == 1 && A.edges.empty() && B.edges.empty()) { // two spheres: the fast path
+		vertexContact(A, B, pos1 + vertexOffset(A, ori1), pos2 + vertexOffset(B, ori2), pos2 - pos1, g);
+		if (countDeep) reportDeep(g);
+		return force || !g.depths.empty();
+	}
 	// Bounding-sphere rejection before any feature test.
 	const Real reach = A.radius + B.radius;
 	if ((pos2 - pos1).norm() > A.boundingRadius + B.boundingRadius + reach) {
@@ -70,45 +100,23 @@ bool Ig2_SpheroPoly_Base::collide(
 		return force;
 	}
 	// The contacts, in the frame of the body with more vertices (P; the other one, Q, is
-	// transformed), or in the world frame for two one-vertex bodies.
-	bool     swap = false;
-	Matrix3r RP   = Matrix3r::Identity();
-	Vector3r xP   = Vector3r::Zero();
+	// transformed).
+	const bool     swap = B.vertices.size() > A.vertices.size();
+	const auto&    P    = swap ? B : A;
+	const auto&    Q    = swap ? A : B;
+	const Matrix3r RQ   = (swap ? ori1 : ori2).toRotationMatrix();
+	const Vector3r xQ   = swap ? pos1 : pos2;
+	const Matrix3r RP   = (swap ? ori2 : ori1).toRotationMatrix();
+	const Vector3r xP   = swap ? pos2 : pos1;
+	// The cache pays off for bodies with many features (hoppers, rough plates); for small ones
+	// selecting the candidates anew is cheaper than testing the wider cached set.
+	const auto features = [](const SpheroPoly::Core& c) { return int(c.vertices.size() + c.edges.size() + c.faces.size()); };
+	const bool cached   = !cullFeatures || (candidateMargin > 0 && features(A) + features(B) >= cacheMinFeatures);
+	g.cache.margin      = cullFeatures ? candidateMargin * reach : std::numeric_limits<Real>::infinity(); // infinite: every feature, selected once
+	if (g.cache.keepCandidates != cached) g.cache.valid = false;
+	g.cache.keepCandidates = cached; // not cached: the cache only lends its buffers (no allocation per step)
 	g.scratch.clear();
-	if (A.vertices.size() == 1 && B.vertices.size() == 1 && A.edges.empty() && B.edges.empty()) {
-		// Two one-vertex bodies (spheres): the finder's vertex-vertex term, without its set-up.
-		const Vector3r x1 = pos1 + ori1 * A.vertices[0], x2 = pos2 + ori2 * B.vertices[0];
-		const Vector3r u  = x2 - x1;
-		const Real     d  = u.norm();
-		if (d < reach) {
-			spheropoly::FeatureContact<Real> c;
-			c.pointA         = x1;
-			c.pointB         = x2;
-			c.distance       = d;
-			c.depth          = reach - d;
-			c.key            = spheropoly::FeatureKey {};
-			c.coreContact    = !(d > Real(spheropoly::ContactTolerances::coreTouch) * math::max(A.lengthScale, B.lengthScale));
-			const Vector3r l = pos2 - pos1;
-			c.normal         = c.coreContact ? (l.norm() > 0 ? Vector3r(l.normalized()) : Vector3r(0, 0, 1)) : Vector3r(u / d);
-			g.scratch.push_back(c);
-		}
-	} else {
-		swap                = B.vertices.size() > A.vertices.size();
-		const auto&    P    = swap ? B : A;
-		const auto&    Q    = swap ? A : B;
-		const Matrix3r RQ   = (swap ? ori1 : ori2).toRotationMatrix();
-		const Vector3r xQ   = swap ? pos1 : pos2;
-		RP                  = (swap ? ori2 : ori1).toRotationMatrix();
-		xP                  = swap ? pos2 : pos1;
-		// The cache pays off for bodies with many features (hoppers, rough plates); for small ones
-		// selecting the candidates anew is cheaper than testing the wider cached set.
-		const auto features = [](const SpheroPoly::Core& c) { return int(c.vertices.size() + c.edges.size() + c.faces.size()); };
-		const bool cached   = !cullFeatures || (candidateMargin > 0 && features(A) + features(B) >= cacheMinFeatures);
-		g.cache.margin      = cullFeatures ? candidateMargin * reach : std::numeric_limits<Real>::infinity(); // infinite: every feature, selected once
-		if (g.cache.keepCandidates != cached) g.cache.valid = false;
-		g.cache.keepCandidates = cached; // not cached: the cache only lends its buffers (no allocation per step)
-		spheropoly::FeatureContactFinder<Real>(P, Q, RP.transpose() * RQ, RP.transpose() * (xQ - xP), set(), &g.cache).find(g.scratch);
-	}
+	spheropoly::FeatureContactFinder<Real>(P, Q, RP.transpose() * RQ, RP.transpose() * (xQ - xP), set(), &g.cache).find(g.scratch);
 
 	g.clear();
 	g.deepContacts      = 0;
