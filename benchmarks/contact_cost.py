@@ -9,7 +9,8 @@ after the pile has formed):
   * one-vertex spheropolytopes of the same radius (our code on the same contacts);
   * rounded cubes, with each pruning stage on and off: bounding-sphere/feature culling and the
     candidate cache.
-Reports time per step and per feature contact, and the ratio to the peer; writes CSV and JSON.
+Reports time per step and per feature contact, and the ratio to the peer (from wall time, and
+from the process's CPU time); writes CSV and JSON.
 """
 import argparse
 import os
@@ -83,9 +84,11 @@ def measure(kind, a, **kw):
     build(kind, a.bodies, **kw)
     O.run(a.settle, True)
     c0 = contacts()
-    dt = runTimed(a.steps)[0] / a.steps
+    wall, cpu = runTimed(a.steps)
+    dt = wall / a.steps
     c = 0.5 * (c0 + contacts())
-    return dict(scene=kind, bodies=a.bodies, steps=a.steps, secondsPerStep=dt, contacts=c, secondsPerContactStep=dt / max(c, 1), **kw)
+    return dict(scene=kind, bodies=a.bodies, steps=a.steps, secondsPerStep=dt, cpuSecondsPerStep=cpu / a.steps, contacts=c,
+                secondsPerContactStep=dt / max(c, 1), **kw)
 
 
 def main():
@@ -97,10 +100,13 @@ def main():
     peer = rows[0]['secondsPerContactStep']
     for r in rows:
         r['ratioToYadeSpheres'] = r['secondsPerContactStep'] / peer
+        # The same from the process's CPU time (less sensitive to a loaded machine's waits; one thread).
+        r['cpuRatioToYadeSpheres'] = r['cpuSecondsPerStep'] / r['contacts'] / (rows[0]['cpuSecondsPerStep'] / rows[0]['contacts'])
         print('%-12s cull=%-5s margin=%-4s %8.2f us/step %7.0f contacts %8.3f us/contact/step  x%.2f of YADE spheres' %
               (r['scene'], r.get('cull', '-'), r.get('margin', '-'), 1e6 * r['secondsPerStep'], r['contacts'],
                1e6 * r['secondsPerContactStep'], r['ratioToYadeSpheres']))
-    keys = ['scene', 'cull', 'margin', 'bodies', 'steps', 'contacts', 'secondsPerStep', 'secondsPerContactStep', 'ratioToYadeSpheres']
+    keys = ['scene', 'cull', 'margin', 'bodies', 'steps', 'contacts', 'secondsPerStep', 'secondsPerContactStep', 'ratioToYadeSpheres', 'cpuSecondsPerStep',
+            'cpuRatioToYadeSpheres']
     stem = write(a.out, 'contact_cost_%s' % stamp() + ('_spheres%d' % a.bodies if a.spheres_only else ''), rows, keys)
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(6, 3.6))
