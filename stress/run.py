@@ -144,15 +144,15 @@ def elasticBoxScene(n, safety, L=1.0, contactSet='unique'):
 
 def elasticBox(rows, short):
     """Frictionless, undamped bodies bouncing in a box of plates: energy drift against dt, for the
-    paper's contact set (continuous: the error must be the integrator's and shrink with dt) and
-    for the default unique set (whose switches dissipate: it must never gain energy)."""
+    default unique set and the paper's (both continuous: the error must be the integrator's and
+    shrink with dt), and, for comparison, the former Voronoi set (whose switches gain energy)."""
     n = 8 if short else 27
     duration = 4.0 if short else 20.0
     safeties = (0.2, 0.1) if short else (0.4, 0.2, 0.1, 0.05)
     cmd = 'build/bin/yade -j1 -n -x stress/run.py%s --only elasticBox' % (' --short' if short else '')
-    drifts = []
+    drifts = {'paper': [], 'unique': []}
     for safety in safeties:
-        for contactSet in ('paper', 'unique'):
+        for contactSet in ('unique', 'paper', 'voronoi'):
             ids = elasticBoxScene(n, safety, contactSet=contactSet)
             L = 1.0
             E0 = kinetic() + elastic()
@@ -169,28 +169,31 @@ def elasticBox(rows, short):
             inside = all(abs(O.bodies[i].state.pos[a]) < L + 0.1 for i in ids for a in range(3))
             tag = 'elastic box, %d bodies, %s set, safety %g (dt %.3g, %d steps)' % (n, contactSet, safety, O.dt, nSteps)
             limit = 0.02 if safety <= 0.1 else 0.1
-            if contactSet == 'paper':
+            if contactSet in drifts:
                 rows.append((tag, 'max |E - E0| / E0', worst, limit, worst <= limit, cmd))
-                drifts.append((O.dt, worst))
-            else:
-                rows.append((tag, 'max gain (E - E0) / E0', gain, limit / 2, gain <= limit / 2, cmd))
+                drifts[contactSet].append((O.dt, worst))
+            else:  # the former count-once set, for comparison (not a default): its gain is recorded, not held
+                rows.append((tag, 'max gain (E - E0) / E0 (comparison)', gain, '', True, cmd))
             rows.append((tag, 'final (E - E0) / E0', (E1 - E0) / E0, '', True, cmd))
             rows.append((tag, 'all finite and inside the box', int(allFinite() and inside), 1, allFinite() and inside, cmd))
             rows.append((tag, 'deep overlaps', deepOverlaps(), 0, deepOverlaps() == 0, cmd))
             rows.append((tag, 'wall time per step [us]', 1e6 * (time.time() - t0) / nSteps, '', True, cmd))
-    # Order of the paper set's error in dt from the two smallest steps.
-    (dtA, eA), (dtB, eB) = drifts[-2], drifts[-1]
-    order = math.log(eA / eB) / math.log(dtA / dtB) if eA > 0 and eB > 0 else float('nan')
-    rows.append(('elastic box, %d bodies, paper set' % n, 'fitted order of max energy error in dt', order, '> 0.5', order > 0.5, cmd))
+    # Order of each continuous set's error in dt from the two smallest steps.
+    for contactSet, d in drifts.items():
+        (dtA, eA), (dtB, eB) = d[-2], d[-1]
+        order = math.log(eA / eB) / math.log(dtA / dtB) if eA > 0 and eB > 0 else float('nan')
+        rows.append(('elastic box, %d bodies, %s set' % (n, contactSet), 'fitted order of max energy error in dt', order, '> 0.5', order > 0.5, cmd))
 
 
 def elasticLong(rows, short):
-    """The elastic box for 10^6 steps (short: 8 bodies, 3e4 steps) with the paper's contact set at
-    three time steps, and the unique set at one: energy drift against dt over long runs. Writes the
-    energy histories (elastic_long.csv) and their plot (elastic_long.png) next to the table."""
+    """The elastic box for 10^6 steps (short: 8 bodies, 3e4 steps) with the default unique and the
+    paper's contact sets at three time steps (short: two), and the former Voronoi set at one for
+    comparison: energy drift against dt over long runs. Writes the energy histories
+    (elastic_long.csv) and their plot (elastic_long.png) next to the table."""
     n = 8 if short else 27
     nSteps = 30000 if short else 1000000
-    runs = [('paper', 0.2), ('paper', 0.1)] if short else [('paper', 0.2), ('paper', 0.1), ('paper', 0.05), ('unique', 0.1)]
+    safeties = (0.2, 0.1) if short else (0.2, 0.1, 0.05)
+    runs = [(cs, sf) for cs in ('unique', 'paper') for sf in safeties] + ([] if short else [('voronoi', 0.1)])
     cmd = 'build/bin/yade -j1 -n -x stress/run.py%s --only elasticLong' % (' --short' if short else '')
     histories, drifts = [], {}
     for contactSet, safety in runs:
@@ -207,17 +210,20 @@ def elasticLong(rows, short):
         inside = all(abs(O.bodies[i].state.pos[a]) < 1.1 for i in ids for a in range(3))
         tag = 'elastic box, %d bodies, %s set, safety %g (dt %.3g, %d steps)' % (n, contactSet, safety, O.dt, nSteps)
         limit = 0.02 if safety <= 0.1 else 0.1
-        rows.append((tag, 'max |E - E0| / E0', worst, limit, worst <= limit, cmd))
+        held = contactSet != 'voronoi'  # the former set is a comparison: recorded, not held
+        rows.append((tag, 'max |E - E0| / E0' + ('' if held else ' (comparison)'), worst, limit if held else '', worst <= limit or not held, cmd))
         rows.append((tag, 'final (E - E0) / E0', hist[-1][1], '', True, cmd))
-        rows.append((tag, 'all finite and inside the box', int(allFinite() and inside), 1, allFinite() and inside, cmd))
+        ok = allFinite() and inside
+        rows.append((tag, 'all finite and inside the box', int(ok), 1 if held else '', ok or not held, cmd))
         rows.append((tag, 'wall time per step [us]', 1e6 * (time.time() - t0) / nSteps, '', True, cmd))
         histories.append((contactSet, safety, O.dt, hist))
-        if contactSet == 'paper':
-            drifts[O.dt] = worst
-    dts = sorted(drifts)
-    if len(dts) >= 2 and drifts[dts[0]] > 0 and drifts[dts[1]] > 0:
-        order = math.log(drifts[dts[1]] / drifts[dts[0]]) / math.log(dts[1] / dts[0])
-        rows.append(('elastic box, %d bodies, paper set, %d steps' % (n, nSteps), 'fitted order of max energy error in dt', order, '> 0.5', order > 0.5, cmd))
+        if held:
+            drifts.setdefault(contactSet, {})[O.dt] = worst
+    for contactSet, d in drifts.items():
+        dts = sorted(d)
+        if len(dts) >= 2 and d[dts[0]] > 0 and d[dts[1]] > 0:
+            order = math.log(d[dts[1]] / d[dts[0]]) / math.log(dts[1] / dts[0])
+            rows.append(('elastic box, %d bodies, %s set, %d steps' % (n, contactSet, nSteps), 'fitted order of max energy error in dt', order, '> 0.5', order > 0.5, cmd))
     elasticLong.histories = histories
 
 
@@ -241,7 +247,7 @@ def writeElasticLong(out, short):
         return
     fig, ax = plt.subplots(figsize=(7, 4))
     for cs, safety, dt, h in hist:
-        ax.plot([t for t, _ in h], [e for _, e in h], label='%s set, dt %.3g' % (cs, dt), ls='-' if cs == 'paper' else '--')
+        ax.plot([t for t, _ in h], [e for _, e in h], label='%s set, dt %.3g' % (cs, dt), ls={'unique': '-', 'paper': ':'}.get(cs, '--'))
     ax.set_xlabel('time [s]')
     ax.set_ylabel('(E - E0) / E0')
     ax.set_yscale('symlog', linthresh=1e-4)

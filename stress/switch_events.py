@@ -3,7 +3,7 @@
 # by family (V vertex, E edge, F face; first letter body 1) and tagged "handover" when the same
 # body pair lost (or gained) a contact of about the same depth (within 10 %) in the same step.
 #
-#   build/bin/yade -j1 -n -x stress/switch_events.py [--steps=30000] [--set=unique|paper] [--offsets=on|off]
+#   build/bin/yade -j1 -n -x stress/switch_events.py [--steps=30000] [--set=unique|paper|voronoi] [--offsets=on|off]
 #
 # Prints the energy change and a table; --offsets sets Law2.offsetDeepBirths (default: off, as the
 # library's default).
@@ -24,9 +24,9 @@ for a in sys.argv[1:]:
         k, v = a[2:].split('=', 1)
         args[k] = v
     else:
-        raise SystemExit('switch_events.py: unknown argument %r (known: --steps=N, --set=unique|paper, --offsets=on|off)' % a)
-if args['offsets'] not in ('on', 'off') or args['set'] not in ('unique', 'paper'):
-    raise SystemExit('switch_events.py: --set must be unique or paper, --offsets on or off')
+        raise SystemExit('switch_events.py: unknown argument %r (known: --steps=N, --set=unique|paper|voronoi, --offsets=on|off)' % a)
+if args['offsets'] not in ('on', 'off') or args['set'] not in ('unique', 'paper', 'voronoi'):
+    raise SystemExit('switch_events.py: --set must be unique, paper or voronoi, --offsets on or off')
 offsets = args['offsets'] == 'on'
 
 stress.elasticBoxScene(27, 0.2)

@@ -51,10 +51,12 @@ class TestShortStress(unittest.TestCase):
     def test_elastic_energy(self):
         for r in self.find('elastic box', 'max |E - E0| / E0'):
             self.assertLess(r[2], 0.02 if 'safety 0.1' in r[0] else 0.1, r)
-        for r in self.find('unique set', 'max gain (E - E0) / E0'):
-            self.assertLess(r[2], 0.01 if 'safety 0.1' in r[0] else 0.05, r)
+        # The default set is held like the paper's (its potential is continuous since the
+        # inclusion-exclusion set replaced the Voronoi rules, whose rows are a comparison only).
+        self.assertEqual(len(self.find('unique set', 'max |E - E0| / E0')), 4)  # two dt in each scenario
         orders = self.find('elastic box', 'fitted order of max energy error in dt')
-        self.assertEqual(len(orders), 2)  # elasticBox and elasticLong, both of the paper set
+        self.assertEqual(len(orders), 4)  # elasticBox and elasticLong, of the unique and the paper set
+        self.assertEqual(len([r for r in orders if 'unique set' in r[0]]), 2)
         for r in orders:
             self.assertGreater(r[2], 0.5, r)
         for r in self.find('elastic box', 'deep overlaps'):
