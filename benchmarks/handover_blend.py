@@ -22,10 +22,11 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..', 'tests', 'python'))
 from benchlib import buildPile, window, stamp, write, pyplot, savefig, slope, runTimed, contacts
 from yade import spheropoly
-from yade.wrapper import Omega, FrictMat
-from yade.minieigenHP import Vector3, Quaternion
+from scenes import collisions
+from yade.wrapper import Omega
 
 O = Omega()
 
@@ -48,17 +49,7 @@ def setBlend(eta):
 
 def collide(k, dt, eta):
     """Relative energy error of collision k at time step dt."""
-    O.reset()
-    O.dt = dt
-    O.materials.append(FrictMat(density=1.0, frictionAngle=0))
-    a = spheropoly.tetra(edge=1.0, radius=0.1, center=(0, 0, 0))
-    b = spheropoly.cube(edge=0.6, radius=0.1, center=(1.2, 0.15 * k - 0.2, 0.1 * k))
-    a.state.ori = Quaternion(Vector3(1, k, 2).normalized(), 0.4 + k)
-    b.state.ori = Quaternion(Vector3(k, 1, -1).normalized(), 1.3 * k)
-    O.bodies.append([a, b])
-    a.state.vel, b.state.vel = Vector3(0.5, 0, 0), Vector3(-0.5, 0.05, 0)
-    a.state.angVel = Vector3(0.3, -0.2, 0.1)
-    O.engines = spheropoly.engines(gravity=(0, 0, 0), kn=1e3, verletDist=0.02)
+    a, b = collisions.tetraCube(k, dt)
     setBlend(eta)
 
     def kinetic():

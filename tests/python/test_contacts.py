@@ -4,6 +4,7 @@ import math
 import unittest
 
 from common import O, reset, tmpfile, spheropoly, utils, Vector3, Quaternion, plate, faceDown
+from scenes import collisions
 from yade.wrapper import (FrictMat, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator, Bo1_Sphere_Aabb,
                           Ig2_Sphere_Sphere_ScGeom, Ip2_FrictMat_FrictMat_FrictPhys, Law2_ScGeom_FrictPhys_CundallStrack,
                           SpheroPoly)
@@ -138,16 +139,7 @@ class TestConservation(unittest.TestCase):
     energy error small and shrinking at second order as dt halves."""
 
     def collide(self, k, dt):
-        reset(dt)
-        O.materials.append(FrictMat(density=1.0, frictionAngle=0))
-        a = spheropoly.tetra(edge=1.0, radius=0.1, center=(0, 0, 0))
-        b = spheropoly.cube(edge=0.6, radius=0.1, center=(1.2, 0.15 * k - 0.2, 0.1 * k))
-        a.state.ori = Quaternion(Vector3(1, k, 2).normalized(), 0.4 + k)
-        b.state.ori = Quaternion(Vector3(k, 1, -1).normalized(), 1.3 * k)
-        O.bodies.append([a, b])
-        a.state.vel, b.state.vel = Vector3(0.5, 0, 0), Vector3(-0.5, 0.05, 0)
-        a.state.angVel = Vector3(0.3, -0.2, 0.1)
-        O.engines = spheropoly.engines(gravity=(0, 0, 0), kn=1e3, verletDist=0.02)
+        a, b = collisions.tetraCube(k, dt)
         O.trackEnergy = True
 
         def state():
