@@ -273,6 +273,21 @@ class TestFunctors(SceneKept):
         ig = O.engines[2].geomDispatcher.functors[0]
         self.bad(ValueError, 'contactSet', setattr, ig, 'contactSet', 'Unique ')
         self.assertEqual(ig.contactSet, 'unique')
+        # The three names are accepted, each gives its own set (the former rules: 'voronoi').
+        for name in ('voronoi', 'paper', 'unique'):
+            ig2 = Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom(contactSet=name)
+            self.assertEqual((ig2.contactSet, ig2.paperSet), (name, name == 'paper'))
+
+    def test_handover_blend(self):
+        for cls in (Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom, Ig2_Sphere_SpheroPoly_SpheroPolyGeom, Ig2_Facet_SpheroPoly_SpheroPolyGeom):
+            for v in (-0.1, 1.0, 2.0, NAN, INF):
+                with self.subTest(cls=cls.__name__, value=v):
+                    self.bad(ValueError, 'handoverBlend', cls, handoverBlend=v)
+                    ig = cls(handoverBlend=0.1)
+                    self.bad(ValueError, 'handoverBlend', setattr, ig, 'handoverBlend', v)
+                    self.assertEqual(ig.handoverBlend, 0.1)  # the old value kept
+        ig = Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom(handoverBlend=0)
+        self.assertEqual(ig.handoverBlend, 0)
 
     def test_engine_arguments(self):
         for v in (-1.0, NAN, INF):
