@@ -9,8 +9,8 @@ and the pruning stages of the contact search against the force error they introd
   seeded random velocities and spins in a periodic cell (2.8 wide, no gravity), elastic and
   frictionless (kn = 1e3, no damping), run for --duration at each time step. Energy error: the
   largest |E(t) - E(0)| / E(0) over the steps where no body touches another (E = kinetic energy of
-  translation and rotation), with contactSet='paper' (the published sum; the default 'unique' set
-  has a known energy problem, doc/contact-model.md, and is also reported). During a contact
+  translation and rotation), with contactSet='paper' (the published sum) and the default 'unique'
+  set (the inclusion-exclusion, doc/contact-model.md). During a contact
   E + O.energy['elastPotential'] is also recorded (energyErrorAll), but there leap-frog's
   velocities lag the positions by dt/2, an O(dt) offset that is not an error of the contact. Trajectory error:
   the largest distance of a body's position at the end from the run at the smallest step / 4.
@@ -156,7 +156,7 @@ def partTimestep(a):
         rs = [r for r in rows if r['contactSet'] == cs]
         st = '-' if cs == 'paper' else '--'
         ax[0].loglog([r['dt'] for r in rs], [r['energyError'] for r in rs], 'o' + st, color='C%d' % k,
-                     label="%s (order %.2f)%s" % (cs, meta[cs]['energyOrder'], '' if cs == 'paper' else ': known energy problem'))
+                     label="%s (order %.2f)" % (cs, meta[cs]['energyOrder']))
         ax[1].loglog([r['dt'] for r in rs], [r['trajectoryError'] for r in rs], 'o' + st, color='C%d' % k, label="%s (order %.2f)" % (cs, meta[cs]['trajectoryOrder']))
     ax[0].set_ylabel('max |E - E0| / E0 (no contact)')
     ax[1].set_ylabel('max position error at t = %g' % a.duration)

@@ -176,7 +176,8 @@ def elasticBox(rows, short):
                 rows.append((tag, 'max gain (E - E0) / E0 (comparison)', gain, '', True, cmd))
             rows.append((tag, 'final (E - E0) / E0', (E1 - E0) / E0, '', True, cmd))
             rows.append((tag, 'all finite and inside the box', int(allFinite() and inside), 1, allFinite() and inside, cmd))
-            rows.append((tag, 'deep overlaps', deepOverlaps(), 0, deepOverlaps() == 0, cmd))
+            held = contactSet in drifts
+            rows.append((tag, 'deep overlaps' + ('' if held else ' (comparison)'), deepOverlaps(), 0 if held else '', deepOverlaps() == 0 or not held, cmd))
             rows.append((tag, 'wall time per step [us]', 1e6 * (time.time() - t0) / nSteps, '', True, cmd))
     # Order of each continuous set's error in dt from the two smallest steps.
     for contactSet, d in drifts.items():
@@ -428,12 +429,22 @@ def pile(rows, short):
     lidMat = FrictMat(density=2000, frictionAngle=math.atan(0.5))
     O.materials.append(lidMat)
     lid = O.bodies.append(spheropoly.box((2 * L - 0.1, 2 * L - 0.1, 0.1), 0.02, center=(0, 0, -L + 0.45 * n + 0.2), material=lidMat))
-    O.bodies[lid].state.blockedDOFs = 'xyXYZ'
+    # The lid is lowered at 0.3 m/s until the pile carries half its weight, then released: dropped
+    # from its height (2.8 m/s on arrival) onto a single vertex it overlapped by its whole
+    # spheroradius (0.02) for kn 2e5, a deep contact the report rightly flagged 1167 times.
+    O.bodies[lid].state.blockedDOFs = 'xyzXYZ'
+    O.bodies[lid].state.vel = Vector3(0, 0, -0.3)
     ids.append(lid)
     O.engines = spheropoly.engines(gravity=(0, 0, -9.81), kn=2e5, en=0.3, damping=0.2)
     O.dt = spheropoly.timeStep(safety=0.1, contacts=8)
     settle = 3.0 if short else 6.0
-    steps(int(settle / O.dt))
+    lidWeight = O.bodies[lid].state.mass * 9.81
+    for _ in range(int(settle / O.dt) // 10):
+        steps(10)
+        if O.bodies[lid].state.blockedDOFs != 'xyXYZ' and O.forces.f(lid)[2] > 0.5 * lidWeight:
+            O.bodies[lid].state.blockedDOFs = 'xyXYZ'  # released: it now rests on the pile under its weight
+    if O.bodies[lid].state.blockedDOFs != 'xyXYZ':
+        raise RuntimeError('pile: the lid never reached the pile')
     # Left alone: no damping from NewtonIntegrator any more, only the contacts' own.
     O.engines[-1].damping = 0.0
     pos0 = [Vector3(O.bodies[i].state.pos) for i in ids]

@@ -806,11 +806,14 @@ private:
 		for (std::size_t t = start; t < out.size(); ++t)
 			m.emplace_back(out[t].key.packed(), int(t));
 		std::sort(m.begin(), m.end());
-		auto& order = cc->exclusionOrder;
-		order.resize(n);
-		std::iota(order.begin(), order.end(), start);
+		// The terms by level (0 vertex-vertex, 1 vertex-edge, 2 edge-edge and vertex-face), in
+		// their order within each level.
 		const auto level = [&](std::size_t t) { return dimension(out[t].key.a) + dimension(out[t].key.b); };
-		std::stable_sort(order.begin(), order.end(), [&](std::size_t p, std::size_t q) { return level(p) < level(q); });
+		auto&      order = cc->exclusionOrder;
+		order.clear();
+		for (int l = 0; l <= 2; ++l)
+			for (std::size_t t = start; t < out.size(); ++t)
+				if (level(t) == l) order.push_back(t);
 		auto& x  = cc->exclusionExcess;
 		auto& dD = cc->exclusionByDepth; // dX/dD
 		auto& dS = cc->exclusionByBoundary; // dX/dS
