@@ -295,9 +295,9 @@ TEST(Contacts, CandidateCacheChangesNothing)
 	EXPECT_GT(cache.reuse, 5 * cache.refresh); // and the candidates were mostly reused
 }
 
-// Large candidate lists are paired by a sort-and-sweep (FeatureContactFinder::sweepPairs) instead
-// of nested loops. Two rough plates (a face with 300 asperities each: free edges, and 100 small
-// tetrahedra for the vertex-face and edge-edge families) pressed into each other: the contacts
+// Large candidate lists are paired through a grid (FeatureContactFinder::forPairs, BoxPairGrid)
+// instead of nested loops (the name is from the sort-and-sweep the grid replaced). Two rough
+// plates (a face with 300 asperities each: free edges, and 100 small tetrahedra for the vertex-face and edge-edge families) pressed into each other: the contacts
 // equal, bit for bit and in order, those of the finder that tests every feature pair.
 TEST(Contacts, SweepMatchesEveryPair)
 {
@@ -332,7 +332,7 @@ TEST(Contacts, SweepMatchesEveryPair)
 		const V3   t(0.5 * u(rng), 0.5 * u(rng), 0.3 + 0.05 * u(rng));
 		for (ContactSet set : { ContactSet::Unique, ContactSet::Paper }) {
 			CandidateCache<double> all;
-			all.margin = std::numeric_limits<double>::infinity(); // no culling, no sweep: every pair
+			all.margin = std::numeric_limits<double>::infinity(); // no culling, no grid: every pair
 			std::vector<FeatureContact<double>> swept, every;
 			FeatureContactFinder<double>(A, B, R, t, set).find(swept);
 			FeatureContactFinder<double>(A, B, R, t, set, &all).find(every);

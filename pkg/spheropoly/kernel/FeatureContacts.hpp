@@ -30,6 +30,7 @@
 //    exactly parallel switch from one crossing term to the two overlap-end terms.
 #pragma once
 
+#include "BoxPairs.hpp"
 #include "DistPointPolygon.hpp"
 #include "DistPointSegment.hpp"
 #include "DistSegmentSegment.hpp"
@@ -39,7 +40,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -90,8 +90,9 @@ struct ContactTolerances {
 	// times the length scale of the pair: covers the rounding of the projections, so that a pair
 	// or feature that could hold a contact (distance < R_A + R_B) is never rejected.
 	static constexpr double cullSlack = 1e-9;
-	// Candidate lists whose product of sizes reaches this are paired by a sweep, not by nested loops.
-	static constexpr std::size_t sweepPairs = 4096;
+	// Candidate lists whose product of sizes reaches this are paired through a grid (BoxPairGrid),
+	// not by nested loops.
+	static constexpr std::size_t gridPairs = 4096;
 	// Bodies with more faces than this do not offer their face normals as separating axes.
 	static constexpr int axisFaces = 32;
 };
@@ -125,9 +126,7 @@ template <class Real> struct CandidateCache {
 	std::vector<Eigen::Matrix<Real, 3, 1>> vB, faceCentresB, faceNormalsB; // faces: of B's candidate faces
 	std::vector<Real>                      projA, projB;
 	std::vector<FeatureBox<Real>>          edgeBoxesA, edgeBoxesB, faceBoxesA, faceBoxesB; // of the candidate edges and faces
-	// Sweep of large candidate sets (FeatureContactFinder::sweepPairs): orders, active lists, pairs.
-	std::vector<int>                 sweepOrderO, sweepOrderI, sweepActiveO, sweepActiveI;
-	std::vector<std::pair<int, int>> sweepPairs;
+	BoxPairGrid<Real>                pairGrid; // pairing of large candidate sets (FeatureContactFinder::forPairs)
 	std::vector<int>                 freeEdgeList, freeVertexList; // of the vertex / free-edge family
 	Eigen::Matrix<Real, 3, 1>              axis     = Eigen::Matrix<Real, 3, 1>::Zero();
 	bool                                   touching = false; // the last call found contacts: the axis search is skipped
@@ -487,42 +486,23 @@ private:
 		pushVertexTerm(vs, x, r.closest, FeatureId::pack(FeatureType::Vertex, v), faceSide, Vec3(-towardsVert), out);
 	}
 
-	// The two axes along which the candidate vertices of both bodies spread most (A's frame):
-	// the sweep runs along the first and also compares intervals along the second.
-	std::pair<int, int> sweepAxes() const
-	{
-		Vec3 lo = Vec3::Constant(std::numeric_limits<Real>::infinity()), hi = -lo;
-		for (int v : aVertices) {
-			lo = lo.cwiseMin(a.vertices[v]);
-			hi = hi.cwiseMax(a.vertices[v]);
-		}
-		for (int v : bVertices) {
-			lo = lo.cwiseMin(vB[v]);
-			hi = hi.cwiseMax(vB[v]);
-		}
-		const Vec3 span = hi - lo;
-		int        first = 0;
-		span.maxCoeff(&first);
-		const int second = span[(first + 1) % 3] >= span[(first + 2) % 3] ? (first + 1) % 3 : (first + 2) % 3;
-		return { first, second };
-	}
 	// visit(o, i) for the pairs of feature ids of an outer and an inner list that can be within
 	// reach, in the order of the nested loop "for o: for i": every pair of small lists; for large
-	// lists (product >= ContactTolerances::sweepPairs) only the pairs whose intervals lo(id, axis)
-	// .. hi(id, axis) a sweep finds within reach on both sweep axes: a superset of the pairs that
-	// pass the per-pair box tests, so the contacts are the same, and the cost follows the features
-	// near the contact. No sweep without culling (infinite reach).
+	// lists (product >= ContactTolerances::gridPairs) only the pairs whose boxes lo(id, axis) ..
+	// hi(id, axis) a grid finds within reach on every axis (BoxPairGrid): a superset of the pairs
+	// that pass the per-pair box and distance tests, so the contacts are the same, and the cost
+	// follows the features near each other. No grid without culling (infinite reach).
 	template <class LoO, class HiO, class LoI, class HiI, class Visit>
 	void forPairs(const std::vector<int>& outer, LoO loO, HiO hiO, const std::vector<int>& inner, LoI loI, HiI hiI, Visit visit) const
 	{
-		if (std::isinf(double(pairReach)) || outer.size() * inner.size() < ContactTolerances::sweepPairs) {
+		if (std::isinf(double(pairReach)) || outer.size() * inner.size() < ContactTolerances::gridPairs) {
 			for (int o : outer)
 				for (int i : inner)
 					visit(o, i);
 			return;
 		}
 		const Real pad = (pairReach + cullSlack) * Real(1 + 1e-9) + cullSlack; // a little wider than the per-pair tests
-		sweepPairs(
+		const auto& pairs = cc->pairGrid.pairs(
 		        int(outer.size()),
 		        [&](int k, int d) { return loO(outer[k], d); },
 		        [&](int k, int d) { return hiO(outer[k], d); },
@@ -530,58 +510,8 @@ private:
 		        [&](int k, int d) { return loI(inner[k], d); },
 		        [&](int k, int d) { return hiI(inner[k], d); },
 		        pad);
-		for (const auto& p : cc->sweepPairs)
+		for (const auto& p : pairs)
 			visit(outer[p.first], inner[p.second]);
-	}
-	// Pairs (o, i) of positions in an outer and an inner list whose intervals lo(k, axis) ..
-	// hi(k, axis) are at most `pad` apart along both sweep axes, sorted as the nested loop
-	// "for o: for i" visits them; into cc->sweepPairs. Sort and sweep along the first axis:
-	// O((n + m) log(n + m) + active lists + pairs).
-	template <class LoO, class HiO, class LoI, class HiI> void sweepPairs(int nO, LoO loO, HiO hiO, int nI, LoI loI, HiI hiI, Real pad) const
-	{
-		const auto ax = sweepAxes();
-		const int  x = ax.first, y = ax.second;
-		auto&      oo = cc->sweepOrderO;
-		auto&      oi = cc->sweepOrderI;
-		auto&      ao = cc->sweepActiveO;
-		auto&      ai = cc->sweepActiveI;
-		auto&      pr = cc->sweepPairs;
-		oo.resize(nO);
-		oi.resize(nI);
-		std::iota(oo.begin(), oo.end(), 0);
-		std::iota(oi.begin(), oi.end(), 0);
-		std::sort(oo.begin(), oo.end(), [&](int p, int q) { return loO(p, x) < loO(q, x); });
-		std::sort(oi.begin(), oi.end(), [&](int p, int q) { return loI(p, x) < loI(q, x); });
-		ao.clear();
-		ai.clear();
-		pr.clear();
-		std::size_t io = 0, ii = 0;
-		while (io < oo.size() || ii < oi.size()) {
-			if (ii == oi.size() || (io < oo.size() && loO(oo[io], x) <= loI(oi[ii], x))) {
-				const int   o  = oo[io++];
-				const Real  lo = loO(o, x);
-				std::size_t k  = 0;
-				for (int i : ai) // inner intervals that started before: keep those still within reach
-					if (hiI(i, x) + pad >= lo) {
-						ai[k++] = i;
-						if (hiI(i, y) + pad >= loO(o, y) && hiO(o, y) + pad >= loI(i, y)) pr.emplace_back(o, i);
-					}
-				ai.resize(k);
-				ao.push_back(o);
-			} else {
-				const int   i  = oi[ii++];
-				const Real  lo = loI(i, x);
-				std::size_t k  = 0;
-				for (int o : ao)
-					if (hiO(o, x) + pad >= lo) {
-						ao[k++] = o;
-						if (hiI(i, y) + pad >= loO(o, y) && hiO(o, y) + pad >= loI(i, y)) pr.emplace_back(o, i);
-					}
-				ao.resize(k);
-				ai.push_back(i);
-			}
-		}
-		std::sort(pr.begin(), pr.end());
 	}
 
 	// Edge ea of A against edge eb of B.

@@ -1,0 +1,196 @@
+// BoxPairs.hpp -- the pairs of boxes of two lists that come within a padding of each other, found
+// through a uniform grid instead of by testing every pair.
+//
+// Boxes are given by callbacks lo(k, d), hi(k, d) (position k in a list, axis d); a point is a box
+// of zero size. A pair (o, i) of an outer and an inner box is kept when on every axis d
+//     hiI(i, d) + pad >= loO(o, d)   and   hiO(o, d) + pad >= loI(i, d),
+// evaluated in exactly these floating-point operations, so the result is the set that a nested
+// loop with the same test keeps, in the same order ("for o: for i").
+//
+// How: each inner box, widened by the pad on its upper side, is filed into the cells of a uniform
+// grid it overlaps; each outer box, widened the same way, visits the cells it overlaps and tests
+// the inner boxes filed there. Cell indices are a monotone function of the coordinate, clamped to
+// the grid, so two widened intervals that overlap always share a cell on every axis: no pair is
+// missed, whatever the cell size. The cells are as large as the mean widened box (no smaller than
+// the outer or the inner boxes' mean), and never more than about two per inner box. The grid covers
+// the overlap of the two lists' widened bounding boxes; boxes outside it (no partner possible,
+// by the same comparisons) are skipped. Cost: O(nO + nI + cells + visited boxes + pairs), so for
+// boxes of bounded size the pairs found, not nO * nI, set it.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace spheropoly {
+
+template <class Real> class BoxPairGrid {
+public:
+	using Vec3 = Eigen::Matrix<Real, 3, 1>;
+
+	// The kept pairs (o, i) of positions, sorted by o then i; valid until the next call.
+	template <class LoO, class HiO, class LoI, class HiI>
+	const std::vector<std::pair<int, int>>& pairs(int nO, LoO loO, HiO hiO, int nI, LoI loI, HiI hiI, Real pad)
+	{
+		pairs_.clear();
+		if (nO <= 0 || nI <= 0) return pairs_;
+		widened(nO, loO, hiO, pad, oLo_, oHi_);
+		widened(nI, loI, hiI, pad, iLo_, iHi_);
+		layout(nO, nI);
+		file(nI);
+		visit(nO);
+		return pairs_;
+	}
+	// Of the last call: how many cells the grid had, and how many inner boxes the outer ones looked at.
+	long cells() const { return long(cellStart_.size()) - 1; }
+	long looked() const { return looked_; }
+
+private:
+	std::vector<Vec3>                oLo_, oHi_, iLo_, iHi_; // boxes, the upper side widened by the pad
+	Vec3                             origin_, invH_;         // of the grid: cell of x on axis d = (x - origin) * invH
+	int                              n_[3] = { 1, 1, 1 };    // cells per axis
+	Vec3                             oMin_, oMax_, iMin_, iMax_; // lowest lower and highest (widened) upper sides of each list
+	std::vector<int>                 cellStart_, cellItems_, stamp_, found_;
+	std::vector<std::pair<int, int>> pairs_;
+	long                             looked_ = 0;
+
+	template <class Lo, class Hi> static void widened(int n, Lo lo, Hi hi, Real pad, std::vector<Vec3>& l, std::vector<Vec3>& h)
+	{
+		l.resize(n);
+		h.resize(n);
+		for (int k = 0; k < n; ++k)
+			for (int d = 0; d < 3; ++d) {
+				l[k][d] = lo(k, d);
+				h[k][d] = hi(k, d) + pad;
+			}
+	}
+	// Can the box (l, h) of one list pair with any box of the other, whose lowest lower sides
+	// are lo and highest (widened) upper sides hi? The comparisons of the pair test against the
+	// extremes: a box that fails has no partner.
+	static bool reaches(const Vec3& l, const Vec3& h, const Vec3& lo, const Vec3& hi)
+	{
+		for (int d = 0; d < 3; ++d)
+			if (!(h[d] >= lo[d] && hi[d] >= l[d])) return false;
+		return true;
+	}
+	// The region, the cell size and the cell counts.
+	void layout(int nO, int nI)
+	{
+		const Real inf = std::numeric_limits<Real>::infinity();
+		oMin_ = iMin_ = Vec3::Constant(inf);
+		oMax_ = iMax_ = Vec3::Constant(-inf);
+		Vec3 oSum = Vec3::Zero(), iSum = Vec3::Zero();
+		for (int k = 0; k < nO; ++k) {
+			oMin_ = oMin_.cwiseMin(oLo_[k]);
+			oMax_ = oMax_.cwiseMax(oHi_[k]);
+			oSum += oHi_[k] - oLo_[k];
+		}
+		for (int k = 0; k < nI; ++k) {
+			iMin_ = iMin_.cwiseMin(iLo_[k]);
+			iMax_ = iMax_.cwiseMax(iHi_[k]);
+			iSum += iHi_[k] - iLo_[k];
+		}
+		const Vec3 domLo = oMin_.cwiseMax(iMin_), domHi = oMax_.cwiseMin(iMax_);
+		const Vec3 h0 = (oSum / Real(nO)).cwiseMax(iSum / Real(nI));
+		// Cells per axis for a cell size h0 * s, at most about 2 nI + 8 cells in all.
+		const double maxCells = 2.0 * nI + 8;
+		double       count[3], total = 1;
+		for (int d = 0; d < 3; ++d) {
+			// (disjoint lists, span < 0: one cell; the boxes' own tests in file() and visit() reject them)
+			const double span = domLo[d] <= domHi[d] ? double(domHi[d] - domLo[d]) : 0.0, h = double(h0[d]);
+			count[d]          = h > 0 ? std::min(std::ceil(span / h), maxCells) : maxCells;
+			count[d]          = std::max(1.0, span > 0 ? count[d] : 1.0);
+			total *= count[d];
+		}
+		if (total > maxCells) { // coarser cells, the same factor on every axis of more than one cell
+			for (int pass = 0; pass < 3 && total > maxCells; ++pass) {
+				int many = 0;
+				for (double c : count)
+					many += c > 1;
+				const double f = std::pow(total / maxCells, 1.0 / std::max(1, many));
+				total          = 1;
+				for (double& c : count) {
+					c = std::max(1.0, std::floor(c / f));
+					total *= c;
+				}
+			}
+		}
+		for (int d = 0; d < 3; ++d) {
+			n_[d]          = int(count[d]);
+			const Real span = domHi[d] - domLo[d];
+			origin_[d]      = domLo[d];
+			invH_[d]        = span > 0 && n_[d] > 1 ? Real(n_[d]) / span : Real(0);
+		}
+	}
+	// Cell of coordinate x along d: monotone non-decreasing in x, clamped to the grid.
+	int cell(Real x, int d) const
+	{
+		const double t = double((x - origin_[d]) * invH_[d]);
+		if (!(t > 0)) return 0;
+		return t >= n_[d] ? n_[d] - 1 : int(t);
+	}
+	// Inner boxes into the cells they overlap (counting sort: cellStart_, cellItems_).
+	void file(int nI)
+	{
+		const int nc = n_[0] * n_[1] * n_[2];
+		cellStart_.assign(nc + 1, 0);
+		for (int pass = 0; pass < 2; ++pass) {
+			for (int k = 0; k < nI; ++k) {
+				if (!reaches(iLo_[k], iHi_[k], oMin_, oMax_)) continue;
+				const int x0 = cell(iLo_[k][0], 0), x1 = cell(iHi_[k][0], 0), y0 = cell(iLo_[k][1], 1), y1 = cell(iHi_[k][1], 1), z0 = cell(iLo_[k][2], 2),
+				          z1 = cell(iHi_[k][2], 2);
+				for (int z = z0; z <= z1; ++z)
+					for (int y = y0; y <= y1; ++y)
+						for (int x = x0; x <= x1; ++x) {
+							const int c = (z * n_[1] + y) * n_[0] + x;
+							if (pass == 0) ++cellStart_[c + 1];
+							else
+								cellItems_[cellStart_[c]++] = k;
+						}
+			}
+			if (pass == 0) {
+				for (int c = 0; c < nc; ++c)
+					cellStart_[c + 1] += cellStart_[c];
+				cellItems_.resize(cellStart_[nc]);
+			} else { // the fill advanced each start to the next cell's: shift back
+				for (int c = nc; c > 0; --c)
+					cellStart_[c] = cellStart_[c - 1];
+				cellStart_[0] = 0;
+			}
+		}
+	}
+	// Each outer box against the inner boxes of its cells, in the order of the nested loop.
+	void visit(int nO)
+	{
+		stamp_.assign(iLo_.size(), -1);
+		looked_ = 0;
+		for (int o = 0; o < nO; ++o) {
+			const Vec3 &l = oLo_[o], &h = oHi_[o];
+			if (!reaches(l, h, iMin_, iMax_)) continue;
+			found_.clear();
+			const int x0 = cell(l[0], 0), x1 = cell(h[0], 0), y0 = cell(l[1], 1), y1 = cell(h[1], 1), z0 = cell(l[2], 2), z1 = cell(h[2], 2);
+			for (int z = z0; z <= z1; ++z)
+				for (int y = y0; y <= y1; ++y)
+					for (int x = x0; x <= x1; ++x) {
+						const int c = (z * n_[1] + y) * n_[0] + x;
+						for (int j = cellStart_[c]; j < cellStart_[c + 1]; ++j) {
+							const int i = cellItems_[j];
+							if (stamp_[i] == o) continue; // already seen in another cell
+							stamp_[i] = o;
+							++looked_;
+							const Vec3 &li = iLo_[i], &hi = iHi_[i];
+							if (hi[0] >= l[0] && h[0] >= li[0] && hi[1] >= l[1] && h[1] >= li[1] && hi[2] >= l[2] && h[2] >= li[2]) found_.push_back(i);
+						}
+					}
+			std::sort(found_.begin(), found_.end());
+			for (int i : found_)
+				pairs_.emplace_back(o, i);
+		}
+	}
+};
+
+} // namespace spheropoly
