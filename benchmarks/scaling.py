@@ -3,6 +3,7 @@
 against two OpenMP threads, in one run.
 
     build/bin/yade -j1 -n -x benchmarks/scaling.py [--bodies=100,300,1000,3000] [--asperities=50,100,200,400]
+                   [--feature-steps=60] [--feature-reps=3]
                    [--threads=1,2] [--parts=bodies,features,threads] [--out=benchmarks/results]
 
 * bodies: the cube pile of benchmarks/peers/cubes.py (benchmarks/benchlib.py) at fixed density
@@ -10,7 +11,8 @@ against two OpenMP threads, in one run.
   over --window; time per step, per body and per feature contact.
 * features: a rough block on a rough base (spheropoly.experiments.roughblock.RoughBlock, the
   paper's plates: asperity edges on a square face; the base has the same asperity density over a
-  longer face), settled under its load and pulled at --speed; timed over --feature-steps. The
+  longer face), settled under its load and pulled at --speed; timed over --feature-reps
+  consecutive windows of --feature-steps, the median window reported. The
   cost must follow the touching feature contacts (sum of nContacts), not the product of the two
   bodies' feature counts: the fitted log-log slopes of time per step against each are reported.
 * threads: the 320-cube pile timed in child processes `yade -jN` (this script with
@@ -41,6 +43,7 @@ def args():
     ap.add_argument('--window', default='2000:2200')
     ap.add_argument('--asperities', default='50,100,200,400')
     ap.add_argument('--feature-steps', type=int, default=60)
+    ap.add_argument('--feature-reps', type=int, default=3, help='consecutive windows of --feature-steps; the median window is reported')
     ap.add_argument('--feature-settle', type=float, default=0.03, help='time under the load before the timed steps (the block touches after about 0.01)')
     ap.add_argument('--speed', type=float, default=0.5, help='spring-tip speed of the rough block')
     ap.add_argument('--threads', default='1,2')
@@ -55,8 +58,8 @@ def args():
     a.ns = intList(a.bodies, '--bodies', minimum=NZ)
     a.asp = intList(a.asperities, '--asperities', minimum=1)
     a.nthreads = intList(a.threads, '--threads')
-    if a.feature_steps < 1 or not a.feature_settle > 0:
-        raise ValueError('--feature-steps must be >= 1 and --feature-settle > 0 (got %d, %r)' % (a.feature_steps, a.feature_settle))
+    if a.feature_steps < 1 or a.feature_reps < 1 or not a.feature_settle > 0:
+        raise ValueError('--feature-steps and --feature-reps must be >= 1 and --feature-settle > 0 (got %d, %d, %r)' % (a.feature_steps, a.feature_reps, a.feature_settle))
     return a
 
 
@@ -127,7 +130,9 @@ def partFeatures(a):
             i = O.interactions[rb.baseId, rb.blockId] if O.interactions.has(rb.baseId, rb.blockId) else None
             return i.geom.nContacts if i is not None and i.isReal else 0
 
-        r = timeWindow(O.iter, O.iter + a.feature_steps, count=touching)
+        windows = [timeWindow(O.iter, O.iter + a.feature_steps, count=touching) for k in range(a.feature_reps)]
+        r = sorted(windows, key=lambda w: w['secondsPerStep'])[len(windows) // 2]  # the median window (a shared machine's load comes in bursts)
+        r['secondsPerStepWindows'] = ' '.join('%.4g' % w['secondsPerStep'] for w in windows)
         r.update(asperities=n, baseAsperities=rb.nBase, blockFeatures=features(block), baseFeatures=features(base))
         r['featureProduct'] = r['blockFeatures'] * r['baseFeatures']
         r['secondsPerContactStep'] = r['secondsPerStep'] / max(r['contacts'], 1)
@@ -143,7 +148,7 @@ def partFeatures(a):
     print('fitted log-log slopes of time per step: %.2f against touching contacts, %.2f against the product of feature counts, '
           '%.2f against their sum' % (sC, sP, sF))
     keys = ['asperities', 'baseAsperities', 'blockFeatures', 'baseFeatures', 'featureProduct', 'steps', 'secondsPerStep', 'contacts', 'secondsPerContactStep',
-            'cacheMinFeatures', 'candidateMargin', 'cpuPercent']
+            'cacheMinFeatures', 'candidateMargin', 'cpuPercent', 'secondsPerStepWindows']
     stem = write(a.out, 'scaling_features_%s' % stamp(), rows, keys, slopeVsContacts=sC, slopeVsFeatureProduct=sP, slopeVsFeatureSum=sF, speed=a.speed)
     plt = pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(8, 3.4))

@@ -54,7 +54,7 @@ private:
 	Vec3                             origin_, invH_;         // of the grid: cell of x on axis d = (x - origin) * invH
 	int                              n_[3] = { 1, 1, 1 };    // cells per axis
 	Vec3                             oMin_, oMax_, iMin_, iMax_; // lowest lower and highest (widened) upper sides of each list
-	std::vector<int>                 cellStart_, cellItems_, stamp_, found_;
+	std::vector<int>                 cellStart_, cellItems_, stamp_, found_, ranges_; // ranges_: cells of each inner box (range())
 	std::vector<std::pair<int, int>> pairs_;
 	long                             looked_ = 0;
 
@@ -130,66 +130,81 @@ private:
 	int cell(Real x, int d) const
 	{
 		const double t = double((x - origin_[d]) * invH_[d]);
-		if (!(t > 0)) return 0;
-		return t >= n_[d] ? n_[d] - 1 : int(t);
+		return int(std::min(std::max(0.0, t), double(n_[d] - 1))); // max(0, NaN) is 0
+	}
+	// Cells of box (l, h): first and last index along each axis.
+	void range(const Vec3& l, const Vec3& h, int r[6]) const
+	{
+		for (int d = 0; d < 3; ++d) {
+			r[2 * d]     = cell(l[d], d);
+			r[2 * d + 1] = cell(h[d], d);
+		}
 	}
 	// Inner boxes into the cells they overlap (counting sort: cellStart_, cellItems_).
 	void file(int nI)
 	{
-		const int nc = n_[0] * n_[1] * n_[2];
-		cellStart_.assign(nc + 1, 0);
-		for (int pass = 0; pass < 2; ++pass) {
-			for (int k = 0; k < nI; ++k) {
-				if (!reaches(iLo_[k], iHi_[k], oMin_, oMax_)) continue;
-				const int x0 = cell(iLo_[k][0], 0), x1 = cell(iHi_[k][0], 0), y0 = cell(iLo_[k][1], 1), y1 = cell(iHi_[k][1], 1), z0 = cell(iLo_[k][2], 2),
-				          z1 = cell(iHi_[k][2], 2);
-				for (int z = z0; z <= z1; ++z)
-					for (int y = y0; y <= y1; ++y)
-						for (int x = x0; x <= x1; ++x) {
-							const int c = (z * n_[1] + y) * n_[0] + x;
-							if (pass == 0) ++cellStart_[c + 1];
-							else
-								cellItems_[cellStart_[c]++] = k;
-						}
+		const int nc = n_[0] * n_[1] * n_[2], nx = n_[0], ny = n_[1];
+		cellStart_.assign(nc + 2, 0);
+		ranges_.resize(6 * std::size_t(nI));
+		int* count = cellStart_.data() + 2; // count[c] at c + 2: after the prefix sum, cellStart_[c + 1] is where cell c's fill starts
+		for (int k = 0; k < nI; ++k) {
+			int* r = &ranges_[6 * std::size_t(k)];
+			if (!reaches(iLo_[k], iHi_[k], oMin_, oMax_)) {
+				r[0] = 1; // empty range: x0 > x1
+				r[1] = 0;
+				continue;
 			}
-			if (pass == 0) {
-				for (int c = 0; c < nc; ++c)
-					cellStart_[c + 1] += cellStart_[c];
-				cellItems_.resize(cellStart_[nc]);
-			} else { // the fill advanced each start to the next cell's: shift back
-				for (int c = nc; c > 0; --c)
-					cellStart_[c] = cellStart_[c - 1];
-				cellStart_[0] = 0;
-			}
+			range(iLo_[k], iHi_[k], r);
+			for (int z = r[4]; z <= r[5]; ++z)
+				for (int y = r[2]; y <= r[3]; ++y)
+					for (int x = r[0]; x <= r[1]; ++x)
+						++count[(z * ny + y) * nx + x];
 		}
+		for (int c = 0; c < nc; ++c)
+			cellStart_[c + 2] += cellStart_[c + 1];
+		cellItems_.resize(cellStart_[nc + 1]);
+		int* fill = cellStart_.data() + 1; // advances each cell's start to the next one's: then cellStart_[c] .. cellStart_[c + 1] is cell c
+		for (int k = 0; k < nI; ++k) {
+			const int* r = &ranges_[6 * std::size_t(k)];
+			for (int z = r[4]; z <= r[5]; ++z)
+				for (int y = r[2]; y <= r[3]; ++y)
+					for (int x = r[0]; x <= r[1]; ++x)
+						cellItems_[fill[(z * ny + y) * nx + x]++] = k;
+		}
+		cellStart_.pop_back();
 	}
 	// Each outer box against the inner boxes of its cells, in the order of the nested loop.
 	void visit(int nO)
 	{
 		stamp_.assign(iLo_.size(), -1);
-		looked_ = 0;
+		long       looked = 0;
+		const int  nx = n_[0], ny = n_[1];
+		const int* start = cellStart_.data();
+		const int* items = cellItems_.data();
+		int*       stamp = stamp_.data();
 		for (int o = 0; o < nO; ++o) {
 			const Vec3 &l = oLo_[o], &h = oHi_[o];
 			if (!reaches(l, h, iMin_, iMax_)) continue;
 			found_.clear();
-			const int x0 = cell(l[0], 0), x1 = cell(h[0], 0), y0 = cell(l[1], 1), y1 = cell(h[1], 1), z0 = cell(l[2], 2), z1 = cell(h[2], 2);
-			for (int z = z0; z <= z1; ++z)
-				for (int y = y0; y <= y1; ++y)
-					for (int x = x0; x <= x1; ++x) {
-						const int c = (z * n_[1] + y) * n_[0] + x;
-						for (int j = cellStart_[c]; j < cellStart_[c + 1]; ++j) {
-							const int i = cellItems_[j];
-							if (stamp_[i] == o) continue; // already seen in another cell
-							stamp_[i] = o;
-							++looked_;
-							const Vec3 &li = iLo_[i], &hi = iHi_[i];
-							if (hi[0] >= l[0] && h[0] >= li[0] && hi[1] >= l[1] && h[1] >= li[1] && hi[2] >= l[2] && h[2] >= li[2]) found_.push_back(i);
-						}
+			int r[6];
+			range(l, h, r);
+			for (int z = r[4]; z <= r[5]; ++z)
+				for (int y = r[2]; y <= r[3]; ++y) {
+					const int row = (z * ny + y) * nx;
+					for (int j = start[row + r[0]], end = start[row + r[1] + 1]; j < end; ++j) { // the row's cells are contiguous
+						const int i = items[j];
+						if (stamp[i] == o) continue; // already seen in another cell
+						stamp[i] = o;
+						++looked;
+						const Vec3 &li = iLo_[i], &hi = iHi_[i];
+						if (hi[0] >= l[0] && h[0] >= li[0] && hi[1] >= l[1] && h[1] >= li[1] && hi[2] >= l[2] && h[2] >= li[2]) found_.push_back(i);
 					}
+				}
 			std::sort(found_.begin(), found_.end());
 			for (int i : found_)
 				pairs_.emplace_back(o, i);
 		}
+		looked_ = looked;
 	}
 };
 
