@@ -135,21 +135,25 @@ def partFeatures(a):
         r['secondsPerStepWindows'] = ' '.join('%.4g' % w['secondsPerStep'] for w in windows)
         r.update(asperities=n, baseAsperities=rb.nBase, blockFeatures=features(block), baseFeatures=features(base))
         r['featureProduct'] = r['blockFeatures'] * r['baseFeatures']
+        r['cpuSecondsPerStep'] = r['secondsPerStep'] * r['cpuPercent'] / 100  # the process's CPU time: robust to a shared machine's load
         r['secondsPerContactStep'] = r['secondsPerStep'] / max(r['contacts'], 1)
         f = O.engines[2].geomDispatcher.functors[0]
         r['cacheMinFeatures'], r['candidateMargin'] = f.cacheMinFeatures, f.candidateMargin
         rows.append(r)
-        print('asperities %4d (base %4d): %6d x %6d features, %7.1f touching contacts, %9.1f us/step, %.3f us/contact/step' %
-              (n, rb.nBase, r['blockFeatures'], r['baseFeatures'], r['contacts'], 1e6 * r['secondsPerStep'], 1e6 * r['secondsPerContactStep']))
+        print('asperities %4d (base %4d): %6d x %6d features, %7.1f touching contacts, %9.1f us/step (CPU %.1f), %.3f us/contact/step' %
+              (n, rb.nBase, r['blockFeatures'], r['baseFeatures'], r['contacts'], 1e6 * r['secondsPerStep'], 1e6 * r['cpuSecondsPerStep'],
+               1e6 * r['secondsPerContactStep']))
         sys.stdout.flush()
     sC = slope([r['contacts'] for r in rows], [r['secondsPerStep'] for r in rows])
     sP = slope([r['featureProduct'] for r in rows], [r['secondsPerStep'] for r in rows])
     sF = slope([r['blockFeatures'] + r['baseFeatures'] for r in rows], [r['secondsPerStep'] for r in rows])
+    sU = slope([r['contacts'] for r in rows], [r['cpuSecondsPerStep'] for r in rows])
     print('fitted log-log slopes of time per step: %.2f against touching contacts, %.2f against the product of feature counts, '
-          '%.2f against their sum' % (sC, sP, sF))
+          '%.2f against their sum; of CPU time per step: %.2f against touching contacts' % (sC, sP, sF, sU))
     keys = ['asperities', 'baseAsperities', 'blockFeatures', 'baseFeatures', 'featureProduct', 'steps', 'secondsPerStep', 'contacts', 'secondsPerContactStep',
-            'cacheMinFeatures', 'candidateMargin', 'cpuPercent', 'secondsPerStepWindows']
-    stem = write(a.out, 'scaling_features_%s' % stamp(), rows, keys, slopeVsContacts=sC, slopeVsFeatureProduct=sP, slopeVsFeatureSum=sF, speed=a.speed)
+            'cacheMinFeatures', 'candidateMargin', 'cpuPercent', 'cpuSecondsPerStep', 'secondsPerStepWindows']
+    stem = write(a.out, 'scaling_features_%s' % stamp(), rows, keys, slopeVsContacts=sC, slopeVsFeatureProduct=sP, slopeVsFeatureSum=sF,
+                 slopeCpuVsContacts=sU, speed=a.speed)
     plt = pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(8, 3.4))
     A = [r['asperities'] for r in rows]

@@ -1,10 +1,12 @@
-// BoxPairGrid (kernel/BoxPairs.hpp): the pairs it finds are exactly those of a nested loop with the
-// same comparisons, in the same order, for boxes of every kind of layout; and it looks at far
-// fewer than all pairs when the boxes are small and spread.
+// BoxPairGrid (kernel/BoxPairs.hpp): its test is the distance of the boxes; the pairs it finds are
+// exactly those of a nested loop with that test, in the same order, for boxes of every kind of
+// layout; and it looks at far fewer than all pairs when the boxes are small and spread.
 #include <spheropoly/kernel/BoxPairs.hpp>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <string>
 #include <utility>
@@ -25,17 +27,13 @@ struct Boxes {
 	int size() const { return int(lo.size()); }
 };
 
-// The nested loop with the comparisons of BoxPairGrid's contract.
+// The nested loop with BoxPairGrid's test.
 std::vector<std::pair<int, int>> everyPair(const Boxes& o, const Boxes& i, double pad)
 {
 	std::vector<std::pair<int, int>> out;
 	for (int a = 0; a < o.size(); ++a)
-		for (int b = 0; b < i.size(); ++b) {
-			bool near = true;
-			for (int d = 0; d < 3; ++d)
-				near = near && i.hi[b][d] + pad >= o.lo[a][d] && o.hi[a][d] + pad >= i.lo[b][d];
-			if (near) out.emplace_back(a, b);
-		}
+		for (int b = 0; b < i.size(); ++b)
+			if (BoxPairGrid<double>::near(o.lo[a], o.hi[a], i.lo[b], i.hi[b], pad)) out.emplace_back(a, b);
 	return out;
 }
 
@@ -59,6 +57,30 @@ Boxes randomBoxes(std::mt19937& rng, int n, const V3& c, const V3& s, double siz
 }
 
 } // namespace
+
+// near(): the boxes' distance against pad, away from ties, computed here in another way (the
+// closest points of the two boxes).
+TEST(BoxPairs, NearIsTheBoxDistance)
+{
+	std::mt19937 rng(3);
+	const Boxes  o = randomBoxes(rng, 300, V3::Zero(), V3(1, 1, 1), 0.3), i = randomBoxes(rng, 300, V3::Zero(), V3(1, 1, 1), 0.3);
+	long         nearPairs = 0, farPairs = 0;
+	for (int a = 0; a < o.size(); ++a)
+		for (int b = 0; b < i.size(); ++b) {
+			// closest point of box b to box a, per axis, then the distance between them
+			V3 p, q;
+			for (int d = 0; d < 3; ++d) {
+				p[d] = std::min(std::max(i.lo[b][d], o.lo[a][d]), o.hi[a][d]);
+				q[d] = std::min(std::max(p[d], i.lo[b][d]), i.hi[b][d]);
+			}
+			const double dist = (p - q).norm(), pad = 0.25;
+			if (std::abs(dist - pad) < 1e-9) continue;
+			EXPECT_EQ(BoxPairGrid<double>::near(o.lo[a], o.hi[a], i.lo[b], i.hi[b], pad), dist < pad) << a << " " << b << " distance " << dist;
+			(dist < pad ? nearPairs : farPairs) += 1;
+		}
+	EXPECT_GT(nearPairs, 1000);
+	EXPECT_GT(farPairs, 1000);
+}
 
 TEST(BoxPairs, SameAsEveryPair)
 {
@@ -87,7 +109,7 @@ TEST(BoxPairs, SameAsEveryPair)
 		for (int x = 0; x < 12; ++x)
 			for (int y = 0; y < 12; ++y) {
 				c.o.add(V3(2 * x, 2 * y, 0), V3(2 * x, 2 * y + 1, 0));
-				c.i.add(V3(2 * x + 1, 2 * y - 2, 1), V3(2 * x + 1, 2 * y - 1, 1));
+				c.i.add(V3(2 * x + 1, 2 * y - 2, 0), V3(2 * x + 1, 2 * y - 1, 0));
 			}
 		cases.push_back(c);
 	}
@@ -108,7 +130,7 @@ TEST(BoxPairs, SameAsEveryPair)
 				EXPECT_GT(expect.size(), 100u) << c.name;
 			}
 		}
-	EXPECT_GT(total, 4000);
+	EXPECT_GT(total, 3000);
 }
 
 // The cost property: boxes small against their spread are looked at in few pairs, not all.

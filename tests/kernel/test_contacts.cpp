@@ -44,6 +44,33 @@ V3 totalForce(const std::vector<FeatureContact<double>>& cs)
 }
 Mat3 rot(double angle, V3 axis) { return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix(); }
 
+// A 6 x 6 plate with 300 asperities (free edges, 0.2 tall) and 100 small tetrahedra standing on it
+// (for the vertex-face and edge-edge families), spheroradius 0.03.
+Poly roughPlate(std::mt19937& rng)
+{
+	std::uniform_real_distribution<double> u(-1, 1);
+	std::vector<V3>                        v { { -3, -3, 0 }, { 3, -3, 0 }, { 3, 3, 0 }, { -3, 3, 0 } };
+	Edges                                  e;
+	Faces                                  f { { 0, 1, 2, 3 } };
+	for (int k = 0; k < 300; ++k) {
+		const V3 base(2.8 * u(rng), 2.8 * u(rng), 0);
+		v.push_back(base);
+		v.push_back(base + V3(0.05 * u(rng), 0.05 * u(rng), 0.2));
+		e.push_back({ int(v.size()) - 2, int(v.size()) - 1 });
+	}
+	for (int k = 0; k < 100; ++k) { // tetrahedra standing on the plate
+		const V3  c(2.7 * u(rng), 2.7 * u(rng), 0.01);
+		const int o = int(v.size());
+		v.push_back(c + V3(0.1, 0, 0));
+		v.push_back(c + V3(-0.05, 0.087, 0));
+		v.push_back(c + V3(-0.05, -0.087, 0));
+		v.push_back(c + V3(0, 0, 0.15));
+		for (const auto& t : Faces { { o, o + 2, o + 1 }, { o, o + 1, o + 3 }, { o + 1, o + 2, o + 3 }, { o + 2, o, o + 3 } })
+			f.push_back(t);
+	}
+	return Poly::build(v, e, f, 0.03);
+}
+
 } // namespace
 
 // ---------------------------------------------------------------- polytope validation
@@ -297,35 +324,14 @@ TEST(Contacts, CandidateCacheChangesNothing)
 
 // Large candidate lists are paired through a grid (FeatureContactFinder::forPairs, BoxPairGrid)
 // instead of nested loops (the name is from the sort-and-sweep the grid replaced). Two rough
-// plates (a face with 300 asperities each: free edges, and 100 small tetrahedra for the vertex-face and edge-edge families) pressed into each other: the contacts
-// equal, bit for bit and in order, those of the finder that tests every feature pair.
+// plates (a face with 300 asperities each: free edges, and 100 small tetrahedra for the
+// vertex-face and edge-edge families) pressed into each other: the contacts equal, bit for bit
+// and in order, those of the finder that tests every feature pair.
 TEST(Contacts, SweepMatchesEveryPair)
 {
 	std::mt19937                           rng(12);
 	std::uniform_real_distribution<double> u(-1, 1);
-	const auto                             roughPlate = [&]() {
-                std::vector<V3> v { { -3, -3, 0 }, { 3, -3, 0 }, { 3, 3, 0 }, { -3, 3, 0 } };
-                Edges           e;
-                Faces           f { { 0, 1, 2, 3 } };
-                for (int k = 0; k < 300; ++k) {
-                        const V3 base(2.8 * u(rng), 2.8 * u(rng), 0);
-                        v.push_back(base);
-                        v.push_back(base + V3(0.05 * u(rng), 0.05 * u(rng), 0.2));
-                        e.push_back({ int(v.size()) - 2, int(v.size()) - 1 });
-                }
-                for (int k = 0; k < 100; ++k) { // tetrahedra standing on the plate
-                        const V3  c(2.7 * u(rng), 2.7 * u(rng), 0.01);
-                        const int o = int(v.size());
-                        v.push_back(c + V3(0.1, 0, 0));
-                        v.push_back(c + V3(-0.05, 0.087, 0));
-                        v.push_back(c + V3(-0.05, -0.087, 0));
-                        v.push_back(c + V3(0, 0, 0.15));
-                        for (const auto& t : Faces { { o, o + 2, o + 1 }, { o, o + 1, o + 3 }, { o + 1, o + 2, o + 3 }, { o + 2, o, o + 3 } })
-                                f.push_back(t);
-                }
-                return Poly::build(v, e, f, 0.03);
-	};
-	const Poly A = roughPlate(), B = roughPlate();
+	const Poly A = roughPlate(rng), B = roughPlate(rng);
 	long       compared = 0;
 	for (int pose = 0; pose < 12; ++pose) {
 		const Mat3 R = rot(3.141592653589793, V3(1, 0, 0)) * rot(0.3 * u(rng), V3(0, 0, 1)); // B upside down, asperities facing A's
@@ -346,4 +352,38 @@ TEST(Contacts, SweepMatchesEveryPair)
 		}
 	}
 	EXPECT_GT(compared, 200); // the plates did touch, through many features
+}
+
+// With a kept cache the grid's pairs are reused while B moves by less than their margin
+// (ContactTolerances::pairMargin): two rough plates sliding and turning against each other over
+// 400 steps give, bit for bit and in order, the contacts of a finder without a cache, and the kept
+// pairs were reused far more often than found anew.
+TEST(Contacts, KeptPairsChangeNothing)
+{
+	std::mt19937           rng(21);
+	const Poly             A = roughPlate(rng), B = roughPlate(rng);
+	CandidateCache<double> cache;
+	cache.margin = 0.06; // as Ig2 sets it: candidateMargin (1) x (R_A + R_B)
+	Mat3 R = rot(3.141592653589793, V3(1, 0, 0));
+	V3   t(-0.3, 0.1, 0.29);
+	long compared = 0;
+	for (int step = 0; step < 400; ++step) {
+		t += V3(0.0005, 0.0002, 0.0001 * std::sin(step * 0.05)); // about 0.001 per step, 0.015 per pair refresh
+		R = rot(0.0001, V3(0.2, 0.1, 1)) * R;
+		for (ContactSet set : { ContactSet::Unique, ContactSet::Paper }) {
+			std::vector<FeatureContact<double>> reused, fresh;
+			FeatureContactFinder<double>(A, B, R, t, set, &cache).find(reused);
+			FeatureContactFinder<double>(A, B, R, t, set).find(fresh);
+			ASSERT_EQ(reused.size(), fresh.size()) << "step " << step;
+			for (std::size_t k = 0; k < fresh.size(); ++k) {
+				const auto &c = reused[k], &e = fresh[k];
+				ASSERT_TRUE(c.key == e.key && c.depth == e.depth && c.pointA == e.pointA && c.pointB == e.pointB && c.normal == e.normal)
+				        << "step " << step << " contact " << k;
+			}
+			compared += long(fresh.size());
+		}
+	}
+	EXPECT_GT(compared, 2000);                           // the plates touched all along
+	EXPECT_GT(cache.pairReuse, 5 * cache.pairRefresh); // the kept pairs were mostly reused
+	EXPECT_GT(cache.pairRefresh, 2 * cache.refresh);   // and found anew between candidate selections
 }

@@ -1,11 +1,14 @@
-// BoxPairs.hpp -- the pairs of boxes of two lists that come within a padding of each other, found
+// BoxPairs.hpp -- the pairs of boxes of two lists that come within a distance of each other, found
 // through a uniform grid instead of by testing every pair.
 //
 // Boxes are given by callbacks lo(k, d), hi(k, d) (position k in a list, axis d); a point is a box
-// of zero size. A pair (o, i) of an outer and an inner box is kept when on every axis d
-//     hiI(i, d) + pad >= loO(o, d)   and   hiO(o, d) + pad >= loI(i, d),
-// evaluated in exactly these floating-point operations, so the result is the set that a nested
-// loop with the same test keeps, in the same order ("for o: for i").
+// of zero size. A pair (o, i) of an outer and an inner box is kept when (BoxPairGrid::near)
+//  * on every axis d: hiI(i, d) + pad >= loO(o, d) and hiO(o, d) + pad >= loI(i, d), and
+//  * the boxes are at most pad apart: sum over d of gap_d^2 <= pad^2, gap_d the boxes' gap along d
+//    (0 where they overlap),
+// evaluated in exactly the floating-point operations of `near`, so the result is the set that a
+// nested loop with `near` keeps, in the same order ("for o: for i"). Features inside the boxes
+// that are closer than pad (less rounding) pass both tests.
 //
 // How: each inner box, widened by the pad on its upper side, is filed into the cells of a uniform
 // grid it overlaps; each outer box, widened the same way, visits the cells it overlaps and tests
@@ -15,7 +18,7 @@
 // the outer or the inner boxes' mean), and never more than about two per inner box. The grid covers
 // the overlap of the two lists' widened bounding boxes; boxes outside it (no partner possible,
 // by the same comparisons) are skipped. Cost: O(nO + nI + cells + visited boxes + pairs), so for
-// boxes of bounded size the pairs found, not nO * nI, set it.
+// boxes of bounded size the boxes near each other, not nO * nI, set it.
 #pragma once
 
 #include <Eigen/Core>
@@ -32,14 +35,32 @@ template <class Real> class BoxPairGrid {
 public:
 	using Vec3 = Eigen::Matrix<Real, 3, 1>;
 
+	// Squared distance of the boxes (lo1, hi1) and (lo2, hi2).
+	static Real sqrGap(const Vec3& lo1, const Vec3& hi1, const Vec3& lo2, const Vec3& hi2)
+	{
+		Real s = 0;
+		for (int d = 0; d < 3; ++d) {
+			const Real g = std::max(std::max(lo1[d] - hi2[d], lo2[d] - hi1[d]), Real(0));
+			s += g * g;
+		}
+		return s;
+	}
+	// The test of a pair: outer box (loO, hiO) and inner box (loI, hiI).
+	static bool near(const Vec3& loO, const Vec3& hiO, const Vec3& loI, const Vec3& hiI, Real pad)
+	{
+		for (int d = 0; d < 3; ++d)
+			if (!(hiI[d] + pad >= loO[d] && hiO[d] + pad >= loI[d])) return false;
+		return sqrGap(loO, hiO, loI, hiI) <= pad * pad;
+	}
 	// The kept pairs (o, i) of positions, sorted by o then i; valid until the next call.
 	template <class LoO, class HiO, class LoI, class HiI>
 	const std::vector<std::pair<int, int>>& pairs(int nO, LoO loO, HiO hiO, int nI, LoI loI, HiI hiI, Real pad)
 	{
 		pairs_.clear();
 		if (nO <= 0 || nI <= 0) return pairs_;
-		widened(nO, loO, hiO, pad, oLo_, oHi_);
-		widened(nI, loI, hiI, pad, iLo_, iHi_);
+		widened(nO, loO, hiO, pad, oLo_, oHr_, oHi_);
+		widened(nI, loI, hiI, pad, iLo_, iHr_, iHi_);
+		pad2_ = pad * pad;
 		layout(nO, nI);
 		file(nI);
 		visit(nO);
@@ -50,7 +71,8 @@ public:
 	long looked() const { return looked_; }
 
 private:
-	std::vector<Vec3>                oLo_, oHi_, iLo_, iHi_; // boxes, the upper side widened by the pad
+	std::vector<Vec3>                oLo_, oHr_, oHi_, iLo_, iHr_, iHi_; // boxes: lower, upper and upper widened by the pad
+	Real                             pad2_ = 0;
 	Vec3                             origin_, invH_;         // of the grid: cell of x on axis d = (x - origin) * invH
 	int                              n_[3] = { 1, 1, 1 };    // cells per axis
 	Vec3                             oMin_, oMax_, iMin_, iMax_; // lowest lower and highest (widened) upper sides of each list
@@ -58,14 +80,16 @@ private:
 	std::vector<std::pair<int, int>> pairs_;
 	long                             looked_ = 0;
 
-	template <class Lo, class Hi> static void widened(int n, Lo lo, Hi hi, Real pad, std::vector<Vec3>& l, std::vector<Vec3>& h)
+	template <class Lo, class Hi> static void widened(int n, Lo lo, Hi hi, Real pad, std::vector<Vec3>& l, std::vector<Vec3>& h, std::vector<Vec3>& hp)
 	{
 		l.resize(n);
 		h.resize(n);
+		hp.resize(n);
 		for (int k = 0; k < n; ++k)
 			for (int d = 0; d < 3; ++d) {
-				l[k][d] = lo(k, d);
-				h[k][d] = hi(k, d) + pad;
+				l[k][d]  = lo(k, d);
+				h[k][d]  = hi(k, d);
+				hp[k][d] = h[k][d] + pad;
 			}
 	}
 	// Can the box (l, h) of one list pair with any box of the other, whose lowest lower sides
@@ -197,7 +221,10 @@ private:
 						stamp[i] = o;
 						++looked;
 						const Vec3 &li = iLo_[i], &hi = iHi_[i];
-						if (hi[0] >= l[0] && h[0] >= li[0] && hi[1] >= l[1] && h[1] >= li[1] && hi[2] >= l[2] && h[2] >= li[2]) found_.push_back(i);
+						// near(): the per-axis test on the widened sides, then the distance
+						if (hi[0] >= l[0] && h[0] >= li[0] && hi[1] >= l[1] && h[1] >= li[1] && hi[2] >= l[2] && h[2] >= li[2]
+						    && sqrGap(l, oHr_[o], li, iHr_[i]) <= pad2_)
+							found_.push_back(i);
 					}
 				}
 			std::sort(found_.begin(), found_.end());

@@ -91,8 +91,12 @@ struct ContactTolerances {
 	// or feature that could hold a contact (distance < R_A + R_B) is never rejected.
 	static constexpr double cullSlack = 1e-9;
 	// Candidate lists whose product of sizes reaches this are paired through a grid (BoxPairGrid),
-	// not by nested loops.
-	static constexpr std::size_t gridPairs = 4096;
+	// not by nested loops: about where the grid (some 30 ns per box) costs less than the pair
+	// tests it saves (a few ns each). A cube pair (at most 12 x 12) stays below.
+	static constexpr std::size_t gridPairs = 1024;
+	// The grid's pairs are kept (in the candidate cache) and reused while B has moved, relative to
+	// A, by less than this times the pair reach R_A + R_B; they are found that much wider.
+	static constexpr double pairMargin = 0.25;
 	// Bodies with more faces than this do not offer their face normals as separating axes.
 	static constexpr int axisFaces = 32;
 };
@@ -127,6 +131,18 @@ template <class Real> struct CandidateCache {
 	std::vector<Real>                      projA, projB;
 	std::vector<FeatureBox<Real>>          edgeBoxesA, edgeBoxesB, faceBoxesA, faceBoxesB; // of the candidate edges and faces
 	BoxPairGrid<Real>                pairGrid; // pairing of large candidate sets (FeatureContactFinder::forPairs)
+	// The grid's pairs of each forPairs call of a find() (in call order), with what they hold for:
+	// the candidate selection (refresh count), the list sizes and the pose of B they were found at.
+	struct KeptPairs {
+		std::vector<std::pair<int, int>> pairs;
+		long                             refresh = -1;
+		std::size_t                      nO = 0, nI = 0;
+		Eigen::Matrix<Real, 3, 3>        rotB;
+		Eigen::Matrix<Real, 3, 1>        posB;
+	};
+	std::vector<KeptPairs> keptPairs;
+	std::size_t            pairCall = 0; // forPairs calls of the current find()
+	long                   pairReuse = 0, pairRefresh = 0; // how many times kept pairs were reused, found anew
 	std::vector<int>                 freeEdgeList, freeVertexList; // of the vertex / free-edge family
 	Eigen::Matrix<Real, 3, 1>              axis     = Eigen::Matrix<Real, 3, 1>::Zero();
 	bool                                   touching = false; // the last call found contacts: the axis search is skipped
@@ -165,6 +181,7 @@ public:
 		vB.resize(B.vertices.size());
 		for (std::size_t i = 0; i < B.vertices.size(); ++i)
 			vB[i] = rotB * B.vertices[i] + posB;
+		cc->pairCall = 0;
 	}
 
 	// Append the contacts with depth > 0 to `out`; returns how many were appended.
@@ -206,7 +223,7 @@ public:
 		boxes(a, a.vertices.data(), aEdges, aFaces, cc->edgeBoxesA, cc->faceBoxesA);
 		boxes(b, vB.data(), bEdges, bFaces, cc->edgeBoxesB, cc->faceBoxesB);
 		// Feature pairs: every pair of the candidate lists, or, for large lists, the pairs that a
-		// sweep leaves (forPairs). Intervals along axis d of a feature id: a vertex's coordinate,
+		// grid leaves (forPairs). Intervals along axis d of a feature id: a vertex's coordinate,
 		// an edge's or face's box.
 		const auto point = [](const Vec3* x) { return [x](int id, int d) { return x[id][d]; }; };
 		const auto boxLo = [](const std::vector<FeatureBox<Real>>& bx) { return [&bx](int id, int d) { return bx[id].lo[d]; }; };
@@ -254,12 +271,13 @@ private:
 	std::vector<Vec3>&    nfB;         // normals of B's candidate faces in A's frame (in *cc)
 
 	// Has every point of B moved, relative to A, by less than the margin since the selection?
-	bool cacheStillValid() const
+	bool cacheStillValid() const { return cc->valid && moved(cc->rotB, cc->posB) <= cc->margin; }
+	// How far, at most, has a point of B moved, relative to A, since B's pose (rot, pos)?
+	Real moved(const Mat3& rot, const Vec3& pos) const
 	{
-		if (!cc->valid) return false;
-		const Real cosA  = std::min(Real(1), std::max(Real(-1), ((cc->rotB.transpose() * rotB_).trace() - 1) / 2));
+		const Real cosA  = std::min(Real(1), std::max(Real(-1), ((rot.transpose() * rotB_).trace() - 1) / 2));
 		const Real angle = std::acos(cosA);
-		return (cB - cc->posB).norm() + angle * b.boundingRadius <= cc->margin;
+		return (cB - pos).norm() + angle * b.boundingRadius;
 	}
 
 	static Real sqr(Real x) { return x * x; }
@@ -489,28 +507,52 @@ private:
 	// visit(o, i) for the pairs of feature ids of an outer and an inner list that can be within
 	// reach, in the order of the nested loop "for o: for i": every pair of small lists; for large
 	// lists (product >= ContactTolerances::gridPairs) only the pairs whose boxes lo(id, axis) ..
-	// hi(id, axis) a grid finds within reach on every axis (BoxPairGrid): a superset of the pairs
-	// that pass the per-pair box and distance tests, so the contacts are the same, and the cost
-	// follows the features near each other. No grid without culling (infinite reach).
+	// hi(id, axis) a grid finds within reach (BoxPairGrid: the boxes' distance): a superset of the
+	// pairs whose features are closer than the reach, so the contacts are the same, and the cost
+	// follows the features near each other. Each list holds features of A or of B (in A's frame).
+	// With a kept cache the grid's pairs are found wider by ContactTolerances::pairMargin and kept
+	// until B has moved that much (every feature of B then is still within the wider reach of the
+	// pairs it can touch) or the candidates change. No grid without culling (infinite reach).
 	template <class LoO, class HiO, class LoI, class HiI, class Visit>
 	void forPairs(const std::vector<int>& outer, LoO loO, HiO hiO, const std::vector<int>& inner, LoI loI, HiI hiI, Visit visit) const
 	{
+		const std::size_t call = cc->pairCall++;
 		if (std::isinf(double(pairReach)) || outer.size() * inner.size() < ContactTolerances::gridPairs) {
 			for (int o : outer)
 				for (int i : inner)
 					visit(o, i);
 			return;
 		}
-		const Real pad = (pairReach + cullSlack) * Real(1 + 1e-9) + cullSlack; // a little wider than the per-pair tests
-		const auto& pairs = cc->pairGrid.pairs(
-		        int(outer.size()),
-		        [&](int k, int d) { return loO(outer[k], d); },
-		        [&](int k, int d) { return hiO(outer[k], d); },
-		        int(inner.size()),
-		        [&](int k, int d) { return loI(inner[k], d); },
-		        [&](int k, int d) { return hiI(inner[k], d); },
-		        pad);
-		for (const auto& p : pairs)
+		const Real pad  = (pairReach + cullSlack) * Real(1 + 1e-9) + cullSlack; // a little wider than the per-pair tests
+		const bool keep = cc != &own_ && cc->keepCandidates;
+		const Real m    = keep ? Real(ContactTolerances::pairMargin) * pairReach : Real(0);
+		if (keep && cc->keptPairs.size() <= call) cc->keptPairs.resize(call + 1);
+		auto*      kept = keep ? &cc->keptPairs[call] : nullptr;
+		if (kept && kept->refresh == cc->refresh && kept->nO == outer.size() && kept->nI == inner.size() && moved(kept->rotB, kept->posB) <= m) {
+			++cc->pairReuse;
+		} else {
+			const auto& found = cc->pairGrid.pairs(
+			        int(outer.size()),
+			        [&](int k, int d) { return loO(outer[k], d); },
+			        [&](int k, int d) { return hiO(outer[k], d); },
+			        int(inner.size()),
+			        [&](int k, int d) { return loI(inner[k], d); },
+			        [&](int k, int d) { return hiI(inner[k], d); },
+			        pad + m);
+			if (!kept) {
+				for (const auto& p : found)
+					visit(outer[p.first], inner[p.second]);
+				return;
+			}
+			kept->pairs   = found;
+			kept->refresh = cc->refresh;
+			kept->nO      = outer.size();
+			kept->nI      = inner.size();
+			kept->rotB    = rotB_;
+			kept->posB    = cB;
+			++cc->pairRefresh;
+		}
+		for (const auto& p : kept->pairs)
 			visit(outer[p.first], inner[p.second]);
 	}
 
