@@ -39,6 +39,7 @@
 //    collisions gain energy.
 #pragma once
 
+#include "BoxPairs.hpp"
 #include "DistPointPolygon.hpp"
 #include "DistPointSegment.hpp"
 #include "DistSegmentSegment.hpp"
@@ -48,7 +49,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -100,8 +100,13 @@ struct ContactTolerances {
 	// times the length scale of the pair: covers the rounding of the projections, so that a pair
 	// or feature that could hold a contact (distance < R_A + R_B) is never rejected.
 	static constexpr double cullSlack = 1e-9;
-	// Candidate lists whose product of sizes reaches this are paired by a sweep, not by nested loops.
-	static constexpr std::size_t sweepPairs = 4096;
+	// Candidate lists whose product of sizes reaches this are paired through a grid (BoxPairGrid),
+	// not by nested loops: about where the grid (some 30 ns per box) costs less than the pair
+	// tests it saves (a few ns each). A cube pair (at most 12 x 12) stays below.
+	static constexpr std::size_t gridPairs = 1024;
+	// The grid's pairs are kept (in the candidate cache) and reused while B has moved, relative to
+	// A, by less than this times the pair reach R_A + R_B; they are found that much wider.
+	static constexpr double pairMargin = 0.25;
 	// Bodies with more faces than this do not offer their face normals as separating axes.
 	static constexpr int axisFaces = 32;
 	// Unique set: the excess X = D - (its boundary pairs' excesses) of a term is lowered by
@@ -148,9 +153,19 @@ template <class Real> struct CandidateCache {
 	std::vector<Eigen::Matrix<Real, 3, 1>> vB, faceCentresB, faceNormalsB; // faces: of B's candidate faces
 	std::vector<Real>                      projA, projB;
 	std::vector<FeatureBox<Real>>          edgeBoxesA, edgeBoxesB, faceBoxesA, faceBoxesB; // of the candidate edges and faces
-	// Sweep of large candidate sets (FeatureContactFinder::sweepPairs): orders, active lists, pairs.
-	std::vector<int>                 sweepOrderO, sweepOrderI, sweepActiveO, sweepActiveI;
-	std::vector<std::pair<int, int>> sweepPairs;
+	BoxPairGrid<Real>                pairGrid; // pairing of large candidate sets (FeatureContactFinder::forPairs)
+	// The grid's pairs of each forPairs call of a find() (in call order), with what they hold for:
+	// the candidate selection (refresh count), the list sizes and the pose of B they were found at.
+	struct KeptPairs {
+		std::vector<std::pair<int, int>> pairs;
+		long                             refresh = -1;
+		std::size_t                      nO = 0, nI = 0;
+		Eigen::Matrix<Real, 3, 3>        rotB;
+		Eigen::Matrix<Real, 3, 1>        posB;
+	};
+	std::vector<KeptPairs> keptPairs;
+	std::size_t            pairCall = 0; // forPairs calls of the current find()
+	long                   pairReuse = 0, pairRefresh = 0; // how many times kept pairs were reused, found anew
 	std::vector<int>                 freeEdgeList, freeVertexList; // of the vertex / edge family
 	// Unique set's inclusion-exclusion (FeatureContactFinder::exclude): terms by key, by level,
 	// their excesses and weights.
@@ -194,6 +209,7 @@ public:
 		vB.resize(B.vertices.size());
 		for (std::size_t i = 0; i < B.vertices.size(); ++i)
 			vB[i] = rotB * B.vertices[i] + posB;
+		cc->pairCall = 0;
 	}
 
 	// Append the contacts with depth > 0 to `out`; returns how many were appended.
@@ -235,7 +251,7 @@ public:
 		boxes(a, a.vertices.data(), aEdges, aFaces, cc->edgeBoxesA, cc->faceBoxesA);
 		boxes(b, vB.data(), bEdges, bFaces, cc->edgeBoxesB, cc->faceBoxesB);
 		// Feature pairs: every pair of the candidate lists, or, for large lists, the pairs that a
-		// sweep leaves (forPairs). Intervals along axis d of a feature id: a vertex's coordinate,
+		// grid leaves (forPairs). Intervals along axis d of a feature id: a vertex's coordinate,
 		// an edge's or face's box.
 		const auto point = [](const Vec3* x) { return [x](int id, int d) { return x[id][d]; }; };
 		const auto boxLo = [](const std::vector<FeatureBox<Real>>& bx) { return [&bx](int id, int d) { return bx[id].lo[d]; }; };
@@ -307,12 +323,13 @@ private:
 	std::vector<Vec3>&    nfB;         // normals of B's candidate faces in A's frame (in *cc)
 
 	// Has every point of B moved, relative to A, by less than the margin since the selection?
-	bool cacheStillValid() const
+	bool cacheStillValid() const { return cc->valid && moved(cc->rotB, cc->posB) <= cc->margin; }
+	// How far, at most, has a point of B moved, relative to A, since B's pose (rot, pos)?
+	Real moved(const Mat3& rot, const Vec3& pos) const
 	{
-		if (!cc->valid) return false;
-		const Real cosA  = std::min(Real(1), std::max(Real(-1), ((cc->rotB.transpose() * rotB_).trace() - 1) / 2));
+		const Real cosA  = std::min(Real(1), std::max(Real(-1), ((rot.transpose() * rotB_).trace() - 1) / 2));
 		const Real angle = std::acos(cosA);
-		return (cB - cc->posB).norm() + angle * b.boundingRadius <= cc->margin;
+		return (cB - pos).norm() + angle * b.boundingRadius;
 	}
 
 	static Real sqr(Real x) { return x * x; }
@@ -539,101 +556,56 @@ private:
 		pushVertexTerm(vs, x, r.closest, FeatureId::pack(FeatureType::Vertex, v), faceSide, Vec3(-towardsVert), out);
 	}
 
-	// The two axes along which the candidate vertices of both bodies spread most (A's frame):
-	// the sweep runs along the first and also compares intervals along the second.
-	std::pair<int, int> sweepAxes() const
-	{
-		Vec3 lo = Vec3::Constant(std::numeric_limits<Real>::infinity()), hi = -lo;
-		for (int v : aVertices) {
-			lo = lo.cwiseMin(a.vertices[v]);
-			hi = hi.cwiseMax(a.vertices[v]);
-		}
-		for (int v : bVertices) {
-			lo = lo.cwiseMin(vB[v]);
-			hi = hi.cwiseMax(vB[v]);
-		}
-		const Vec3 span = hi - lo;
-		int        first = 0;
-		span.maxCoeff(&first);
-		const int second = span[(first + 1) % 3] >= span[(first + 2) % 3] ? (first + 1) % 3 : (first + 2) % 3;
-		return { first, second };
-	}
 	// visit(o, i) for the pairs of feature ids of an outer and an inner list that can be within
 	// reach, in the order of the nested loop "for o: for i": every pair of small lists; for large
-	// lists (product >= ContactTolerances::sweepPairs) only the pairs whose intervals lo(id, axis)
-	// .. hi(id, axis) a sweep finds within reach on both sweep axes: a superset of the pairs that
-	// pass the per-pair box tests, so the contacts are the same, and the cost follows the features
-	// near the contact. No sweep without culling (infinite reach).
+	// lists (product >= ContactTolerances::gridPairs) only the pairs whose boxes lo(id, axis) ..
+	// hi(id, axis) a grid finds within reach (BoxPairGrid: the boxes' distance): a superset of the
+	// pairs whose features are closer than the reach, so the contacts are the same, and the cost
+	// follows the features near each other. Each list holds features of A or of B (in A's frame).
+	// With a kept cache the grid's pairs are found wider by ContactTolerances::pairMargin and kept
+	// until B has moved that much (every feature of B then is still within the wider reach of the
+	// pairs it can touch) or the candidates change. No grid without culling (infinite reach).
 	template <class LoO, class HiO, class LoI, class HiI, class Visit>
 	void forPairs(const std::vector<int>& outer, LoO loO, HiO hiO, const std::vector<int>& inner, LoI loI, HiI hiI, Visit visit) const
 	{
-		if (std::isinf(double(pairReach)) || outer.size() * inner.size() < ContactTolerances::sweepPairs) {
+		const std::size_t call = cc->pairCall++;
+		if (std::isinf(double(pairReach)) || outer.size() * inner.size() < ContactTolerances::gridPairs) {
 			for (int o : outer)
 				for (int i : inner)
 					visit(o, i);
 			return;
 		}
-		const Real pad = (pairReach + cullSlack) * Real(1 + 1e-9) + cullSlack; // a little wider than the per-pair tests
-		sweepPairs(
-		        int(outer.size()),
-		        [&](int k, int d) { return loO(outer[k], d); },
-		        [&](int k, int d) { return hiO(outer[k], d); },
-		        int(inner.size()),
-		        [&](int k, int d) { return loI(inner[k], d); },
-		        [&](int k, int d) { return hiI(inner[k], d); },
-		        pad);
-		for (const auto& p : cc->sweepPairs)
-			visit(outer[p.first], inner[p.second]);
-	}
-	// Pairs (o, i) of positions in an outer and an inner list whose intervals lo(k, axis) ..
-	// hi(k, axis) are at most `pad` apart along both sweep axes, sorted as the nested loop
-	// "for o: for i" visits them; into cc->sweepPairs. Sort and sweep along the first axis:
-	// O((n + m) log(n + m) + active lists + pairs).
-	template <class LoO, class HiO, class LoI, class HiI> void sweepPairs(int nO, LoO loO, HiO hiO, int nI, LoI loI, HiI hiI, Real pad) const
-	{
-		const auto ax = sweepAxes();
-		const int  x = ax.first, y = ax.second;
-		auto&      oo = cc->sweepOrderO;
-		auto&      oi = cc->sweepOrderI;
-		auto&      ao = cc->sweepActiveO;
-		auto&      ai = cc->sweepActiveI;
-		auto&      pr = cc->sweepPairs;
-		oo.resize(nO);
-		oi.resize(nI);
-		std::iota(oo.begin(), oo.end(), 0);
-		std::iota(oi.begin(), oi.end(), 0);
-		std::sort(oo.begin(), oo.end(), [&](int p, int q) { return loO(p, x) < loO(q, x); });
-		std::sort(oi.begin(), oi.end(), [&](int p, int q) { return loI(p, x) < loI(q, x); });
-		ao.clear();
-		ai.clear();
-		pr.clear();
-		std::size_t io = 0, ii = 0;
-		while (io < oo.size() || ii < oi.size()) {
-			if (ii == oi.size() || (io < oo.size() && loO(oo[io], x) <= loI(oi[ii], x))) {
-				const int   o  = oo[io++];
-				const Real  lo = loO(o, x);
-				std::size_t k  = 0;
-				for (int i : ai) // inner intervals that started before: keep those still within reach
-					if (hiI(i, x) + pad >= lo) {
-						ai[k++] = i;
-						if (hiI(i, y) + pad >= loO(o, y) && hiO(o, y) + pad >= loI(i, y)) pr.emplace_back(o, i);
-					}
-				ai.resize(k);
-				ao.push_back(o);
-			} else {
-				const int   i  = oi[ii++];
-				const Real  lo = loI(i, x);
-				std::size_t k  = 0;
-				for (int o : ao)
-					if (hiO(o, x) + pad >= lo) {
-						ao[k++] = o;
-						if (hiI(i, y) + pad >= loO(o, y) && hiO(o, y) + pad >= loI(i, y)) pr.emplace_back(o, i);
-					}
-				ao.resize(k);
-				ai.push_back(i);
+		const Real pad  = (pairReach + cullSlack) * Real(1 + 1e-9) + cullSlack; // a little wider than the per-pair tests
+		const bool keep = cc != &own_ && cc->keepCandidates;
+		const Real m    = keep ? Real(ContactTolerances::pairMargin) * pairReach : Real(0);
+		if (keep && cc->keptPairs.size() <= call) cc->keptPairs.resize(call + 1);
+		auto*      kept = keep ? &cc->keptPairs[call] : nullptr;
+		if (kept && kept->refresh == cc->refresh && kept->nO == outer.size() && kept->nI == inner.size() && moved(kept->rotB, kept->posB) <= m) {
+			++cc->pairReuse;
+		} else {
+			const auto& found = cc->pairGrid.pairs(
+			        int(outer.size()),
+			        [&](int k, int d) { return loO(outer[k], d); },
+			        [&](int k, int d) { return hiO(outer[k], d); },
+			        int(inner.size()),
+			        [&](int k, int d) { return loI(inner[k], d); },
+			        [&](int k, int d) { return hiI(inner[k], d); },
+			        pad + m);
+			if (!kept) {
+				for (const auto& p : found)
+					visit(outer[p.first], inner[p.second]);
+				return;
 			}
+			kept->pairs   = found;
+			kept->refresh = cc->refresh;
+			kept->nO      = outer.size();
+			kept->nI      = inner.size();
+			kept->rotB    = rotB_;
+			kept->posB    = cB;
+			++cc->pairRefresh;
 		}
-		std::sort(pr.begin(), pr.end());
+		for (const auto& p : kept->pairs)
+			visit(outer[p.first], inner[p.second]);
 	}
 
 	// Edge ea of A against edge eb of B.
