@@ -63,12 +63,15 @@ def elastic():
     e = 0.0
     for i in O.interactions:
         if i.isReal and isinstance(i.phys, SpheroPolyPhys) and (O.bodies[i.id1].dynamic or O.bodies[i.id2].dynamic):
-            # Each normal spring acts on the depth minus its offset (a contact born deep).
+            # The pair's potential kn/2 Phi (SpheroPolyGeom.potential: the inclusion-exclusion sum of
+            # the default set), less what offsets take off (a contact born deep, Voronoi set), and
+            # the tangential springs, each counted with its contact's weight.
             offs = list(i.phys.depthOffsets)
             wts = list(i.geom.weights) or [1] * len(i.geom.depths)
-            e += 0.5 * i.phys.kn * sum(wts[k] * (d - (offs[k] if k < len(offs) else 0.0))**2 for k, d in enumerate(i.geom.depths))
+            e += 0.5 * i.phys.kn * (i.geom.potential + sum(wts[k] * ((d - (offs[k] if k < len(offs) else 0.0))**2 - d * d)
+                                                           for k, d in enumerate(i.geom.depths)))
             if i.phys.ks > 0:
-                e += 0.5 * i.phys.ks * sum(s.squaredNorm() for s in i.phys.springs)
+                e += 0.5 * i.phys.ks * sum(max(wts[k], 0.0) * s.squaredNorm() for k, s in enumerate(i.phys.springs[:len(wts)]))
     return e
 
 
@@ -439,12 +442,14 @@ def pile(rows, short):
     O.dt = spheropoly.timeStep(safety=0.1, contacts=8)
     settle = 3.0 if short else 6.0
     lidWeight = O.bodies[lid].state.mass * 9.81
-    for _ in range(int(settle / O.dt) // 10):
+    for _ in range(int(10.0 / O.dt) // 10):
         steps(10)
-        if O.bodies[lid].state.blockedDOFs != 'xyXYZ' and O.forces.f(lid)[2] > 0.5 * lidWeight:
+        if O.forces.f(lid)[2] > 0.5 * lidWeight:
             O.bodies[lid].state.blockedDOFs = 'xyXYZ'  # released: it now rests on the pile under its weight
-    if O.bodies[lid].state.blockedDOFs != 'xyXYZ':
+            break
+    else:
         raise RuntimeError('pile: the lid never reached the pile')
+    steps(int(settle / O.dt))  # settled under the lid, with NewtonIntegrator's damping
     # Left alone: no damping from NewtonIntegrator any more, only the contacts' own.
     O.engines[-1].damping = 0.0
     pos0 = [Vector3(O.bodies[i].state.pos) for i in ids]
@@ -470,8 +475,11 @@ def pile(rows, short):
     rows.append((tag, 'max kinetic energy held / weight x R', kmax / scale, 1e-3, kmax / scale <= 1e-3, cmd))
     rows.append((tag, 'kinetic energy at start of hold / weight x R', k0 / scale, '', True, cmd))
     rows.append((tag, 'max gain of total energy held / weight x R', gain / scale, 1e-3, gain / scale <= 1e-3, cmd))
-    rows.append((tag, 'change of total energy over the hold / weight x R', (kinetic() + potential(g) + elastic() - e0) / scale, '<= 0',
-                 kinetic() + potential(g) + elastic() - e0 <= 0, cmd))
+    # Held at rest, nothing dissipates any more (the contacts' damping acts on motion only): the
+    # total energy must stay put, to the resolution of the books (springs of weight changing in
+    # slow hand-overs, leap-frog's half-step kinetic energy); a pump would show as a steady rise.
+    change = (kinetic() + potential(g) + elastic() - e0) / scale
+    rows.append((tag, 'change of total energy over the hold / weight x R', change, '<= 1e-5', change <= 1e-5, cmd))
     rows.append((tag, 'max drift while held / R', drift / 0.03, 0.05, drift / 0.03 <= 0.05, cmd))
     ok = allFinite() and all(O.bodies[i].state.pos[2] > -L - 0.05 for i in ids)
     rows.append((tag, 'finite, inside the box', int(ok), 1, ok, cmd))
