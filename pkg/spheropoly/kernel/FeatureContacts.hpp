@@ -172,6 +172,7 @@ template <class Real> struct CandidateCache {
 	std::vector<std::pair<std::uint64_t, int>> exclusionIndex;
 	std::vector<std::size_t>                   exclusionOrder;
 	std::vector<Real>                          exclusionExcess, exclusionByDepth, exclusionByBoundary, exclusionWeight;
+	std::vector<int>                           exclusionSubs, exclusionSubStart; // each term's boundary terms
 	Eigen::Matrix<Real, 3, 1>              axis     = Eigen::Matrix<Real, 3, 1>::Zero();
 	bool                                   touching = false; // the last call found contacts: the axis search is skipped
 };
@@ -796,11 +797,25 @@ private:
 		w.assign(out.size(), 0);
 		const Real slack = Real(2 * ContactTolerances::exclusionSlack) * (a.lengthScale + b.lengthScale + cB.norm());
 		const Real eta   = blend_;
+		// Each term's boundary terms, found once: subs[subStart[t - start] ..].
+		auto& subs     = cc->exclusionSubs;
+		auto& subStart = cc->exclusionSubStart;
+		subs.clear();
+		subStart.assign(n + 1, 0);
+		for (std::size_t t = start; t < out.size(); ++t) {
+			subStart[t - start] = int(subs.size());
+			if (n > 1) boundaryTerms(out, t, [&](std::size_t q) { subs.push_back(int(q)); });
+		}
+		subStart[n]        = int(subs.size());
+		const auto forSubs = [&](std::size_t t, auto fn) {
+			for (int k = subStart[t - start]; k < subStart[t - start + 1]; ++k)
+				fn(std::size_t(subs[k]));
+		};
 		for (std::size_t t : order) {
 			// S is raised by the slack times (1 + level): of terms that coincide to rounding (all
 			// holding the lowest one in their boundary) only the lowest keeps an excess.
 			Real s = Real(1 + level(t)) * slack * out[t].depth;
-			boundaryTerms(out, t, [&](std::size_t q) { s += x[q]; });
+			forSubs(t, [&](std::size_t q) { s += x[q]; });
 			// X = D f(S / D): f(r) = 1 - r up to 1 - eta, 0 from 1 on (a boundary pair as deep as t
 			// takes all of it), between them the cubic eta (1 - u)^2 (1 + u), u = (r - 1 + eta) / eta,
 			// which joins both with matching slopes (C1) and never exceeds 1 - r.
@@ -815,7 +830,7 @@ private:
 				df           = (3 * u + 1) * (u - 1);
 			}
 			x[t]  = D * f;
-			dD[t] = f - r * df;
+			dD[t] = r > 1 - eta && r < 1 ? f - r * df : (r < 1 ? Real(1) : Real(0)); // exactly 1 on the line (integer weights stay exact)
 			dS[t] = df;
 		}
 		potential_ = 0;
@@ -826,7 +841,7 @@ private:
 			const Real at = 1 + w[t]; // w holds the supers' contributions until here
 			w[t]          = at * dD[t];
 			const Real to = at * dS[t];
-			boundaryTerms(out, t, [&](std::size_t q) { w[q] += to; });
+			forSubs(t, [&](std::size_t q) { w[q] += to; });
 		}
 		std::size_t keep = start;
 		for (std::size_t t = start; t < out.size(); ++t)
