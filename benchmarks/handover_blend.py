@@ -17,7 +17,6 @@
 Writes handover_blend_<date>.csv/.json/.png into --out.
 """
 import argparse
-import math
 import os
 import sys
 

@@ -89,21 +89,28 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 				used[j] = 1;
 				break;
 			}
-	Real follow = -1; // computed when a contact is left without a spring by key
-	for (int i = 0; i < n; ++i) {
-		if (from[i] >= 0) continue;
+	// The spring j nearest to contact i, within followRadius x the smaller spheroradius and with
+	// a normal within 60 degrees, among those `eligible(j)` accepts; -1 if none.
+	Real       follow  = -1; // computed when a contact is left without a spring by key
+	const auto nearest = [&](int i, auto eligible) {
 		if (follow < 0) follow = followRadius * math::min(spheroRadius(b1->shape.get()), spheroRadius(b2->shape.get()));
-		Real best = follow;
+		Real best  = follow;
+		int  found = -1;
 		for (std::size_t j = 0; j < ph.springKeys.size(); ++j) {
-			// A spring no key matched: its contact vanished this step (or earlier, when stale
-			// springs are kept). The nearest one with a similar normal is this contact's.
-			if (used[j] || ph.springNormals[j].dot(g.normals[i]) < 0.5) continue;
+			if (!eligible(j) || ph.springNormals[j].dot(g.normals[i]) < 0.5) continue;
 			const Real d = (ph.springPoints[j] - g.points[i]).norm();
 			if (d <= best) {
-				best    = d;
-				from[i] = int(j);
+				best  = d;
+				found = int(j);
 			}
 		}
+		return found;
+	};
+	for (int i = 0; i < n; ++i) {
+		if (from[i] >= 0) continue;
+		// A spring no key matched: its contact vanished this step (or earlier, when stale springs
+		// are kept). The nearest one is this contact's.
+		from[i] = nearest(i, [&](std::size_t j) { return !used[j]; });
 		if (from[i] >= 0) {
 			used[from[i]] = 1;
 			inherited[i]  = 1;
@@ -120,17 +127,7 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 	// together must not restart from zero.
 	for (int i = 0; i < n; ++i) {
 		if (!(g.weight(i) > 0) || (from[i] >= 0 && lastWeight(ph, from[i]) > 0)) continue; // has its own, or a vanished neighbour's
-		if (follow < 0) follow = followRadius * math::min(spheroRadius(b1->shape.get()), spheroRadius(b2->shape.get()));
-		Real best = follow;
-		int  src  = -1;
-		for (std::size_t j = 0; j < ph.springKeys.size(); ++j) {
-			if (int(j) == from[i] || lastWeight(ph, j) <= 0 || ph.springNormals[j].dot(g.normals[i]) < 0.5) continue;
-			const Real d = (ph.springPoints[j] - g.points[i]).norm();
-			if (d <= best) {
-				best = d;
-				src  = int(j);
-			}
-		}
+		const int src = nearest(i, [&](std::size_t j) { return int(j) != from[i] && lastWeight(ph, j) > 0; });
 		if (src >= 0) {
 			xi[i]        = ph.springs[src];
 			inherited[i] = 1;
@@ -326,7 +323,8 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::goSingle(
 	scene->forces.addTorque(b1.id, (c - x1).cross(-F));
 	scene->forces.addTorque(b2.id, (c - x2).cross(F));
 	if (scene->trackEnergy) { // no contact vanished, none switched
-		scene->energy->add(0.5 * ph.kn * de * de + (ph.ks > 0 ? 0.5 * fs.squaredNorm() / ph.ks : 0), "elastPotential", elastPotentialIx, /*reset*/ true);
+		// The pair's potential, as the general loop books it (less what an offset takes off).
+		scene->energy->add(0.5 * ph.kn * (g.potential + de * de - d * d) + (ph.ks > 0 ? 0.5 * fs.squaredNorm() / ph.ks : 0), "elastPotential", elastPotentialIx, /*reset*/ true);
 		const Real visc = (ph.gammaN * vn * vn + ph.gammaT * vt.squaredNorm()) * dt;
 		if (visc > 0) scene->energy->add(visc, "viscDamp", viscDampIx, /*reset*/ false);
 		if (plast > 0) scene->energy->add(plast, "plastDissip", plastDissipIx, /*reset*/ false);

@@ -217,6 +217,7 @@ public:
 	int find(std::vector<FeatureContact<Real>>& out)
 	{
 		const std::size_t start = out.size();
+		potential_              = 0;
 		// Candidate features: those within reach of the other body's bounding sphere and of its
 		// slab along the best separating axis.
 		const bool keep = cc != &own_ && cc->keepCandidates;
@@ -272,12 +273,10 @@ public:
 			forPairs(bVertices, point(vB.data()), point(vB.data()), aVertices, point(a.vertices.data()), point(a.vertices.data()), [&](int vb, int va) {
 				vertexPair(va, vb, out);
 			});
-			exclude(out, start);
-		} else
+			exclude(out, start); // adds to potential_
+		} else {
 			isolatedPairs(out);
-		if (set_ == ContactSet::Voronoi) deduplicate(out, start);
-		if (set_ != ContactSet::Unique) {
-			potential_ = 0;
+			if (set_ == ContactSet::Voronoi) deduplicate(out, start);
 			for (std::size_t t = start; t < out.size(); ++t)
 				potential_ += sqr(out[t].depth);
 		}
@@ -833,7 +832,6 @@ private:
 			dD[t] = r > 1 - eta && r < 1 ? f - r * df : (r < 1 ? Real(1) : Real(0)); // exactly 1 on the line (integer weights stay exact)
 			dS[t] = df;
 		}
-		potential_ = 0;
 		for (auto it = order.rbegin(); it != order.rend(); ++it) {
 			const std::size_t t = *it;
 			potential_ += x[t];
