@@ -33,6 +33,12 @@ void Ig2_SpheroPoly_Base::postLoad(Ig2_SpheroPoly_Base&)
 		throw std::invalid_argument("Ig2 handoverBlend must be in [0, 1) (got " + std::to_string(double(bad)) + ")");
 	}
 	lastBlend = handoverBlend;
+	if (!(termMargin >= 0 && std::isfinite(double(termMargin)))) {
+		const Real bad = termMargin;
+		termMargin     = lastTermMargin;
+		throw std::invalid_argument("Ig2 termMargin must be finite and >= 0 (got " + std::to_string(double(bad)) + ")");
+	}
+	lastTermMargin = termMargin;
 }
 
 bool Ig2_SpheroPoly_Base::goReverse(
@@ -128,6 +134,9 @@ bool Ig2_SpheroPoly_Base::collide(
 	g.cache.margin      = cullFeatures ? candidateMargin * reach : std::numeric_limits<Real>::infinity(); // infinite: every feature, selected once
 	if (g.cache.keepCandidates != cached) g.cache.valid = false;
 	g.cache.keepCandidates = cached; // not cached: the cache only lends its buffers (no allocation per step)
+	g.cache.keepTerms      = cullFeatures && termMargin > 0;
+	if (g.cache.termMargin != termMargin * reach) g.cache.termsValid = false; // the margin changed: search anew
+	g.cache.termMargin = termMargin * reach;
 	g.scratch.clear();
 	spheropoly::FeatureContactFinder<Real> finder(P, Q, RP.transpose() * RQ, RP.transpose() * (xQ - xP), set(), &g.cache);
 	finder.blend(handoverBlend).find(g.scratch);

@@ -41,6 +41,8 @@ public:
 	long                                          cacheRefreshes() const { return cache.refresh; }
 	long                                          cacheReuses() const { return cache.reuse; }
 	long                                          gapRejections() const { return cache.rejected; }
+	long                                          termRefreshes() const { return cache.termRefresh; }
+	long                                          termReuses() const { return cache.termReuse; }
 
 	// clang-format off
 	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(SpheroPolyGeom,IGeom,
@@ -62,6 +64,8 @@ public:
 		/*py*/ .add_property("nContacts",&SpheroPolyGeom::size,"Number of feature contacts.")
 		.add_property("cacheRefreshes",&SpheroPolyGeom::cacheRefreshes,"How many steps selected the candidate features anew (see :yref:`Ig2_SpheroPoly_Base.candidateMargin`).")
 		.add_property("cacheReuses",&SpheroPolyGeom::cacheReuses,"How many steps reused the candidate features.")
+		.add_property("termRefreshes",&SpheroPolyGeom::termRefreshes,"How many steps searched the feature pairs and kept those within reach (see :yref:`Ig2_SpheroPoly_Base.termMargin`).")
+		.add_property("termReuses",&SpheroPolyGeom::termReuses,"How many steps evaluated only the kept feature pairs.")
 		.add_property("gapRejections",&SpheroPolyGeom::gapRejections,"How many steps found no contact possible from the gap of the vertex supports along one axis (last best axis, centre line, face normals), before any feature test.")
 	);
 	// clang-format on
@@ -76,6 +80,7 @@ public:
 	spheropoly::ContactSet set() const { return setId; }
 	spheropoly::ContactSet setId     = spheropoly::ContactSet::Unique; // from contactSet
 	Real                   lastBlend = spheropoly::ContactTolerances::exclusionBlend; // the last valid handoverBlend
+	Real                   lastTermMargin = spheropoly::ContactTolerances::termMargin; // the last valid termMargin
 	void                   postLoad(Ig2_SpheroPoly_Base&);
 	int                    getDeep() const { return deepCount.get(); }
 	void                   resetDeep() { deepCount.reset(); }
@@ -115,6 +120,7 @@ public:
 		((bool,paperSet,false,(Attr::readonly | Attr::noSave),"True when :yref:`contactSet<Ig2_SpheroPoly_Base.contactSet>` is ``'paper'``."))
 		((bool,warnDeep,true,,"Log a warning (once per functor) when a contact's depth reaches the smaller spheroradius."))
 		((Real,candidateMargin,1.0,,"Candidate features of a pair are selected with a margin of candidateMargin x (R1 + R2) and reused, Verlet-style, until some point of one body has moved (translation and rotation) by the margin relative to the other. 0 selects them anew at every step."))
+		((Real,termMargin,spheropoly::ContactTolerances::termMargin,Attr::triggerPostLoad,"The feature pairs of an interaction closer than (1 + termMargin) x (R1 + R2) are kept, and only they are evaluated, until some point of one body has moved (translation and rotation) by termMargin x (R1 + R2) relative to the other: no other pair can touch meanwhile, so the contacts are those of a full search, found for a fraction of its cost (a resting or slowly moving pair replays a list of a few pairs). 0: search every step. Finite and >= 0."))
 		((int,cacheMinFeatures,64,,"The candidate cache is used when the two bodies have together at least this many features (vertices + edges + faces); smaller pairs select their candidates anew at every step, which is cheaper than testing the wider cached set."))
 		((bool,cullFeatures,true,,"Reject features outside the other body's bounding sphere before any distance query (False: test every feature pair; for benchmarks).")),
 		/*ctor*/,

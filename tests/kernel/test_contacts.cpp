@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -425,4 +426,59 @@ TEST(Contacts, KeptPairsChangeNothing)
 	EXPECT_GT(compared, 2000);                           // the plates touched all along
 	EXPECT_GT(cache.pairReuse, 5 * cache.pairRefresh); // the kept pairs were mostly reused
 	EXPECT_GT(cache.pairRefresh, 2 * cache.refresh);   // and found anew between candidate selections
+}
+
+// Kept terms (CandidateCache::keepTerms, ContactTolerances::termMargin): the pairs within reach +
+// margin are kept and only they are evaluated while B moves less than the margin. Along paths that
+// bring B in, roll it over A and take it away again, for convex and non-convex shapes, shapes
+// without faces and every contact set, with the candidates kept or not, the contacts, their
+// weights and the pair's potential equal, bit for bit and in order, those of a full search; and
+// the kept terms were replayed far more often than searched.
+TEST(Contacts, KeptTermsChangeNothing)
+{
+	std::mt19937 rng(8);
+	const Poly   cube = box(1, 1, 1, 0.25), brick = box(1.4, 0.8, 0.5, 0.1), tet = tetra(1.2, 0.2), grain = rice(1.0, 0.2), cross = spheropoly_test::yermis(1.2, 0.15),
+	           ball = point(0.4), floor = plate(6, 0.2), rough = roughPlate(rng);
+	const struct {
+		const Poly* a;
+		const Poly* b;
+	} pairs[] = { { &cube, &cube }, { &brick, &tet }, { &tet, &tet }, { &cube, &grain }, { &cross, &cross }, { &cross, &cube }, { &grain, &grain }, { &floor, &cube },
+		      { &ball, &cube }, { &ball, &ball }, { &floor, &tet }, { &rough, &cube } };
+	long compared = 0, replays = 0, searches = 0;
+	for (const auto& p : pairs)
+		for (ContactSet set : { ContactSet::Unique, ContactSet::Paper, ContactSet::Voronoi })
+			for (bool keepCandidates : { false, true }) {
+				const Poly &           A = *p.a, &B = *p.b;
+				const double           reach = A.radius + B.radius;
+				CandidateCache<double> cache;
+				cache.keepCandidates = keepCandidates;
+				cache.margin         = reach;
+				cache.keepTerms      = true;
+				cache.termMargin     = ContactTolerances::termMargin * reach;
+				// From above, down into contact, rolling across, and back up: a step of about 1 % of the reach.
+				const double top = A.boundingRadius + B.boundingRadius + reach;
+				Mat3         R   = rot(0.7, V3(1, 2, 3));
+				for (int step = 0; step < 600; ++step) {
+					const double s = step / 600.0;
+					const V3     t(0.4 * std::sin(3 * s), 0.3 * s - 0.15, top * (1 - 0.9 * std::sin(3.141592653589793 * s)));
+					R = rot(0.004, V3(std::cos(s), 1, 0.3)) * R;
+					std::vector<FeatureContact<double>> kept, full;
+					FeatureContactFinder<double>        k(A, B, R, t, set, &cache), f(A, B, R, t, set);
+					k.find(kept);
+					f.find(full);
+					ASSERT_EQ(kept.size(), full.size()) << "pair " << &p - pairs << " set " << int(set) << " step " << step;
+					ASSERT_EQ(k.potential(), f.potential()) << "pair " << &p - pairs << " step " << step;
+					for (std::size_t i = 0; i < full.size(); ++i) {
+						const auto &c = kept[i], &e = full[i];
+						ASSERT_TRUE(c.key == e.key && c.depth == e.depth && c.weight == e.weight && c.pointA == e.pointA && c.pointB == e.pointB && c.normal == e.normal)
+						        << "pair " << &p - pairs << " set " << int(set) << " step " << step << " contact " << i;
+					}
+					compared += long(full.size());
+				}
+				replays += cache.termReuse;
+				searches += cache.termRefresh;
+			}
+	EXPECT_GT(compared, 20000);      // the paths did make contacts
+	EXPECT_GT(replays, 2 * searches); // and the kept terms were mostly replayed
+	std::printf("kept terms: %ld contacts compared, %ld replays, %ld searches\n", compared, replays, searches);
 }

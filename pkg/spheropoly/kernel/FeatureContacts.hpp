@@ -107,6 +107,11 @@ struct ContactTolerances {
 	// The grid's pairs are kept (in the candidate cache) and reused while B has moved, relative to
 	// A, by less than this times the pair reach R_A + R_B; they are found that much wider.
 	static constexpr double pairMargin = 0.25;
+	// Default margin of the kept terms (CandidateCache::termMargin), times R_A + R_B: the feature
+	// pairs closer than R_A + R_B + margin are kept and only they are evaluated until B has moved,
+	// relative to A, by the margin. A body falling at speed v for a step dt moves v dt; 0.1 (R_A +
+	// R_B) keeps a list for tens of steps in a collision and for thousands in a resting pile.
+	static constexpr double termMargin = 0.1;
 	// Bodies with more faces than this do not offer their face normals as separating axes.
 	static constexpr int axisFaces = 32;
 	// Unique set: the excess X = D - (its boundary pairs' excesses) of a term is lowered by
@@ -160,6 +165,7 @@ template <class Real> struct CandidateCache {
 		std::vector<std::pair<int, int>> pairs;
 		long                             refresh = -1;
 		std::size_t                      nO = 0, nI = 0;
+		Real                             width = 0; // the reach they were found within
 		Eigen::Matrix<Real, 3, 3>        rotB;
 		Eigen::Matrix<Real, 3, 1>        posB;
 	};
@@ -167,12 +173,33 @@ template <class Real> struct CandidateCache {
 	std::size_t            pairCall = 0; // forPairs calls of the current find()
 	long                   pairReuse = 0, pairRefresh = 0; // how many times kept pairs were reused, found anew
 	std::vector<int>                 freeEdgeList, freeVertexList; // of the vertex / edge family
+	// Kept terms (keepTerms): the feature pairs of every family that were closer than R_A + R_B +
+	// termSlack at the pose (termRot, termPos), in the order they were visited. While B has moved,
+	// relative to A, by at most termSlack since, no other pair can touch (a distance changes by at
+	// most the motion), so find() evaluates only these, in that order: the same contacts, in the
+	// same order, as a full search. termMargin: the slack asked for (a length; the candidates'
+	// margin may allow less when they are kept too). Valid for one pair of polytopes and one set.
+	struct KeptTerm {
+		std::uint8_t family; // FeatureContactFinder::Family
+		int          first, second;
+	};
+	bool                      keepTerms  = false;
+	Real                      termMargin = 0;
+	std::vector<KeptTerm>     terms;
+	bool                      termsValid = false;
+	Real                      termSlack  = 0;
+	Eigen::Matrix<Real, 3, 3> termRot    = Eigen::Matrix<Real, 3, 3>::Identity();
+	Eigen::Matrix<Real, 3, 1> termPos    = Eigen::Matrix<Real, 3, 1>::Zero();
+	const void*               termOwners[2] = { nullptr, nullptr };
+	std::uint8_t              termSet       = 0;
+	long                      termRefresh = 0, termReuse = 0; // how many calls recorded the terms, replayed them
 	// Unique set's inclusion-exclusion (FeatureContactFinder::exclude): terms by key, by level,
 	// their excesses and weights.
 	std::vector<std::pair<std::uint64_t, int>> exclusionIndex;
 	std::vector<std::size_t>                   exclusionOrder;
 	std::vector<Real>                          exclusionExcess, exclusionByDepth, exclusionByBoundary, exclusionWeight;
-	std::vector<int>                           exclusionSubs, exclusionSubStart; // each term's boundary terms
+	std::vector<int>                           exclusionSubs, exclusionSubStart; // each term's boundary terms (indices from the first term)
+	std::vector<std::uint64_t>                 exclusionKeys; // the keys those were found for: the same keys in the same order reuse them
 	Eigen::Matrix<Real, 3, 1>              axis     = Eigen::Matrix<Real, 3, 1>::Zero();
 	bool                                   touching = false; // the last call found contacts: the axis search is skipped
 };
@@ -218,9 +245,22 @@ public:
 	{
 		const std::size_t start = out.size();
 		potential_              = 0;
+		const bool persistent   = cc != &own_;
+		const bool keepTerms    = persistent && cc->keepTerms && cc->termMargin > 0 && !std::isinf(double(reach));
+		if (keepTerms && termsStillValid()) {
+			++cc->termReuse;
+			replayTerms(out);
+			return finish(out, start);
+		}
+		if (keepTerms) {
+			cc->termsValid = false;
+			cc->terms.clear();
+		}
 		// Candidate features: those within reach of the other body's bounding sphere and of its
 		// slab along the best separating axis.
-		const bool keep = cc != &own_ && cc->keepCandidates;
+		const bool keep = persistent && cc->keepCandidates;
+		if (keepTerms && !keep) reach = touchRadius + cc->termMargin; // candidates for the kept terms' wider reach
+		Real candidatesMoved = 0; // how far B has moved since the candidates were selected
 		if (!keep || !cacheStillValid()) {
 			// Cheap rejection: along any unit u, the cores are at least min_B u.x - max_A u.x
 			// apart (the vertices' convex hulls contain the cores, convex or not). If some axis
@@ -229,9 +269,12 @@ public:
 			Real       loB = -std::numeric_limits<Real>::infinity(), hiA = std::numeric_limits<Real>::infinity();
 			const bool cull = !std::isinf(double(reach));
 			if (cull) {
-				if (bestAxis(u, hiA, loB) > touchRadius + cullSlack) {
+				const Real gap = bestAxis(u, hiA, loB);
+				if (gap > touchRadius + cullSlack) {
 					++cc->rejected;
 					cc->touching = false;
+					// Kept: no pair can touch until B has moved by what the gap leaves.
+					if (keepTerms && gap > touchRadius + cullSlack + cc->termMargin) recordTerms(cc->termMargin);
 					return 0;
 				}
 				project(u);
@@ -242,8 +285,18 @@ public:
 			cc->posB  = cB;
 			cc->valid = keep;
 			if (keep) ++cc->refresh;
-		} else
+		} else {
 			++cc->reuse;
+			candidatesMoved = moved(cc->rotB, cc->posB);
+		}
+		// The kept terms' slack: their margin, or what the kept candidates still cover.
+		const Real slack = !keepTerms ? Real(0) : keep ? std::min(cc->termMargin, cc->margin - candidatesMoved) : cc->termMargin;
+		const bool record = keepTerms && slack > 0;
+		if (record) {
+			pairReach = touchRadius + slack;
+			recordSq_ = sqr(touchRadius + slack);
+			rec_      = &cc->terms;
+		}
 		fcB.resize(b.faces.size());
 		nfB.resize(b.faces.size());
 		for (int f : bFaces) {
@@ -269,19 +322,15 @@ public:
 		});
 		vertexFreeEdge(Side::A, out);
 		vertexFreeEdge(Side::B, out);
-		if (set_ == ContactSet::Unique) {
+		if (set_ == ContactSet::Unique)
 			forPairs(bVertices, point(vB.data()), point(vB.data()), aVertices, point(a.vertices.data()), point(a.vertices.data()), [&](int vb, int va) {
 				vertexPair(va, vb, out);
 			});
-			exclude(out, start); // adds to potential_
-		} else {
+		else
 			isolatedPairs(out);
-			if (set_ == ContactSet::Voronoi) deduplicate(out, start);
-			for (std::size_t t = start; t < out.size(); ++t)
-				potential_ += sqr(out[t].depth);
-		}
-		cc->touching = out.size() > start;
-		return int(out.size() - start);
+		if (record) recordTerms(slack);
+		rec_ = nullptr;
+		return finish(out, start);
 	}
 
 	// Unique set: the rounding of the excess (default ContactTolerances::exclusionBlend; 0: the
@@ -307,7 +356,7 @@ private:
 	Real                  touchRadius; // R_A + R_B: terms closer than this overlap
 	Real                  cullSlack;   // rounding slack of the culling tests, a length (see ContactTolerances::cullSlack)
 	Real                  reach;       // touchRadius + margin: radius of the candidate selection
-	Real                  pairReach;   // radius of the feature-pair sphere test (infinite: no culling)
+	Real                  pairReach;   // radius of the feature-pair culling tests (infinite: no culling)
 	CandidateCache<Real>  own_;        // used when the caller keeps no cache
 	Real                  potential_ = 0; // see potential()
 	Real                  blend_     = Real(ContactTolerances::exclusionBlend);
@@ -321,6 +370,74 @@ private:
 	std::vector<Vec3>&    vB;          // B's vertices in A's frame (in *cc)
 	std::vector<Vec3>&    fcB;         // centres of B's candidate faces in A's frame (in *cc)
 	std::vector<Vec3>&    nfB;         // normals of B's candidate faces in A's frame (in *cc)
+	// Kept terms: while recording, the pairs closer than sqrt(recordSq_) go to *rec_; while
+	// replaying, the pairs are evaluated without their culling tests (whose boxes are not built).
+	std::vector<typename CandidateCache<Real>::KeptTerm>* rec_      = nullptr;
+	Real                                                 recordSq_ = 0;
+	bool                                                 replay_   = false;
+
+	// The families of feature pairs (KeptTerm::family): first, second are the pair's features.
+	enum Family : std::uint8_t {
+		VertexOfAFaceOfB, // vertex of A, face of B
+		VertexOfBFaceOfA, // vertex of B, face of A
+		EdgeEdge,         // edge of A, edge of B
+		VertexOfAEdgeOfB, // vertex of A, edge of B
+		VertexOfBEdgeOfA, // vertex of B, edge of A
+		VertexVertex,     // vertex of A, vertex of B (the Unique set's vertex-vertex level)
+		IsolatedVertices  // isolated vertex of A, isolated vertex of B (the other sets)
+	};
+	void note(Family f, int first, int second, Real sqrDistance) const
+	{
+		if (rec_ && sqrDistance < recordSq_) rec_->push_back({ std::uint8_t(f), first, second });
+	}
+	bool termsStillValid() const
+	{
+		return cc->termsValid && cc->termSet == std::uint8_t(set_) && cc->termOwners[0] == &a && cc->termOwners[1] == &b && moved(cc->termRot, cc->termPos) <= cc->termSlack;
+	}
+	void recordTerms(Real slack)
+	{
+		cc->termsValid    = true;
+		cc->termSlack     = slack;
+		cc->termRot       = rotB_;
+		cc->termPos       = cB;
+		cc->termSet       = std::uint8_t(set_);
+		cc->termOwners[0] = &a;
+		cc->termOwners[1] = &b;
+		++cc->termRefresh;
+	}
+	// Evaluate the kept terms (in their order).
+	void replayTerms(std::vector<FeatureContact<Real>>& out)
+	{
+		replay_ = true;
+		nfB.resize(b.faces.size());
+		for (const auto& t : cc->terms) {
+			switch (Family(t.family)) {
+				case VertexOfAFaceOfB:
+					nfB[t.second] = rotB_ * b.faceNormals[t.second];
+					vertexFace(Side::A, t.first, t.second, out);
+					break;
+				case VertexOfBFaceOfA: vertexFace(Side::B, t.first, t.second, out); break;
+				case EdgeEdge: edgePair(t.first, t.second, out); break;
+				case VertexOfAEdgeOfB: vertexEdgePair(Side::A, t.first, t.second, out); break;
+				case VertexOfBEdgeOfA: vertexEdgePair(Side::B, t.first, t.second, out); break;
+				case VertexVertex: vertexPair(t.first, t.second, out); break;
+				default: isolatedPair(t.first, t.second, out); break; // IsolatedVertices
+			}
+		}
+		replay_ = false;
+	}
+	// After the pairs: the set's rules and the potential.
+	int finish(std::vector<FeatureContact<Real>>& out, std::size_t start)
+	{
+		if (set_ == ContactSet::Unique) exclude(out, start); // adds to potential_
+		else {
+			if (set_ == ContactSet::Voronoi) deduplicate(out, start);
+			for (std::size_t t = start; t < out.size(); ++t)
+				potential_ += sqr(out[t].depth);
+		}
+		cc->touching = out.size() > start;
+		return int(out.size() - start);
+	}
 
 	// Has every point of B moved, relative to A, by less than the margin since the selection?
 	bool cacheStillValid() const { return cc->valid && moved(cc->rotB, cc->posB) <= cc->margin; }
@@ -522,12 +639,15 @@ private:
 		const Vec3*           fv = verts(fs);
 		const Vec3&           x  = verts(vs)[v];
 		const Vec3&           nf = fs == Side::A ? fp.faceNormals[f] : nfB[f];
-		const Vec3&           fc = fs == Side::A ? fp.featureCentre[fp.faceSphere(f)] : fcB[f]; // the mean of the face's vertices
-		if ((x - fc).squaredNorm() > sqr(pairReach + fp.featureRadius[fp.faceSphere(f)])) return;
-		const FeatureBox<Real>& fb = fs == Side::A ? cc->faceBoxesA[f] : cc->faceBoxesB[f];
-		if (boxGap(x, x, fb.lo, fb.hi) > pairReach + cullSlack) return;
+		if (!replay_) {
+			const Vec3& fc = fs == Side::A ? fp.featureCentre[fp.faceSphere(f)] : fcB[f]; // the mean of the face's vertices
+			if ((x - fc).squaredNorm() > sqr(pairReach + fp.featureRadius[fp.faceSphere(f)])) return;
+			const FeatureBox<Real>& fb = fs == Side::A ? cc->faceBoxesA[f] : cc->faceBoxesB[f];
+			if (boxGap(x, x, fb.lo, fb.hi) > pairReach + cullSlack) return;
+		}
 		const std::vector<int>&        loop = fp.faces[f];
 		const PointPolygonResult<Real> r    = distPointPolygon<Real>(x, fv, loop.data(), int(loop.size()), nf);
+		note(vs == Side::A ? VertexOfAFaceOfB : VertexOfBFaceOfA, v, f, r.sqrDistance);
 		if (!(r.sqrDistance < sqr(touchRadius))) return;
 		std::uint32_t faceSide    = FeatureId::pack(FeatureType::Face, f);
 		const Vec3    towardsVert = r.height >= 0 ? nf : Vec3(-nf); // from the face towards the vertex
@@ -580,7 +700,7 @@ private:
 		const Real m    = keep ? Real(ContactTolerances::pairMargin) * pairReach : Real(0);
 		if (keep && cc->keptPairs.size() <= call) cc->keptPairs.resize(call + 1);
 		auto*      kept = keep ? &cc->keptPairs[call] : nullptr;
-		if (kept && kept->refresh == cc->refresh && kept->nO == outer.size() && kept->nI == inner.size() && moved(kept->rotB, kept->posB) <= m) {
+		if (kept && kept->refresh == cc->refresh && kept->nO == outer.size() && kept->nI == inner.size() && pad + moved(kept->rotB, kept->posB) <= kept->width) {
 			++cc->pairReuse;
 		} else {
 			const auto& found = cc->pairGrid.pairs(
@@ -600,6 +720,7 @@ private:
 			kept->refresh = cc->refresh;
 			kept->nO      = outer.size();
 			kept->nI      = inner.size();
+			kept->width   = pad + m;
 			kept->rotB    = rotB_;
 			kept->posB    = cB;
 			++cc->pairRefresh;
@@ -613,15 +734,18 @@ private:
 	{
 		const Vec3& b0 = vB[b.edges[eb][0]];
 		const Vec3& b1 = vB[b.edges[eb][1]];
-		const Vec3  mb = (b0 + b1) / 2;
-		const Real  rb = b.featureRadius[b.edgeSphere(eb)];
-		const FeatureBox<Real>& bb = cc->edgeBoxesB[eb];
-		if ((a.featureCentre[a.edgeSphere(ea)] - mb).squaredNorm() > sqr(pairReach + rb + a.featureRadius[a.edgeSphere(ea)])) return;
-		const FeatureBox<Real>& ba = cc->edgeBoxesA[ea];
-		if (boxGap(ba.lo, ba.hi, bb.lo, bb.hi) > pairReach + cullSlack) return;
+		if (!replay_) {
+			const Vec3              mb = (b0 + b1) / 2;
+			const Real              rb = b.featureRadius[b.edgeSphere(eb)];
+			if ((a.featureCentre[a.edgeSphere(ea)] - mb).squaredNorm() > sqr(pairReach + rb + a.featureRadius[a.edgeSphere(ea)])) return;
+			const FeatureBox<Real>& ba = cc->edgeBoxesA[ea];
+			const FeatureBox<Real>& bb = cc->edgeBoxesB[eb];
+			if (boxGap(ba.lo, ba.hi, bb.lo, bb.hi) > pairReach + cullSlack) return;
+		}
 		const Vec3&                      a0 = a.vertices[a.edges[ea][0]];
 		const Vec3&                      a1 = a.vertices[a.edges[ea][1]];
 		const SegmentSegmentResult<Real> r  = distSegmentSegment<Real>(a0, a1, b0, b1);
+		note(EdgeEdge, ea, eb, r.sqrDistance);
 		if (!(r.sqrDistance < sqr(touchRadius))) return;
 		FeatureKey key { FeatureId::pack(FeatureType::Edge, ea), FeatureId::pack(FeatureType::Edge, eb) };
 		const Vec3 crossN   = (a1 - a0).cross(b1 - b0);
@@ -692,9 +816,9 @@ private:
 		const Vec3&                    x  = verts(vs)[v];
 		const Vec3&                    e0 = ex[ep.edges[e][0]];
 		const Vec3&                    e1 = ex[ep.edges[e][1]];
-		const Real                     dx = boxGap(x, x, e0.cwiseMin(e1), e0.cwiseMax(e1));
-		if (dx > pairReach + cullSlack) return;
-		const PointSegmentResult<Real> r  = distPointSegment<Real>(x, e0, e1);
+		if (!replay_ && boxGap(x, x, e0.cwiseMin(e1), e0.cwiseMax(e1)) > pairReach + cullSlack) return;
+		const PointSegmentResult<Real> r = distPointSegment<Real>(x, e0, e1);
+		note(vs == Side::A ? VertexOfAEdgeOfB : VertexOfBEdgeOfA, v, e, r.sqrDistance);
 		if (!(r.sqrDistance < sqr(touchRadius))) return;
 		std::uint32_t edgeSide = FeatureId::pack(FeatureType::Edge, e);
 		const Vec3    u        = x - r.closest; // from the edge towards the vertex
@@ -714,6 +838,7 @@ private:
 	// isolated ones, `isolatedPairs`).
 	void vertexPair(int va, int vb, std::vector<FeatureContact<Real>>& out) const
 	{
+		note(VertexVertex, va, vb, (vB[vb] - a.vertices[va]).squaredNorm());
 		push(a.vertices[va], vB[vb], centreNormal(), FeatureKey { FeatureId::pack(FeatureType::Vertex, va), FeatureId::pack(FeatureType::Vertex, vb) }, out);
 	}
 
@@ -722,7 +847,12 @@ private:
 	{
 		for (int vb : b.isolatedVertices)
 			for (int va : a.isolatedVertices)
-				push(a.vertices[va], vB[vb], centreNormal(), FeatureKey { FeatureId::pack(FeatureType::Vertex, va), FeatureId::pack(FeatureType::Vertex, vb) }, out);
+				isolatedPair(va, vb, out);
+	}
+	void isolatedPair(int va, int vb, std::vector<FeatureContact<Real>>& out) const
+	{
+		note(IsolatedVertices, va, vb, (vB[vb] - a.vertices[va]).squaredNorm());
+		push(a.vertices[va], vB[vb], centreNormal(), FeatureKey { FeatureId::pack(FeatureType::Vertex, va), FeatureId::pack(FeatureType::Vertex, vb) }, out);
 	}
 
 	// ---------------------------------------------------------------- Unique set: inclusion-exclusion
@@ -773,52 +903,64 @@ private:
 	{
 		const std::size_t n = out.size() - start;
 		if (n == 0) return;
-		auto& m = cc->exclusionIndex;
-		m.clear();
-		for (std::size_t t = start; t < out.size(); ++t)
-			m.emplace_back(out[t].key.packed(), int(t));
-		std::sort(m.begin(), m.end());
-		// The terms by level (0 vertex-vertex, 1 vertex-edge, 2 edge-edge and vertex-face), in
-		// their order within each level.
 		const auto level = [&](std::size_t t) { return dimension(out[t].key.a) + dimension(out[t].key.b); };
-		auto&      order = cc->exclusionOrder;
-		order.clear();
-		for (int l = 0; l <= 2; ++l)
+		auto&      order    = cc->exclusionOrder;
+		auto&      subs     = cc->exclusionSubs;
+		auto&      subStart = cc->exclusionSubStart;
+		auto&      keys     = cc->exclusionKeys;
+		// The lattice (order, boundary terms) depends on the keys alone: the last call's is reused
+		// when the keys are the same, in the same order (a pair whose terms did not change).
+		bool same = keys.size() == n;
+		for (std::size_t t = 0; t < n && same; ++t)
+			same = keys[t] == out[start + t].key.packed();
+		if (!same) {
+			keys.resize(n);
+			for (std::size_t t = 0; t < n; ++t)
+				keys[t] = out[start + t].key.packed();
+			auto& m = cc->exclusionIndex;
+			m.clear();
 			for (std::size_t t = start; t < out.size(); ++t)
-				if (level(t) == l) order.push_back(t);
+				m.emplace_back(out[t].key.packed(), int(t));
+			std::sort(m.begin(), m.end());
+			// The terms by level (0 vertex-vertex, 1 vertex-edge, 2 edge-edge and vertex-face), in
+			// their order within each level.
+			order.clear();
+			for (int l = 0; l <= 2; ++l)
+				for (std::size_t t = start; t < out.size(); ++t)
+					if (level(t) == l) order.push_back(t - start);
+			// Each term's boundary terms, found once: subs[subStart[t] ..] (from the first term).
+			subs.clear();
+			subStart.assign(n + 1, 0);
+			for (std::size_t t = start; t < out.size(); ++t) {
+				subStart[t - start] = int(subs.size());
+				if (n > 1) boundaryTerms(out, t, [&](std::size_t q) { subs.push_back(int(q - start)); });
+			}
+			subStart[n] = int(subs.size());
+		}
+		// Indices from here on count from the first term (t: out[start + t]).
 		auto& x  = cc->exclusionExcess;
 		auto& dD = cc->exclusionByDepth; // dX/dD
 		auto& dS = cc->exclusionByBoundary; // dX/dS
 		auto& w  = cc->exclusionWeight;
-		x.assign(out.size(), 0);
-		dD.assign(out.size(), 0);
-		dS.assign(out.size(), 0);
-		w.assign(out.size(), 0);
-		const Real slack = Real(2 * ContactTolerances::exclusionSlack) * (a.lengthScale + b.lengthScale + cB.norm());
-		const Real eta   = blend_;
-		// Each term's boundary terms, found once: subs[subStart[t - start] ..].
-		auto& subs     = cc->exclusionSubs;
-		auto& subStart = cc->exclusionSubStart;
-		subs.clear();
-		subStart.assign(n + 1, 0);
-		for (std::size_t t = start; t < out.size(); ++t) {
-			subStart[t - start] = int(subs.size());
-			if (n > 1) boundaryTerms(out, t, [&](std::size_t q) { subs.push_back(int(q)); });
-		}
-		subStart[n]        = int(subs.size());
+		x.assign(n, 0);
+		dD.assign(n, 0);
+		dS.assign(n, 0);
+		w.assign(n, 0);
+		const Real slack   = Real(2 * ContactTolerances::exclusionSlack) * (a.lengthScale + b.lengthScale + cB.norm());
+		const Real eta     = blend_;
 		const auto forSubs = [&](std::size_t t, auto fn) {
-			for (int k = subStart[t - start]; k < subStart[t - start + 1]; ++k)
+			for (int k = subStart[t]; k < subStart[t + 1]; ++k)
 				fn(std::size_t(subs[k]));
 		};
 		for (std::size_t t : order) {
 			// S is raised by the slack times (1 + level): of terms that coincide to rounding (all
 			// holding the lowest one in their boundary) only the lowest keeps an excess.
-			Real s = Real(1 + level(t)) * slack * out[t].depth;
+			Real s = Real(1 + level(start + t)) * slack * out[start + t].depth;
 			forSubs(t, [&](std::size_t q) { s += x[q]; });
 			// X = D f(S / D): f(r) = 1 - r up to 1 - eta, 0 from 1 on (a boundary pair as deep as t
 			// takes all of it), between them the cubic eta (1 - u)^2 (1 + u), u = (r - 1 + eta) / eta,
 			// which joins both with matching slopes (C1) and never exceeds 1 - r.
-			const Real D = sqr(out[t].depth), r = s / D;
+			const Real D = sqr(out[start + t].depth), r = s / D;
 			Real       f = 1 - r, df = -1;
 			if (r >= 1) {
 				f  = 0;
@@ -842,9 +984,9 @@ private:
 			forSubs(t, [&](std::size_t q) { w[q] += to; });
 		}
 		std::size_t keep = start;
-		for (std::size_t t = start; t < out.size(); ++t)
+		for (std::size_t t = 0; t < n; ++t)
 			if (x[t] > 0 && w[t] != 0) {
-				out[keep]        = out[t];
+				out[keep]        = out[start + t];
 				out[keep].weight = w[t];
 				++keep;
 			}
