@@ -289,6 +289,16 @@ class TestFunctors(SceneKept):
         ig = Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom(handoverBlend=0)
         self.assertEqual(ig.handoverBlend, 0)
 
+    def test_term_margin(self):
+        for cls in (Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom, Ig2_Sphere_SpheroPoly_SpheroPolyGeom, Ig2_Facet_SpheroPoly_SpheroPolyGeom):
+            for v in (-0.1, -1e-300, NAN, INF):
+                with self.subTest(cls=cls.__name__, value=v):
+                    self.bad(ValueError, 'termMargin', cls, termMargin=v)
+                    ig = cls(termMargin=0.2)
+                    self.bad(ValueError, 'termMargin', setattr, ig, 'termMargin', v)
+                    self.assertEqual(ig.termMargin, 0.2)  # the old value kept
+        self.assertEqual(Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom(termMargin=0).termMargin, 0)
+
     def test_engine_arguments(self):
         for v in (-1.0, NAN, INF):
             self.bad(ValueError, 'verletDist', spheropoly.engines, verletDist=v)

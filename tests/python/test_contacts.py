@@ -218,17 +218,55 @@ class TestIncline(unittest.TestCase):
         self.assertAlmostEqual(slide / expected, 1.0, delta=0.05)
 
 
+def slidingTetras():
+    """A fresh scene: a plate and four tetrahedra thrown onto it sideways (friction 0.6)."""
+    reset()
+    O.materials.append(FrictMat(density=1.0, frictionAngle=0.6))
+    O.bodies.append(plate(size=10, radius=0.05))
+    for k in range(4):
+        b = spheropoly.tetra(edge=0.8, radius=0.08, center=(0.9 * k - 1.3, 0.1 * k, 0.6 + 0.5 * k))
+        b.state.ori = Quaternion(Vector3(1, k, 1).normalized(), 0.5 * k)
+        b.state.vel = Vector3(0.6, 0, 0)
+        O.bodies.append(b)
+
+
+class TestKeptTerms(unittest.TestCase):
+    """Ig2.termMargin: each pair evaluates only the feature pairs kept within reach + margin while
+    the pose moves less than the margin. Tetrahedra landing and sliding with friction, cubes
+    tumbling onto them: the same trajectories as searching every pair at every step (to the
+    rounding that the two threads' force partition leaves), with the kept lists mostly replayed."""
+
+    def simulate(self, margin):
+        slidingTetras()
+        for k in range(3):
+            b = spheropoly.cube(edge=0.6, radius=0.06, center=(0.9 * k - 0.8, 0.2, 2.2 + 0.4 * k))
+            b.state.ori = Quaternion(Vector3(k, 1, 2).normalized(), 0.3 + k)
+            b.state.angVel = Vector3(1, -2, 0.5)
+            O.bodies.append(b)
+        O.engines = spheropoly.engines(gravity=(0, 0, -G), kn=1e4, en=0.5)
+        ig2 = O.engines[2].geomDispatcher.functors[0]
+        ig2.termMargin = margin
+        O.dt = spheropoly.timeStep(safety=0.1)
+        O.run(int(1.2 / O.dt), True)
+        counts = [(i.geom.termReuses, i.geom.termRefreshes) for i in O.interactions if i.isReal and type(i.geom).__name__ == 'SpheroPolyGeom']
+        return [(Vector3(b.state.pos), Quaternion(b.state.ori)) for b in O.bodies], counts
+
+    def test_same_trajectories(self):
+        full, none = self.simulate(0)
+        kept, counts = self.simulate(0.1)
+        self.assertEqual(sum(r for r, _ in none), 0)  # margin 0: never replayed
+        reuses, refreshes = sum(r for r, _ in counts), sum(f for _, f in counts)
+        self.assertGreater(len(counts), 3, counts)
+        self.assertGreater(reuses, 5 * refreshes, counts)
+        for (p, q), (p2, q2) in zip(full, kept):
+            self.assertLess((p - p2).norm(), 1e-9)
+            self.assertLess(min(max(abs(q[i] - q2[i]) for i in range(4)), max(abs(q[i] + q2[i]) for i in range(4))), 1e-9)
+
+
 class TestSaveLoadHistory(unittest.TestCase):
 
     def scene(self):
-        reset()
-        O.materials.append(FrictMat(density=1.0, frictionAngle=0.6))
-        O.bodies.append(plate(size=10, radius=0.05))
-        for k in range(4):
-            b = spheropoly.tetra(edge=0.8, radius=0.08, center=(0.9 * k - 1.3, 0.1 * k, 0.6 + 0.5 * k))
-            b.state.ori = Quaternion(Vector3(1, k, 1).normalized(), 0.5 * k)
-            b.state.vel = Vector3(0.6, 0, 0)
-            O.bodies.append(b)
+        slidingTetras()
         O.engines = spheropoly.engines(gravity=(0, 0, -G), kn=1e4, en=0.5)
         O.dt = spheropoly.timeStep(safety=0.1)
 
