@@ -49,6 +49,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -112,6 +113,10 @@ struct ContactTolerances {
 	// relative to A, by the margin. A body falling at speed v for a step dt moves v dt; 0.1 (R_A +
 	// R_B) keeps a list for tens of steps in a collision and for thousands in a resting pile.
 	static constexpr double termMargin = 0.1;
+	// How far B has moved since a kept pose (FeatureContactFinder::moved) is over-estimated by this
+	// times B's bounding radius, more than the rounding of its rotation part (about 3e-8): a kept
+	// selection is dropped a little early rather than a little late.
+	static constexpr double movedSlack = 1e-7;
 	// Bodies with more faces than this do not offer their face normals as separating axes.
 	static constexpr int axisFaces = 32;
 	// Unique set: the excess X = D - (its boundary pairs' excesses) of a term is lowered by
@@ -223,7 +228,7 @@ public:
 	        , cullSlack(Real(ContactTolerances::cullSlack) * (A.lengthScale + B.lengthScale + posB.norm()))
 	        , reach(A.radius + B.radius + (cache && cache->keepCandidates ? cache->margin : Real(0)))
 	        , pairReach(std::isinf(double(reach)) ? reach : touchRadius)
-	        , cc(cache ? cache : &own_)
+	        , cc(cache ? cache : &own_.emplace())
 	        , aVertices(cc->aVertices)
 	        , aEdges(cc->aEdges)
 	        , aFaces(cc->aFaces)
@@ -245,7 +250,7 @@ public:
 	{
 		const std::size_t start = out.size();
 		potential_              = 0;
-		const bool persistent   = cc != &own_;
+		const bool persistent   = !own_.has_value();
 		const bool keepTerms    = persistent && cc->keepTerms && cc->termMargin > 0 && !std::isinf(double(reach));
 		if (keepTerms && termsStillValid()) {
 			++cc->termReuse;
@@ -357,7 +362,7 @@ private:
 	Real                  cullSlack;   // rounding slack of the culling tests, a length (see ContactTolerances::cullSlack)
 	Real                  reach;       // touchRadius + margin: radius of the candidate selection
 	Real                  pairReach;   // radius of the feature-pair culling tests (infinite: no culling)
-	CandidateCache<Real>  own_;        // used when the caller keeps no cache
+	std::optional<CandidateCache<Real>> own_; // made only when the caller keeps no cache
 	Real                  potential_ = 0; // see potential()
 	Real                  blend_     = Real(ContactTolerances::exclusionBlend);
 	CandidateCache<Real>* cc;
@@ -441,12 +446,15 @@ private:
 
 	// Has every point of B moved, relative to A, by less than the margin since the selection?
 	bool cacheStillValid() const { return cc->valid && moved(cc->rotB, cc->posB) <= cc->margin; }
-	// How far, at most, has a point of B moved, relative to A, since B's pose (rot, pos)?
+	// How far, at most, has a point of B moved, relative to A, since B's pose (rot, pos)? A point
+	// x of B (|x| <= its bounding radius r) moves by |(rotB - rot) x| + |cB - pos|, and
+	// |(rotB - rot) x| = |(Q - I) x| <= 2 sin(theta / 2) r = sqrt(3 - trace Q) r for Q = rot^T rotB
+	// turning by theta (trace Q = 1 + 2 cos theta). The square root amplifies the trace's rounding
+	// (some 1e-15) to about 3e-8 near theta = 0: ContactTolerances::movedSlack r covers it.
 	Real moved(const Mat3& rot, const Vec3& pos) const
 	{
-		const Real cosA  = std::min(Real(1), std::max(Real(-1), ((rot.transpose() * rotB_).trace() - 1) / 2));
-		const Real angle = std::acos(cosA);
-		return (cB - pos).norm() + angle * b.boundingRadius;
+		const Real t = Real(3) - (rot.transpose() * rotB_).trace();
+		return (cB - pos).norm() + (std::sqrt(std::max(Real(0), t)) + Real(ContactTolerances::movedSlack)) * b.boundingRadius;
 	}
 
 	static Real sqr(Real x) { return x * x; }
@@ -696,7 +704,7 @@ private:
 			return;
 		}
 		const Real pad  = (pairReach + cullSlack) * Real(1 + 1e-9) + cullSlack; // a little wider than the per-pair tests
-		const bool keep = cc != &own_ && cc->keepCandidates;
+		const bool keep = !own_.has_value() && cc->keepCandidates;
 		const Real m    = keep ? Real(ContactTolerances::pairMargin) * pairReach : Real(0);
 		if (keep && cc->keptPairs.size() <= call) cc->keptPairs.resize(call + 1);
 		auto*      kept = keep ? &cc->keptPairs[call] : nullptr;
