@@ -16,12 +16,13 @@ and the pruning stages of the contact search against the force error they introd
   the largest distance of a body's position at the end from the run at the smallest step / 4.
   The order is the least-squares log-log slope.
 * stages: the Ig2's pruning (the bounding-sphere/feature culling ``cullFeatures``, the Verlet-style
-  candidate cache ``candidateMargin`` used from ``cacheMinFeatures`` features per pair up) on and
-  off, on the 320-cube pile (benchmarks/benchlib.py, steps --stage-window) and on the rough block
+  candidate cache ``candidateMargin`` used from ``cacheMinFeatures`` features per pair up, the kept
+  feature pairs ``termMargin``, which take effect only with the culling) on and off, on the 320-cube pile (benchmarks/benchlib.py, steps --stage-window) and on the rough block
   of benchmarks/scaling.py (200 asperities, 400 steps); each variant runs the whole history from
   the same start. Force error: the largest difference of any body's force or torque at any step
   of the window from the reference (every feature pair tested, no cache), relative to the
-  largest reference force (torque). Target: none (the stages only skip work).
+  largest reference force (torque). Target: none (the stages only skip work). The rows also give
+  the real interactions' cacheRefreshes, termRefreshes and termReuses summed at the end.
 
 Writes convergence_timestep_<date> and convergence_stages_<date> (.csv/.json/.png) into --out.
 """
@@ -40,13 +41,17 @@ from yade.wrapper import Omega, FrictMat
 from yade.minieigenHP import Vector3, Quaternion
 
 O = Omega()
-VARIANTS = (  # name, cullFeatures, candidateMargin, cacheMinFeatures
-    ('reference: no culling, no cache', False, 0.0, 10**9),
-    ('culling', True, 0.0, 10**9),
-    ('default (culling, cache from 64 features, margin 1)', True, 1.0, 64),
-    ('culling + cache forced, margin 1', True, 1.0, 0),
-    ('culling + cache forced, margin 0.2', True, 0.2, 0),
-    ('no culling, cache forced, margin 1', False, 1.0, 0),
+VARIANTS = (  # name, cullFeatures, candidateMargin, cacheMinFeatures, termMargin
+    ('reference: no culling, no cache, no kept terms', False, 0.0, 10**9, 0.0),
+    ('culling', True, 0.0, 10**9, 0.0),
+    ('former default (culling, cache from 64 features, margin 1)', True, 1.0, 64, 0.0),
+    ('culling + cache forced, margin 1', True, 1.0, 0, 0.0),
+    ('culling + cache forced, margin 0.2', True, 0.2, 0, 0.0),
+    ('no culling, cache forced, margin 1', False, 1.0, 0, 0.0),
+    ('culling + kept terms 0.1', True, 0.0, 10**9, 0.1),
+    ('default (former default + kept terms 0.1)', True, 1.0, 64, 0.1),
+    ('culling + cache forced, margin 1 + kept terms 0.1', True, 1.0, 0, 0.1),
+    ('culling + cache forced, margin 0.2 + kept terms 0.1', True, 0.2, 0, 0.1),
 )
 
 
@@ -149,7 +154,10 @@ def partTimestep(a):
         print('%-6s fitted order: energy %.2f, trajectory %.2f' % (cs, oe, ot))
         rows += res
     keys = ['contactSet', 'dt', 'steps', 'energyError', 'energyErrorAll', 'trajectoryError', 'energyOrder', 'trajectoryOrder', 'contactFraction', 'referenceDt']
-    stem = write(a.out, 'convergence_timestep_%s' % stamp(), rows, keys, duration=a.duration, orders=meta)
+    ig2 = [f for f in O.engines[2].geomDispatcher.functors if hasattr(f, 'termMargin')][0]  # the engines' defaults, as run
+    stem = write(a.out, 'convergence_timestep_%s' % stamp(), rows, keys, duration=a.duration, orders=meta,
+                 ig2=dict(cullFeatures=ig2.cullFeatures, candidateMargin=ig2.candidateMargin, cacheMinFeatures=ig2.cacheMinFeatures,
+                          termMargin=ig2.termMargin, handoverBlend=ig2.handoverBlend))
     plt = pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(8, 3.4))
     for k, cs in enumerate(a.sets):
@@ -168,10 +176,10 @@ def partTimestep(a):
 
 
 # ------------------------------------------------------------------ pruning stages
-def configure(cull, margin, cacheMin):
+def configure(cull, margin, cacheMin, termMargin):
     for f in O.engines[2].geomDispatcher.functors:
         if hasattr(f, 'cullFeatures'):
-            f.cullFeatures, f.candidateMargin, f.cacheMinFeatures = cull, margin, cacheMin
+            f.cullFeatures, f.candidateMargin, f.cacheMinFeatures, f.termMargin = cull, margin, cacheMin, termMargin
 
 
 def forces():
@@ -218,36 +226,41 @@ def partStages(a):
     rows = []
     for scene, build in (('320-cube pile', pileScene), ('rough block, 200 asperities', roughScene)):
         ref = None
-        for name, cull, margin, cacheMin in VARIANTS:
+        for name, cull, margin, cacheMin, termMargin in VARIANTS:
             w0, w1 = build()
-            configure(cull, margin, cacheMin)
+            configure(cull, margin, cacheMin, termMargin)
             rec, sec, c = record(w0, w1)
             if ref is None:
                 ref, refSec = rec, sec
             ef, et = compare(rec, ref)
-            refreshes = sum(getattr(i.geom, 'cacheRefreshes', 0) for i in O.interactions if i.isReal)
-            rows.append(dict(scene=scene, variant=name, cullFeatures=cull, candidateMargin=margin, cacheMinFeatures=cacheMin, window='%d:%d' % (w0, w1),
-                             forceError=ef, torqueError=et, secondsPerStep=sec, ratioToReference=sec / refSec, contactsEnd=c, cacheRefreshesEnd=refreshes))
-            print('%-28s %-52s force error %.2e, torque error %.2e, %8.1f us/step (x%.2f of the reference)' % (scene, name, ef, et, 1e6 * sec, sec / refSec))
+            real = [i.geom for i in O.interactions if i.isReal]
+            counts = {k: sum(getattr(g, k, 0) for g in real) for k in ('cacheRefreshes', 'termRefreshes', 'termReuses')}
+            rows.append(dict(scene=scene, variant=name, cullFeatures=cull, candidateMargin=margin, cacheMinFeatures=cacheMin, termMargin=termMargin,
+                             window='%d:%d' % (w0, w1), forceError=ef, torqueError=et, secondsPerStep=sec, ratioToReference=sec / refSec, contactsEnd=c,
+                             cacheRefreshesEnd=counts['cacheRefreshes'], termRefreshesEnd=counts['termRefreshes'], termReusesEnd=counts['termReuses']))
+            print('%-28s %-52s force error %.2e, torque error %.2e, %8.1f us/step (x%.2f of the reference), kept terms refreshed %d / replayed %d' %
+                  (scene, name, ef, et, 1e6 * sec, sec / refSec, counts['termRefreshes'], counts['termReuses']))
             sys.stdout.flush()
-    keys = ['scene', 'variant', 'cullFeatures', 'candidateMargin', 'cacheMinFeatures', 'window', 'forceError', 'torqueError', 'secondsPerStep',
-            'ratioToReference', 'contactsEnd', 'cacheRefreshesEnd']
+    keys = ['scene', 'variant', 'cullFeatures', 'candidateMargin', 'cacheMinFeatures', 'termMargin', 'window', 'forceError', 'torqueError',
+            'secondsPerStep', 'ratioToReference', 'contactsEnd', 'cacheRefreshesEnd', 'termRefreshesEnd', 'termReusesEnd']
     stem = write(a.out, 'convergence_stages_%s' % stamp(), rows, keys)
     plt = pyplot()
     scenes = sorted(set(r['scene'] for r in rows), key=[r['scene'] for r in rows].index)
-    fig, ax = plt.subplots(1, len(scenes), figsize=(9, 3.8))
+    fig, ax = plt.subplots(1, len(scenes), figsize=(10, 4.8), sharey=True)
     for x, sc in zip(ax, scenes):
         rs = [r for r in rows if r['scene'] == sc]
         y = range(len(rs))
         x.barh(y, [r['ratioToReference'] for r in rs], color=['C2' if r['forceError'] == 0 and r['torqueError'] == 0 else 'C3' for r in rs])
         for k, r in enumerate(rs):
-            x.annotate(' force err %.1e' % max(r['forceError'], r['torqueError']), (r['ratioToReference'], k), va='center', fontsize=7)
-        x.set_yticks(list(y))
-        x.set_yticklabels([r['variant'] for r in rs], fontsize=7)
-        x.invert_yaxis()
-        x.set_xlabel('time per step / reference (green: forces identical)')
-        x.set_xlim(0, 1.6 * max(r['ratioToReference'] for r in rs))
+            x.annotate(' x%.3g, force err %.1e' % (r['ratioToReference'], max(r['forceError'], r['torqueError'])), (r['ratioToReference'], k),
+                       va='center', fontsize=7)
+        x.set_xscale('log')  # the stages span two to three decades
+        x.set_xlim(0.5 * min(r['ratioToReference'] for r in rs), 8 * max(r['ratioToReference'] for r in rs))
+        x.set_xlabel('time per step / reference (green: forces identical)', fontsize=8)
         x.set_title(sc, fontsize=9)
+    ax[0].set_yticks(list(range(len(VARIANTS))))
+    ax[0].set_yticklabels([v[0] for v in VARIANTS], fontsize=7)
+    ax[0].invert_yaxis()
     savefig(fig, stem)
 
 
