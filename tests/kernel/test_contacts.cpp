@@ -433,7 +433,9 @@ TEST(Contacts, KeptPairsChangeNothing)
 // bring B in, roll it over A and take it away again, for convex and non-convex shapes, shapes
 // without faces and every contact set, with the candidates kept or not, the contacts, their
 // weights and the pair's potential equal, bit for bit and in order, those of a full search; and
-// the kept terms were replayed far more often than searched.
+// the kept terms were replayed far more often than searched. With the candidates kept at a
+// margin (0.12) just above the terms' (0.1), the terms' slack is what the candidates have left
+// (a slack that ignored it missed a floor-cube contact here).
 TEST(Contacts, KeptTermsChangeNothing)
 {
 	std::mt19937 rng(8);
@@ -447,12 +449,12 @@ TEST(Contacts, KeptTermsChangeNothing)
 	long compared = 0, replays = 0, searches = 0;
 	for (const auto& p : pairs)
 		for (ContactSet set : { ContactSet::Unique, ContactSet::Paper, ContactSet::Voronoi })
-			for (bool keepCandidates : { false, true }) {
+			for (double candidateMargin : { 0.0, 1.0, 0.12 }) { // 0: candidates not kept
 				const Poly &           A = *p.a, &B = *p.b;
 				const double           reach = A.radius + B.radius;
 				CandidateCache<double> cache;
-				cache.keepCandidates = keepCandidates;
-				cache.margin         = reach;
+				cache.keepCandidates = candidateMargin > 0;
+				cache.margin         = (candidateMargin > 0 ? candidateMargin : 1.0) * reach;
 				cache.keepTerms      = true;
 				cache.termMargin     = ContactTolerances::termMargin * reach;
 				// From above, down into contact, rolling across, and back up: a step of about 1 % of the reach.
@@ -466,12 +468,12 @@ TEST(Contacts, KeptTermsChangeNothing)
 					FeatureContactFinder<double>        k(A, B, R, t, set, &cache), f(A, B, R, t, set);
 					k.find(kept);
 					f.find(full);
-					ASSERT_EQ(kept.size(), full.size()) << "pair " << &p - pairs << " set " << int(set) << " step " << step;
+					ASSERT_EQ(kept.size(), full.size()) << "pair " << &p - pairs << " set " << int(set) << " candidate margin " << candidateMargin << " step " << step;
 					ASSERT_EQ(k.potential(), f.potential()) << "pair " << &p - pairs << " step " << step;
 					for (std::size_t i = 0; i < full.size(); ++i) {
 						const auto &c = kept[i], &e = full[i];
 						ASSERT_TRUE(c.key == e.key && c.depth == e.depth && c.weight == e.weight && c.pointA == e.pointA && c.pointB == e.pointB && c.normal == e.normal)
-						        << "pair " << &p - pairs << " set " << int(set) << " step " << step << " contact " << i;
+						        << "pair " << &p - pairs << " set " << int(set) << " candidate margin " << candidateMargin << " step " << step << " contact " << i;
 					}
 					compared += long(full.size());
 				}
