@@ -184,9 +184,12 @@ template <class Real> struct CandidateCache {
 	// most the motion), so find() evaluates only these, in that order: the same contacts, in the
 	// same order, as a full search. termMargin: the slack asked for (a length; the candidates'
 	// margin may allow less when they are kept too). Valid for one pair of polytopes and one set.
+	// Each kept pair with its gap at the pose: distance - (R_A + R_B) (negative: touching). It cannot
+	// touch while B has moved by less than the gap, and is not evaluated meanwhile.
 	struct KeptTerm {
 		std::uint8_t family; // FeatureContactFinder::Family
 		int          first, second;
+		Real         gap;
 	};
 	bool                      keepTerms  = false;
 	Real                      termMargin = 0;
@@ -252,9 +255,10 @@ public:
 		potential_              = 0;
 		const bool persistent   = !own_.has_value();
 		const bool keepTerms    = persistent && cc->keepTerms && cc->termMargin > 0 && !std::isinf(double(reach));
-		if (keepTerms && termsStillValid()) {
+		Real sinceKept = 0;
+		if (keepTerms && termsStillValid(sinceKept)) {
 			++cc->termReuse;
-			replayTerms(out);
+			replayTerms(out, sinceKept);
 			return finish(out, start);
 		}
 		if (keepTerms) {
@@ -393,11 +397,14 @@ private:
 	};
 	void note(Family f, int first, int second, Real sqrDistance) const
 	{
-		if (rec_ && sqrDistance < recordSq_) rec_->push_back({ std::uint8_t(f), first, second });
+		if (rec_ && sqrDistance < recordSq_) rec_->push_back({ std::uint8_t(f), first, second, std::sqrt(sqrDistance) - touchRadius });
 	}
-	bool termsStillValid() const
+	// Are the kept terms valid here? `since`: how far B has moved since they were kept.
+	bool termsStillValid(Real& since) const
 	{
-		return cc->termsValid && cc->termSet == std::uint8_t(set_) && cc->termOwners[0] == &a && cc->termOwners[1] == &b && moved(cc->termRot, cc->termPos) <= cc->termSlack;
+		if (!(cc->termsValid && cc->termSet == std::uint8_t(set_) && cc->termOwners[0] == &a && cc->termOwners[1] == &b)) return false;
+		since = moved(cc->termRot, cc->termPos);
+		return since <= cc->termSlack;
 	}
 	void recordTerms(Real slack)
 	{
@@ -410,12 +417,15 @@ private:
 		cc->termOwners[1] = &b;
 		++cc->termRefresh;
 	}
-	// Evaluate the kept terms (in their order).
-	void replayTerms(std::vector<FeatureContact<Real>>& out)
+	// Evaluate the kept terms (in their order) that B's motion since they were kept (`since`, an
+	// upper bound) may have brought within touch: the others are farther than their gap less the
+	// motion, which is more than R_A + R_B (cullSlack covers the rounding of the gap).
+	void replayTerms(std::vector<FeatureContact<Real>>& out, Real since)
 	{
 		replay_ = true;
 		nfB.resize(b.faces.size());
 		for (const auto& t : cc->terms) {
+			if (t.gap > since + cullSlack) continue;
 			switch (Family(t.family)) {
 				case VertexOfAFaceOfB:
 					nfB[t.second] = rotB_ * b.faceNormals[t.second];
