@@ -138,7 +138,10 @@ bool Ig2_SpheroPoly_Base::collide(
 	if (g.cache.termMargin != termMargin * reach) g.cache.termsValid = false; // the margin changed: search anew
 	g.cache.termMargin = termMargin * reach;
 	g.scratch.clear();
-	spheropoly::FeatureContactFinder<Real> finder(P, Q, RP.transpose() * RQ, RP.transpose() * (xQ - xP), set(), &g.cache);
+	// The call's buffers in one workspace per thread (hot in the cache from pair to pair); the
+	// geometry keeps only what the pair carries from step to step.
+	thread_local spheropoly::CandidateCache<Real> workspace;
+	spheropoly::FeatureContactFinder<Real>        finder(P, Q, RP.transpose() * RQ, RP.transpose() * (xQ - xP), set(), &g.cache, &workspace);
 	finder.blend(handoverBlend).find(g.scratch);
 	const Real potential = finder.potential(); // of the contacts, / (kn / 2)
 

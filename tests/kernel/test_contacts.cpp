@@ -446,7 +446,8 @@ TEST(Contacts, KeptTermsChangeNothing)
 		const Poly* b;
 	} pairs[] = { { &cube, &cube }, { &brick, &tet }, { &tet, &tet }, { &cube, &grain }, { &cross, &cross }, { &cross, &cube }, { &grain, &grain }, { &floor, &cube },
 		      { &ball, &cube }, { &ball, &ball }, { &floor, &tet }, { &rough, &cube } };
-	long compared = 0, replays = 0, searches = 0;
+	long                   compared = 0, replays = 0, searches = 0;
+	CandidateCache<double> workspace; // the buffers of the calls, shared by all pairs
 	for (const auto& p : pairs)
 		for (ContactSet set : { ContactSet::Unique, ContactSet::Paper, ContactSet::Voronoi })
 			for (double candidateMargin : { 0.0, 1.0, 0.12 }) { // 0: candidates not kept
@@ -465,7 +466,7 @@ TEST(Contacts, KeptTermsChangeNothing)
 					const V3     t(0.4 * std::sin(3 * s), 0.3 * s - 0.15, top * (1 - 0.9 * std::sin(3.141592653589793 * s)));
 					R = rot(0.004, V3(std::cos(s), 1, 0.3)) * R;
 					std::vector<FeatureContact<double>> kept, full;
-					FeatureContactFinder<double>        k(A, B, R, t, set, &cache), f(A, B, R, t, set);
+					FeatureContactFinder<double>        k(A, B, R, t, set, &cache, &workspace), f(A, B, R, t, set); // one workspace for every pair, as the Ig2 does
 					k.find(kept);
 					f.find(full);
 					ASSERT_EQ(kept.size(), full.size()) << "pair " << &p - pairs << " set " << int(set) << " candidate margin " << candidateMargin << " step " << step;

@@ -220,8 +220,19 @@ public:
 	// Pose of B in A's frame: x_A = rotB * x_B + posB. With a cache, candidates are reused while
 	// the pose stays within cache->margin (the cache's margin widens the selection); a cache with
 	// keepCandidates false only lends its buffers.
+	//
+	// `workspace`: where the buffers of one call live (B's vertices in A's frame, boxes, fresh
+	// candidate lists, the exclusion's arrays); default: the cache. A caller that keeps a cache per
+	// pair passes one workspace for all pairs (per thread), so that a call touches, besides it, only
+	// what the pair keeps (its kept terms and candidates): fewer cache lines per pair.
 	FeatureContactFinder(
-	        const Polytope<Real>& A, const Polytope<Real>& B, const Mat3& rotB, const Vec3& posB, ContactSet set, CandidateCache<Real>* cache = nullptr)
+	        const Polytope<Real>& A,
+	        const Polytope<Real>& B,
+	        const Mat3&           rotB,
+	        const Vec3&           posB,
+	        ContactSet            set,
+	        CandidateCache<Real>* cache     = nullptr,
+	        CandidateCache<Real>* workspace = nullptr)
 	        : a(A)
 	        , b(B)
 	        , set_(set)
@@ -232,15 +243,16 @@ public:
 	        , reach(A.radius + B.radius + (cache && cache->keepCandidates ? cache->margin : Real(0)))
 	        , pairReach(std::isinf(double(reach)) ? reach : touchRadius)
 	        , cc(cache ? cache : &own_.emplace())
-	        , aVertices(cc->aVertices)
-	        , aEdges(cc->aEdges)
-	        , aFaces(cc->aFaces)
-	        , bVertices(cc->bVertices)
-	        , bEdges(cc->bEdges)
-	        , bFaces(cc->bFaces)
-	        , vB(cc->vB)
-	        , fcB(cc->faceCentresB)
-	        , nfB(cc->faceNormalsB)
+	        , tmp(workspace ? workspace : cc)
+	        , aVertices(candidateStore().aVertices)
+	        , aEdges(candidateStore().aEdges)
+	        , aFaces(candidateStore().aFaces)
+	        , bVertices(candidateStore().bVertices)
+	        , bEdges(candidateStore().bEdges)
+	        , bFaces(candidateStore().bFaces)
+	        , vB(tmp->vB)
+	        , fcB(tmp->faceCentresB)
+	        , nfB(tmp->faceNormalsB)
 	{
 		vB.resize(B.vertices.size());
 		for (std::size_t i = 0; i < B.vertices.size(); ++i)
@@ -288,8 +300,8 @@ public:
 				}
 				project(u);
 			}
-			candidates(a, a.vertices.data(), cB, b.boundingRadius, aVertices, aEdges, aFaces, cull ? cc->projA.data() : nullptr, loB - reach - cullSlack, 1);
-			candidates(b, vB.data(), Vec3::Zero(), a.boundingRadius, bVertices, bEdges, bFaces, cull ? cc->projB.data() : nullptr, -(hiA + reach + cullSlack), -1);
+			candidates(a, a.vertices.data(), cB, b.boundingRadius, aVertices, aEdges, aFaces, cull ? tmp->projA.data() : nullptr, loB - reach - cullSlack, 1);
+			candidates(b, vB.data(), Vec3::Zero(), a.boundingRadius, bVertices, bEdges, bFaces, cull ? tmp->projB.data() : nullptr, -(hiA + reach + cullSlack), -1);
 			cc->rotB  = rotB_;
 			cc->posB  = cB;
 			cc->valid = keep;
@@ -312,21 +324,21 @@ public:
 			fcB[f] = faceCentre(b, vB.data(), f);
 			nfB[f] = rotB_ * b.faceNormals[f];
 		}
-		boxes(a, a.vertices.data(), aEdges, aFaces, cc->edgeBoxesA, cc->faceBoxesA);
-		boxes(b, vB.data(), bEdges, bFaces, cc->edgeBoxesB, cc->faceBoxesB);
+		boxes(a, a.vertices.data(), aEdges, aFaces, tmp->edgeBoxesA, tmp->faceBoxesA);
+		boxes(b, vB.data(), bEdges, bFaces, tmp->edgeBoxesB, tmp->faceBoxesB);
 		// Feature pairs: every pair of the candidate lists, or, for large lists, the pairs that a
 		// grid leaves (forPairs). Intervals along axis d of a feature id: a vertex's coordinate,
 		// an edge's or face's box.
 		const auto point = [](const Vec3* x) { return [x](int id, int d) { return x[id][d]; }; };
 		const auto boxLo = [](const std::vector<FeatureBox<Real>>& bx) { return [&bx](int id, int d) { return bx[id].lo[d]; }; };
 		const auto boxHi = [](const std::vector<FeatureBox<Real>>& bx) { return [&bx](int id, int d) { return bx[id].hi[d]; }; };
-		forPairs(bFaces, boxLo(cc->faceBoxesB), boxHi(cc->faceBoxesB), aVertices, point(a.vertices.data()), point(a.vertices.data()), [&](int f, int v) {
+		forPairs(bFaces, boxLo(tmp->faceBoxesB), boxHi(tmp->faceBoxesB), aVertices, point(a.vertices.data()), point(a.vertices.data()), [&](int f, int v) {
 			vertexFace(Side::A, v, f, out);
 		});
-		forPairs(aFaces, boxLo(cc->faceBoxesA), boxHi(cc->faceBoxesA), bVertices, point(vB.data()), point(vB.data()), [&](int f, int v) {
+		forPairs(aFaces, boxLo(tmp->faceBoxesA), boxHi(tmp->faceBoxesA), bVertices, point(vB.data()), point(vB.data()), [&](int f, int v) {
 			vertexFace(Side::B, v, f, out);
 		});
-		forPairs(bEdges, boxLo(cc->edgeBoxesB), boxHi(cc->edgeBoxesB), aEdges, boxLo(cc->edgeBoxesA), boxHi(cc->edgeBoxesA), [&](int eb, int ea) {
+		forPairs(bEdges, boxLo(tmp->edgeBoxesB), boxHi(tmp->edgeBoxesB), aEdges, boxLo(tmp->edgeBoxesA), boxHi(tmp->edgeBoxesA), [&](int eb, int ea) {
 			edgePair(ea, eb, out);
 		});
 		vertexFreeEdge(Side::A, out);
@@ -370,6 +382,9 @@ private:
 	Real                  potential_ = 0; // see potential()
 	Real                  blend_     = Real(ContactTolerances::exclusionBlend);
 	CandidateCache<Real>* cc;
+	CandidateCache<Real>* tmp; // the workspace of this call (see the constructor)
+	// Where the candidate lists live: in the cache when it keeps them, else in the workspace.
+	CandidateCache<Real>& candidateStore() const { return own_.has_value() || !cc->keepCandidates ? *tmp : *cc; }
 	std::vector<int>&     aVertices;   // candidate features (in *cc)
 	std::vector<int>&     aEdges;
 	std::vector<int>&     aFaces;
@@ -578,12 +593,12 @@ private:
 	// Projections of both bodies' vertices on u (into the workspace).
 	void project(const Vec3& u)
 	{
-		cc->projA.resize(a.vertices.size());
-		cc->projB.resize(vB.size());
+		tmp->projA.resize(a.vertices.size());
+		tmp->projB.resize(vB.size());
 		for (std::size_t i = 0; i < a.vertices.size(); ++i)
-			cc->projA[i] = u.dot(a.vertices[i]);
+			tmp->projA[i] = u.dot(a.vertices[i]);
 		for (std::size_t i = 0; i < vB.size(); ++i)
-			cc->projB[i] = u.dot(vB[i]);
+			tmp->projB[i] = u.dot(vB[i]);
 	}
 	static Vec3 faceCentre(const Polytope<Real>& p, const Vec3* v, int f)
 	{
@@ -660,7 +675,7 @@ private:
 		if (!replay_) {
 			const Vec3& fc = fs == Side::A ? fp.featureCentre[fp.faceSphere(f)] : fcB[f]; // the mean of the face's vertices
 			if ((x - fc).squaredNorm() > sqr(pairReach + fp.featureRadius[fp.faceSphere(f)])) return;
-			const FeatureBox<Real>& fb = fs == Side::A ? cc->faceBoxesA[f] : cc->faceBoxesB[f];
+			const FeatureBox<Real>& fb = fs == Side::A ? tmp->faceBoxesA[f] : tmp->faceBoxesB[f];
 			if (boxGap(x, x, fb.lo, fb.hi) > pairReach + cullSlack) return;
 		}
 		const std::vector<int>&        loop = fp.faces[f];
@@ -721,7 +736,7 @@ private:
 		if (kept && kept->refresh == cc->refresh && kept->nO == outer.size() && kept->nI == inner.size() && pad + moved(kept->rotB, kept->posB) <= kept->width) {
 			++cc->pairReuse;
 		} else {
-			const auto& found = cc->pairGrid.pairs(
+			const auto& found = tmp->pairGrid.pairs(
 			        int(outer.size()),
 			        [&](int k, int d) { return loO(outer[k], d); },
 			        [&](int k, int d) { return hiO(outer[k], d); },
@@ -756,8 +771,8 @@ private:
 			const Vec3              mb = (b0 + b1) / 2;
 			const Real              rb = b.featureRadius[b.edgeSphere(eb)];
 			if ((a.featureCentre[a.edgeSphere(ea)] - mb).squaredNorm() > sqr(pairReach + rb + a.featureRadius[a.edgeSphere(ea)])) return;
-			const FeatureBox<Real>& ba = cc->edgeBoxesA[ea];
-			const FeatureBox<Real>& bb = cc->edgeBoxesB[eb];
+			const FeatureBox<Real>& ba = tmp->edgeBoxesA[ea];
+			const FeatureBox<Real>& bb = tmp->edgeBoxesB[eb];
 			if (boxGap(ba.lo, ba.hi, bb.lo, bb.hi) > pairReach + cullSlack) return;
 		}
 		const Vec3&                      a0 = a.vertices[a.edges[ea][0]];
@@ -806,8 +821,8 @@ private:
 		const bool            every = set_ == ContactSet::Unique;
 		if (!every && ep.freeEdges.empty()) return;
 		// The candidates of each family, in the order of the candidate lists.
-		auto& edges    = cc->freeEdgeList;
-		auto& vertices = cc->freeVertexList;
+		auto& edges    = tmp->freeEdgeList;
+		auto& vertices = tmp->freeVertexList;
 		edges.clear();
 		vertices.clear();
 		for (int e : candEdges(es))
@@ -897,7 +912,7 @@ private:
 	template <class Fn> void boundaryTerms(const std::vector<FeatureContact<Real>>& out, std::size_t t, Fn fn) const
 	{
 		const FeatureKey k = out[t].key;
-		const auto&      m = cc->exclusionIndex;
+		const auto&      m = tmp->exclusionIndex;
 		closure(Side::A, k.a, [&](std::uint32_t x) {
 			closure(Side::B, k.b, [&](std::uint32_t y) {
 				if (x == k.a && y == k.b) return;
@@ -935,7 +950,7 @@ private:
 			keys.resize(n);
 			for (std::size_t t = 0; t < n; ++t)
 				keys[t] = out[start + t].key.packed();
-			auto& m = cc->exclusionIndex;
+			auto& m = tmp->exclusionIndex;
 			m.clear();
 			for (std::size_t t = start; t < out.size(); ++t)
 				m.emplace_back(out[t].key.packed(), int(t));
@@ -956,10 +971,10 @@ private:
 			subStart[n] = int(subs.size());
 		}
 		// Indices from here on count from the first term (t: out[start + t]).
-		auto& x  = cc->exclusionExcess;
-		auto& dD = cc->exclusionByDepth; // dX/dD
-		auto& dS = cc->exclusionByBoundary; // dX/dS
-		auto& w  = cc->exclusionWeight;
+		auto& x  = tmp->exclusionExcess;
+		auto& dD = tmp->exclusionByDepth; // dX/dD
+		auto& dS = tmp->exclusionByBoundary; // dX/dS
+		auto& w  = tmp->exclusionWeight;
 		x.assign(n, 0);
 		dD.assign(n, 0);
 		dS.assign(n, 0);
