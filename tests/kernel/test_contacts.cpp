@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <random>
 
 using namespace spheropoly;
@@ -484,4 +485,44 @@ TEST(Contacts, KeptTermsChangeNothing)
 	EXPECT_GT(compared, 20000);      // the paths did make contacts
 	EXPECT_GT(replays, 2 * searches); // and the kept terms were mostly replayed
 	std::printf("kept terms: %ld contacts compared, %ld replays, %ld searches\n", compared, replays, searches);
+}
+
+// What a pair's cache keeps (candidates, kept terms, the exclusion lattice) belongs to the two
+// polytopes it was made for, named by their serial (unique per build), not by their address: a
+// shape rebuilt in the same storage (here the same std::optional, as a YADE shape's core can be
+// rebuilt where the old one was freed) must be searched anew. A cube is replaced by a tetrahedron
+// and by a rice grain at the same address, the pose unchanged; each is compared with a fresh search.
+TEST(Contacts, CachesFollowTheShapeNotItsAddress)
+{
+	const Poly          floor = plate(6, 0.2);
+	std::optional<Poly> slot;
+	slot.emplace(box(1, 1, 1, 0.25));
+	const Poly* address = &*slot;
+	CandidateCache<double> cache, workspace;
+	cache.keepTerms  = true;
+	cache.termMargin = 0.1 * 0.45;
+	cache.margin     = 0.45;
+	for (bool keepCandidates : { false, true }) {
+		cache.keepCandidates = keepCandidates;
+		const Mat3 R = rot(0.3, V3(1, 1, 0));
+		const V3   t(0.1, 0.05, 0.5);
+		for (int shape = 0; shape < 3; ++shape) {
+			if (shape == 1) slot.emplace(tetra(1.2, 0.25));
+			if (shape == 2) slot.emplace(rice(1.0, 0.25));
+			ASSERT_EQ(&*slot, address); // the same storage
+			for (int call = 0; call < 3; ++call) {
+				std::vector<FeatureContact<double>> kept, full;
+				FeatureContactFinder<double>        k(floor, *slot, R, t, ContactSet::Unique, &cache, &workspace), f(floor, *slot, R, t, ContactSet::Unique);
+				k.find(kept);
+				f.find(full);
+				ASSERT_EQ(kept.size(), full.size()) << "shape " << shape << " call " << call;
+				ASSERT_EQ(k.potential(), f.potential()) << "shape " << shape;
+				for (std::size_t i = 0; i < full.size(); ++i)
+					ASSERT_TRUE(kept[i].key == full[i].key && kept[i].depth == full[i].depth && kept[i].weight == full[i].weight) << "shape " << shape << " contact " << i;
+				ASSERT_GT(full.size(), 0u) << "shape " << shape;
+			}
+		}
+		slot.emplace(box(1, 1, 1, 0.25));
+	}
+	EXPECT_GT(cache.termReuse, 0); // between rebuilds the kept terms were replayed
 }

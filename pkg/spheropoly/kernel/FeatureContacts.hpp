@@ -155,6 +155,7 @@ template <class Real> struct CandidateCache {
 	Real                      margin         = 0;
 	bool                      valid          = false;
 	bool                      keepCandidates = true;
+	std::uint64_t             owners[2]      = { 0, 0 }; // serials of the polytopes the candidates are of
 	long                      refresh        = 0; // how many times the candidates were selected
 	long                      reuse          = 0; // how many times they were reused
 	long                      rejected       = 0; // calls ended by the support-gap test (no contact possible; counted in either mode)
@@ -198,7 +199,7 @@ template <class Real> struct CandidateCache {
 	Real                      termSlack  = 0;
 	Eigen::Matrix<Real, 3, 3> termRot    = Eigen::Matrix<Real, 3, 3>::Identity();
 	Eigen::Matrix<Real, 3, 1> termPos    = Eigen::Matrix<Real, 3, 1>::Zero();
-	const void*               termOwners[2] = { nullptr, nullptr };
+	std::uint64_t             termOwners[2] = { 0, 0 }; // the polytopes' serials
 	std::uint8_t              termSet       = 0;
 	long                      termRefresh = 0, termReuse = 0; // how many calls recorded the terms, replayed them
 	// Unique set's inclusion-exclusion (FeatureContactFinder::exclude): terms by key, by level,
@@ -208,6 +209,7 @@ template <class Real> struct CandidateCache {
 	std::vector<Real>                          exclusionExcess, exclusionByDepth, exclusionByBoundary, exclusionWeight;
 	std::vector<int>                           exclusionSubs, exclusionSubStart; // each term's boundary terms (indices from the first term)
 	std::vector<std::uint64_t>                 exclusionKeys; // the keys those were found for: the same keys in the same order reuse them
+	std::uint64_t                              exclusionOwners[2] = { 0, 0 }; // and the polytopes' serials
 	Eigen::Matrix<Real, 3, 1>              axis     = Eigen::Matrix<Real, 3, 1>::Zero();
 	bool                                   touching = false; // the last call found contacts: the axis search is skipped
 };
@@ -302,9 +304,11 @@ public:
 			}
 			candidates(a, a.vertices.data(), cB, b.boundingRadius, aVertices, aEdges, aFaces, cull ? tmp->projA.data() : nullptr, loB - reach - cullSlack, 1);
 			candidates(b, vB.data(), Vec3::Zero(), a.boundingRadius, bVertices, bEdges, bFaces, cull ? tmp->projB.data() : nullptr, -(hiA + reach + cullSlack), -1);
-			cc->rotB  = rotB_;
-			cc->posB  = cB;
-			cc->valid = keep;
+			cc->rotB      = rotB_;
+			cc->posB      = cB;
+			cc->valid     = keep;
+			cc->owners[0] = a.serial;
+			cc->owners[1] = b.serial;
 			if (keep) ++cc->refresh;
 		} else {
 			++cc->reuse;
@@ -417,7 +421,7 @@ private:
 	// Are the kept terms valid here? `since`: how far B has moved since they were kept.
 	bool termsStillValid(Real& since) const
 	{
-		if (!(cc->termsValid && cc->termSet == std::uint8_t(set_) && cc->termOwners[0] == &a && cc->termOwners[1] == &b)) return false;
+		if (!(cc->termsValid && cc->termSet == std::uint8_t(set_) && cc->termOwners[0] == a.serial && cc->termOwners[1] == b.serial)) return false;
 		since = moved(cc->termRot, cc->termPos);
 		return since <= cc->termSlack;
 	}
@@ -428,8 +432,8 @@ private:
 		cc->termRot       = rotB_;
 		cc->termPos       = cB;
 		cc->termSet       = std::uint8_t(set_);
-		cc->termOwners[0] = &a;
-		cc->termOwners[1] = &b;
+		cc->termOwners[0] = a.serial;
+		cc->termOwners[1] = b.serial;
 		++cc->termRefresh;
 	}
 	// Evaluate the kept terms (in their order) that B's motion since they were kept (`since`, an
@@ -470,7 +474,7 @@ private:
 	}
 
 	// Has every point of B moved, relative to A, by less than the margin since the selection?
-	bool cacheStillValid() const { return cc->valid && moved(cc->rotB, cc->posB) <= cc->margin; }
+	bool cacheStillValid() const { return cc->valid && cc->owners[0] == a.serial && cc->owners[1] == b.serial && moved(cc->rotB, cc->posB) <= cc->margin; }
 	// How far, at most, has a point of B moved, relative to A, since B's pose (rot, pos)? A point
 	// x of B (|x| <= its bounding radius r) moves by |(rotB - rot) x| + |cB - pos|, and
 	// |(rotB - rot) x| = |(Q - I) x| <= 2 sin(theta / 2) r = sqrt(3 - trace Q) r for Q = rot^T rotB
@@ -943,10 +947,12 @@ private:
 		auto&      keys     = cc->exclusionKeys;
 		// The lattice (order, boundary terms) depends on the keys alone: the last call's is reused
 		// when the keys are the same, in the same order (a pair whose terms did not change).
-		bool same = keys.size() == n;
+		bool same = keys.size() == n && cc->exclusionOwners[0] == a.serial && cc->exclusionOwners[1] == b.serial;
 		for (std::size_t t = 0; t < n && same; ++t)
 			same = keys[t] == out[start + t].key.packed();
 		if (!same) {
+			cc->exclusionOwners[0] = a.serial;
+			cc->exclusionOwners[1] = b.serial;
 			keys.resize(n);
 			for (std::size_t t = 0; t < n; ++t)
 				keys[t] = out[start + t].key.packed();

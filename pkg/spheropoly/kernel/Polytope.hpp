@@ -24,6 +24,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -77,6 +78,9 @@ template <class Real> struct Polytope {
 	Real                            lengthScale    = 0; // bounding-box diagonal (R for a point)
 	Real                            boundingRadius = 0; // max |v| about the frame origin (core only)
 	bool                            closed         = false; // every edge borders exactly two faces
+	// Unique per build() (copies share it): what a per-pair cache keeps is valid for the polytopes
+	// of this serial only; an address could be reused by a rebuilt shape.
+	std::uint64_t serial = 0;
 
 	int  edgeSphere(int e) const { return e; }
 	int  faceSphere(int f) const { return int(edges.size()) + f; }
@@ -284,6 +288,8 @@ Polytope<Real> Polytope<Real>::build(std::vector<Vec3> vertices, std::vector<std
 	p.vertices = std::move(vertices);
 	p.faces    = std::move(faces);
 	p.radius   = radius;
+	static std::atomic<std::uint64_t> builds { 0 };
+	p.serial = ++builds;
 	return p;
 }
 
