@@ -135,8 +135,7 @@ bool Ig2_SpheroPoly_Base::collide(
 	if (g.cache.keepCandidates != cached) g.cache.valid = false;
 	g.cache.keepCandidates = cached; // not cached: the cache only lends its buffers (no allocation per step)
 	g.cache.keepTerms      = cullFeatures && termMargin > 0;
-	if (g.cache.termMargin != termMargin * reach) g.cache.termsValid = false; // the margin changed: search anew
-	g.cache.termMargin = termMargin * reach;
+	g.cache.termMargin     = termMargin * reach; // (kept terms stay valid for the slack they were kept with)
 	g.scratch.clear();
 	// The call's buffers in one workspace per thread (hot in the cache from pair to pair); the
 	// geometry keeps only what the pair carries from step to step.

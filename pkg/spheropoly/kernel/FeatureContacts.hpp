@@ -284,7 +284,7 @@ public:
 		const bool keep = persistent && cc->keepCandidates;
 		if (keepTerms && !keep) reach = touchRadius + cc->termMargin; // candidates for the kept terms' wider reach
 		Real candidatesMoved = 0; // how far B has moved since the candidates were selected
-		if (!keep || !cacheStillValid()) {
+		if (!keep || !cacheStillValid(candidatesMoved)) {
 			// Cheap rejection: along any unit u, the cores are at least min_B u.x - max_A u.x
 			// apart (the vertices' convex hulls contain the cores, convex or not). If some axis
 			// shows a gap beyond the reach, no feature pair can touch.
@@ -310,10 +310,9 @@ public:
 			cc->owners[0] = a.serial;
 			cc->owners[1] = b.serial;
 			if (keep) ++cc->refresh;
-		} else {
+			candidatesMoved = 0;
+		} else
 			++cc->reuse;
-			candidatesMoved = moved(cc->rotB, cc->posB);
-		}
 		// The kept terms' slack: their margin, or what the kept candidates still cover.
 		const Real slack = !keepTerms ? Real(0) : keep ? std::min(cc->termMargin, cc->margin - candidatesMoved) : cc->termMargin;
 		const bool record = keepTerms && slack > 0;
@@ -389,15 +388,15 @@ private:
 	CandidateCache<Real>* tmp; // the workspace of this call (see the constructor)
 	// Where the candidate lists live: in the cache when it keeps them, else in the workspace.
 	CandidateCache<Real>& candidateStore() const { return own_.has_value() || !cc->keepCandidates ? *tmp : *cc; }
-	std::vector<int>&     aVertices;   // candidate features (in *cc)
+	std::vector<int>&     aVertices;   // candidate features (in candidateStore())
 	std::vector<int>&     aEdges;
 	std::vector<int>&     aFaces;
 	std::vector<int>&     bVertices;
 	std::vector<int>&     bEdges;
 	std::vector<int>&     bFaces;
-	std::vector<Vec3>&    vB;          // B's vertices in A's frame (in *cc)
-	std::vector<Vec3>&    fcB;         // centres of B's candidate faces in A's frame (in *cc)
-	std::vector<Vec3>&    nfB;         // normals of B's candidate faces in A's frame (in *cc)
+	std::vector<Vec3>&    vB;          // B's vertices in A's frame (in *tmp)
+	std::vector<Vec3>&    fcB;         // centres of B's candidate faces in A's frame (in *tmp)
+	std::vector<Vec3>&    nfB;         // normals of B's candidate faces in A's frame (in *tmp)
 	// Kept terms: while recording, the pairs closer than sqrt(recordSq_) go to *rec_; while
 	// replaying, the pairs are evaluated without their culling tests (whose boxes are not built).
 	std::vector<typename CandidateCache<Real>::KeptTerm>* rec_      = nullptr;
@@ -474,7 +473,13 @@ private:
 	}
 
 	// Has every point of B moved, relative to A, by less than the margin since the selection?
-	bool cacheStillValid() const { return cc->valid && cc->owners[0] == a.serial && cc->owners[1] == b.serial && moved(cc->rotB, cc->posB) <= cc->margin; }
+	// `since`: how far it has moved (set when the selection is of these polytopes).
+	bool cacheStillValid(Real& since) const
+	{
+		if (!(cc->valid && cc->owners[0] == a.serial && cc->owners[1] == b.serial)) return false;
+		since = moved(cc->rotB, cc->posB);
+		return since <= cc->margin;
+	}
 	// How far, at most, has a point of B moved, relative to A, since B's pose (rot, pos)? A point
 	// x of B (|x| <= its bounding radius r) moves by |(rotB - rot) x| + |cB - pos|, and
 	// |(rotB - rot) x| = |(Q - I) x| <= 2 sin(theta / 2) r = sqrt(3 - trace Q) r for Q = rot^T rotB
