@@ -617,14 +617,15 @@ private:
 		return m / Real(p.faces[f].size());
 	}
 
-	// Build a term from closest points pA (on A) and pB (on B). `fallbackNormal` (A to B) is
-	// used when the cores touch. False when the term does not overlap.
-	bool push(const Vec3& pA, const Vec3& pB, const Vec3& fallbackNormal, FeatureKey key, std::vector<FeatureContact<Real>>& out) const
+	// Build a term from closest points pA (on A) and pB (on B), in place at the end of `out`.
+	// `fallbackNormal()` (A to B) gives the normal when the cores touch; it is called only then
+	// (most terms never need it, and it costs square roots). False when the term does not overlap.
+	template <class Fallback> bool push(const Vec3& pA, const Vec3& pB, FeatureKey key, std::vector<FeatureContact<Real>>& out, Fallback fallbackNormal) const
 	{
 		const Vec3 u = pB - pA;
 		const Real d = u.norm();
 		if (!(d < touchRadius)) return false;
-		FeatureContact<Real> c;
+		FeatureContact<Real>& c = out.emplace_back();
 		c.pointA         = pA;
 		c.pointB         = pB;
 		c.distance       = d;
@@ -632,16 +633,17 @@ private:
 		c.key            = key;
 		const Real touch = Real(ContactTolerances::coreTouch) * std::max(a.lengthScale, b.lengthScale);
 		c.coreContact    = !(d > touch);
-		c.normal         = c.coreContact ? fallbackNormal : Vec3(u / d);
-		out.push_back(c);
+		c.normal         = c.coreContact ? Vec3(fallbackNormal()) : Vec3(u / d);
 		return true;
 	}
-	// Push a vertex term: x is the vertex (of body `vs`), y the closest point on the other body.
-	void pushVertexTerm(Side vs, const Vec3& x, const Vec3& y, std::uint32_t vertexId, std::uint32_t otherId, const Vec3& fallbackFromVertex, std::vector<FeatureContact<Real>>& out) const
+	// Push a vertex term: x is the vertex (of body `vs`), y the closest point on the other body;
+	// `fromVertex()` the normal of last resort, pointing from the vertex's body to the other.
+	template <class Fallback>
+	void pushVertexTerm(Side vs, const Vec3& x, const Vec3& y, std::uint32_t vertexId, std::uint32_t otherId, std::vector<FeatureContact<Real>>& out, Fallback fromVertex) const
 	{
-		if (vs == Side::A) push(x, y, fallbackFromVertex, FeatureKey { vertexId, otherId }, out);
+		if (vs == Side::A) push(x, y, FeatureKey { vertexId, otherId }, out, fromVertex);
 		else
-			push(y, x, Vec3(-fallbackFromVertex), FeatureKey { otherId, vertexId }, out);
+			push(y, x, FeatureKey { otherId, vertexId }, out, [&] { return Vec3(-fromVertex()); });
 	}
 
 	// ---------------------------------------------------------------- Voronoi tests (Voronoi set)
@@ -715,7 +717,7 @@ private:
 			// At a reflex edge or vertex the boundary fallback stays under the face's key, as in
 			// the paper: dropping it would make the force jump there.
 		}
-		pushVertexTerm(vs, x, r.closest, FeatureId::pack(FeatureType::Vertex, v), faceSide, Vec3(-towardsVert), out);
+		pushVertexTerm(vs, x, r.closest, FeatureId::pack(FeatureType::Vertex, v), faceSide, out, [&] { return Vec3(-towardsVert); });
 	}
 
 	// visit(o, i) for the pairs of feature ids of an outer and an inner list that can be within
@@ -790,13 +792,17 @@ private:
 		note(EdgeEdge, ea, eb, r.sqrDistance);
 		if (!(r.sqrDistance < sqr(touchRadius))) return;
 		FeatureKey key { FeatureId::pack(FeatureType::Edge, ea), FeatureId::pack(FeatureType::Edge, eb) };
-		const Vec3 crossN   = (a1 - a0).cross(b1 - b0);
-		Vec3       fallback = crossN.norm() > 0 ? Vec3(crossN.normalized()) : centreNormal();
-		if (fallback.dot(cB) < 0) fallback = -fallback;
+		// The normal of last resort: the edges' common perpendicular, pointing from A to B.
+		const auto fallback = [&] {
+			const Vec3 crossN = (a1 - a0).cross(b1 - b0);
+			Vec3       n      = crossN.norm() > 0 ? Vec3(crossN.normalized()) : centreNormal();
+			if (n.dot(cB) < 0) n = -n;
+			return n;
+		};
 		if (set_ == ContactSet::Voronoi) {
 			const Vec3 u   = r.closestB - r.closestA;
 			const Real d   = u.norm();
-			const Vec3 dir = d > 0 ? Vec3(u / d) : fallback;
+			const Vec3 dir = d > 0 ? Vec3(u / d) : fallback();
 			const int  va  = r.featureA.type == FeatureType::Vertex ? a.edges[ea][r.featureA.index] : -1;
 			const int  vb  = r.featureB.type == FeatureType::Vertex ? b.edges[eb][r.featureB.index] : -1;
 			if (va < 0 && vb < 0 && r.overlap) return; // parallel overlap: its ends are vertex terms
@@ -814,7 +820,7 @@ private:
 			} else if (!edgeWedgeOk(Side::B, eb, Vec3(-dir)))
 				return;
 		}
-		push(r.closestA, r.closestB, fallback, key, out);
+		push(r.closestA, r.closestB, key, out, fallback);
 	}
 
 	// Vertices of body vs against edges of the other. Paper set: isolated vertices against free
@@ -863,10 +869,14 @@ private:
 		note(vs == Side::A ? VertexOfAEdgeOfB : VertexOfBEdgeOfA, v, e, r.sqrDistance);
 		if (!(r.sqrDistance < sqr(touchRadius))) return;
 		std::uint32_t edgeSide = FeatureId::pack(FeatureType::Edge, e);
-		const Vec3    u        = x - r.closest; // from the edge towards the vertex
-		const Real    d        = u.norm();
-		const Vec3    towardsV = d > 0 ? Vec3(u / d) : Vec3(vs == Side::A ? Vec3(-centreNormal()) : centreNormal());
+		// Unit, from the edge towards the vertex (the centre line where they coincide).
+		const auto towardsVertex = [&] {
+			const Vec3 u = x - r.closest;
+			const Real d = u.norm();
+			return d > 0 ? Vec3(u / d) : Vec3(vs == Side::A ? Vec3(-centreNormal()) : centreNormal());
+		};
 		if (set_ == ContactSet::Voronoi) {
+			const Vec3 towardsV = towardsVertex();
 			if (!vertexConeOk(vs, v, Vec3(-towardsV))) return;
 			if (r.feature.type == FeatureType::Vertex) {
 				const int ev = ep.edges[e][r.feature.index];
@@ -874,14 +884,14 @@ private:
 				edgeSide = FeatureId::pack(FeatureType::Vertex, ev);
 			}
 		}
-		pushVertexTerm(vs, x, r.closest, FeatureId::pack(FeatureType::Vertex, v), edgeSide, Vec3(-towardsV), out);
+		pushVertexTerm(vs, x, r.closest, FeatureId::pack(FeatureType::Vertex, v), edgeSide, out, [&] { return Vec3(-towardsVertex()); });
 	}
 	// Vertex va of A against vertex vb of B (Unique set: every pair; the other sets take the
 	// isolated ones, `isolatedPairs`).
 	void vertexPair(int va, int vb, std::vector<FeatureContact<Real>>& out) const
 	{
 		note(VertexVertex, va, vb, (vB[vb] - a.vertices[va]).squaredNorm());
-		push(a.vertices[va], vB[vb], centreNormal(), FeatureKey { FeatureId::pack(FeatureType::Vertex, va), FeatureId::pack(FeatureType::Vertex, vb) }, out);
+		push(a.vertices[va], vB[vb], FeatureKey { FeatureId::pack(FeatureType::Vertex, va), FeatureId::pack(FeatureType::Vertex, vb) }, out, [this] { return centreNormal(); });
 	}
 
 	// Isolated vertices (on no edge) of both bodies: sphere against sphere.
@@ -894,7 +904,7 @@ private:
 	void isolatedPair(int va, int vb, std::vector<FeatureContact<Real>>& out) const
 	{
 		note(IsolatedVertices, va, vb, (vB[vb] - a.vertices[va]).squaredNorm());
-		push(a.vertices[va], vB[vb], centreNormal(), FeatureKey { FeatureId::pack(FeatureType::Vertex, va), FeatureId::pack(FeatureType::Vertex, vb) }, out);
+		push(a.vertices[va], vB[vb], FeatureKey { FeatureId::pack(FeatureType::Vertex, va), FeatureId::pack(FeatureType::Vertex, vb) }, out, [this] { return centreNormal(); });
 	}
 
 	// ---------------------------------------------------------------- Unique set: inclusion-exclusion
@@ -986,9 +996,9 @@ private:
 		auto& dD = tmp->exclusionByDepth; // dX/dD
 		auto& dS = tmp->exclusionByBoundary; // dX/dS
 		auto& w  = tmp->exclusionWeight;
-		x.assign(n, 0);
-		dD.assign(n, 0);
-		dS.assign(n, 0);
+		x.resize(n); // x, dD, dS: written for each term (in `order`) before any super-term reads them
+		dD.resize(n);
+		dS.resize(n);
 		w.assign(n, 0);
 		const Real slack   = Real(2 * ContactTolerances::exclusionSlack) * (a.lengthScale + b.lengthScale + cB.norm());
 		const Real eta     = blend_;
