@@ -3,15 +3,25 @@
 
     build/bin/yade -j1 -n -x benchmarks/peers/cubes_profile.py --save=out/cubes2000.yade.gz [--step=2000]
     build/bin/yade -j1 -n -x benchmarks/peers/cubes_profile.py --load=out/cubes2000.yade.gz [--steps=100]
+    build/bin/yade -j1 -n -x benchmarks/peers/cubes_profile.py --load=out/cubes2000.yade.gz --steps=1000 --dump=out/cubes2000.poses
     valgrind --tool=callgrind --trace-children=yes build/bin/yade -j1 -n -x benchmarks/peers/cubes_profile.py --load=... --steps=100
 
 --load prints wall and CPU time per step and a fingerprint of the final state (sum of force norms,
 sum of heights) that two builds must share to the last digit when the physics is unchanged.
+
+--dump=PATH then loads the state again and runs the same steps (the same trajectory: -j1 is
+deterministic), writing the pose of every body pair whose narrow phase runs at each step (an
+interaction with a geometry) into PATH, with the shapes and the timed run's figures, for
+benchmarks/kernel/bench_replay (the narrow phase alone on this trajectory). Format in poses.py.
 """
 import argparse
+import json
 import os
 import sys
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
+import poses
 
 from yade.wrapper import Omega
 
@@ -24,6 +34,7 @@ def main():
     ap.add_argument('--load')
     ap.add_argument('--step', type=int, default=2000)
     ap.add_argument('--steps', type=int, default=100)
+    ap.add_argument('--dump', help='after timing, run the same steps again and write the narrow-phase poses here')
     a = ap.parse_args([x for x in sys.argv[1:] if x.startswith('--')])
     if bool(a.save) == bool(a.load):
         raise ValueError('give exactly one of --save=PATH and --load=PATH')
@@ -44,6 +55,9 @@ def main():
         return
     O.load(a.load)
     O.run(1, True)
+    O.timingEnabled = bool(a.dump)
+    loop = next(e for e in O.engines if type(e).__name__ == 'InteractionLoop')
+    e0 = loop.execTime
     t0, c0 = time.perf_counter(), time.process_time()
     O.run(a.steps, True)
     wall, cpu = (time.perf_counter() - t0) / a.steps, (time.process_time() - c0) / a.steps
@@ -51,6 +65,13 @@ def main():
     heights = sum(b.state.pos[2] for b in O.bodies if b.dynamic)
     print('wall %.4f ms/step, cpu %.4f ms/step, real %d, sum|F| %.15g, sum z %.15g' %
           (1e3 * wall, 1e3 * cpu, sum(1 for i in O.interactions if i.isReal), forces, heights))
+    if a.dump:
+        timed = dict(state=a.load, steps=a.steps, secondsPerStep=wall, cpuSecondsPerStep=cpu, loopSecondsPerStep=(loop.execTime - e0) * 1e-9 / a.steps,
+                     threads=O.numThreads)
+        O.load(a.load)
+        O.run(1, True)
+        n = poses.dump(O, a.steps, a.dump, timed)
+        print('wrote %s: %d steps, %d narrow-phase calls (timed run: InteractionLoop %.1f us/step)' % (a.dump, a.steps, n, 1e6 * timed['loopSecondsPerStep']))
 
 
 main()
