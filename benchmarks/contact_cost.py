@@ -17,11 +17,8 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
-from benchlib import options, stamp, write, pyplot, savefig, contacts, runTimed
-from yade import utils, spheropoly
-from yade.wrapper import (Omega, FrictMat, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator, Bo1_Sphere_Aabb,
-                          Bo1_Wall_Aabb, Ig2_Sphere_Sphere_ScGeom, Ig2_Wall_Sphere_ScGeom, Ip2_FrictMat_FrictMat_FrictPhys,
-                          Law2_ScGeom_FrictPhys_CundallStrack, InteractionLoop)
+from benchlib import options, stamp, write, pyplot, savefig, contacts, runTimed, buildBox
+from yade.wrapper import Omega
 
 O = Omega()
 
@@ -40,48 +37,8 @@ def args():
     return a
 
 
-def build(kind, n, cull=True, margin=1.0):
-    O.reset()
-    O.materials.append(FrictMat(density=1.0, young=1e6, poisson=0.3, frictionAngle=0.4))
-    side = int(round(n**(1.0 / 3.0)))
-    L = side * 1.0
-    for axis in range(3):
-        O.bodies.append(utils.wall(0, axis=axis, sense=1))
-        if axis < 2:
-            O.bodies.append(utils.wall(L, axis=axis, sense=-1))
-    k = 0
-    for i in range(side):
-        for j in range(side):
-            for l in range(side):
-                c = (0.5 + i, 0.5 + j, 0.5 + 1.05 * l)
-                if kind == 'yade-sphere':
-                    O.bodies.append(utils.sphere(c, 0.4))
-                elif kind == 'one-vertex':
-                    O.bodies.append(spheropoly.sphere(0.4, center=c))
-                else:
-                    O.bodies.append(spheropoly.cube(0.5, 0.15, center=c))
-                k += 1
-    if kind == 'yade-sphere':
-        O.engines = [
-            ForceResetter(),
-            InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()], verletDist=0.04),
-            InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
-                            [Law2_ScGeom_FrictPhys_CundallStrack()]),
-            NewtonIntegrator(gravity=(0, 0, -10), damping=0.3)
-        ]
-    else:
-        O.engines = spheropoly.engines(gravity=(0, 0, -10), damping=0.3, verletDist=0.04, withSpheres=False)
-        # All pairs here are small: the threshold would switch the cache off, so force it as asked.
-        for f in O.engines[2].geomDispatcher.functors:
-            f.cacheMinFeatures = 0
-        for f in O.engines[2].geomDispatcher.functors:
-            f.cullFeatures = cull
-            f.candidateMargin = margin
-    O.dt = 2e-4
-
-
 def measure(kind, a, **kw):
-    build(kind, a.bodies, **kw)
+    buildBox(kind, a.bodies, **kw)
     O.run(a.settle, True)
     c0 = contacts()
     wall, cpu = runTimed(a.steps)

@@ -4,7 +4,8 @@ against two OpenMP threads, in one run.
 
     build/bin/yade -j1 -n -x benchmarks/scaling.py [--bodies=100,300,1000,3000] [--asperities=50,100,200,400]
                    [--feature-steps=60] [--feature-reps=3]
-                   [--threads=1,2] [--parts=bodies,features,threads] [--out=benchmarks/results]
+                   [--threads=1,2] [--thread-reps=1] [--sphere-bodies=1000] [--sphere-window=10000:13000]
+                   [--parts=bodies,features,threads] [--out=benchmarks/results]
 
 * bodies: the cube pile of benchmarks/peers/cubes.py (benchmarks/benchlib.py) at fixed density
   (the same grid spacing, 5 layers, the periodic cell widened: N rounded to nx x ny x 5), timed
@@ -15,9 +16,12 @@ against two OpenMP threads, in one run.
   consecutive windows of --feature-steps, the median window reported. The
   cost must follow the touching feature contacts (sum of nContacts), not the product of the two
   bodies' feature counts: the fitted log-log slopes of time per step against each are reported.
-* threads: the 320-cube pile timed in child processes `yade -jN` (this script with
-  --parts=pile); the ratio is time(1 thread) / time(N threads). The machine's 2 cores are shared:
-  read the ratio as a bound.
+* threads: the 320-cube pile (steps --window) and, as the peer, YADE's own spheres (the
+  'yade-sphere' scene of benchmarks/contact_cost.py, --sphere-bodies in a box, timed over
+  --sphere-window after settling) in child processes `yade -jN` (this script with --parts=pile or
+  --parts=spheres), --thread-reps rounds interleaved (1, 2, 1, 2, ...); the speed-up is the median
+  time(1 thread) / median time(N threads) of each scene, with each engine's time per step
+  (O.timingEnabled). The machine's 2 cores are shared: read the ratio as a bound.
 
 Writes scaling_bodies_<date>, scaling_features_<date>, scaling_threads_<date> (.csv/.json/.png)
 into --out.
@@ -28,7 +32,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
-from benchlib import NZ, buildPile, timeWindow, window, intList, options, stamp, write, pyplot, savefig, slope, runChild
+from benchlib import NZ, buildPile, buildBox, timeWindow, window, intList, options, stamp, write, pyplot, savefig, slope, runChild
 from yade import spheropoly
 from yade.spheropoly.experiments.roughblock import RoughBlock
 from yade.wrapper import Omega
@@ -47,17 +51,23 @@ def args():
     ap.add_argument('--feature-settle', type=float, default=0.03, help='time under the load before the timed steps (the block touches after about 0.01)')
     ap.add_argument('--speed', type=float, default=0.5, help='spring-tip speed of the rough block')
     ap.add_argument('--threads', default='1,2')
+    ap.add_argument('--thread-reps', type=int, default=1, help='rounds of the thread counts (interleaved); the median per count is reported')
+    ap.add_argument('--sphere-bodies', type=int, default=1000, help="YADE spheres of the threads part's peer (contact_cost.py's 'yade-sphere' scene)")
+    ap.add_argument('--sphere-window', default='10000:13000', help='steps of the spheres timed (after settling from step 0)')
     ap.add_argument('--child-json', default='', help='(internal) where a --parts=pile child writes its timing')
     ap.add_argument('--out', default=os.path.join('benchmarks', 'results'))
     a = options(ap)
     a.parts = [p.strip() for p in a.parts.split(',') if p.strip()]
-    bad = [p for p in a.parts if p not in ('bodies', 'features', 'threads', 'pile')]
+    bad = [p for p in a.parts if p not in ('bodies', 'features', 'threads', 'pile', 'spheres')]
     if bad:
         raise ValueError('--parts: unknown part(s) %s (known: bodies, features, threads)' % bad)
     a.w0, a.w1 = window(a.window)
     a.ns = intList(a.bodies, '--bodies', minimum=NZ)
     a.asp = intList(a.asperities, '--asperities', minimum=1)
     a.nthreads = intList(a.threads, '--threads')
+    a.s0, a.s1 = window(a.sphere_window)
+    if a.thread_reps < 1 or a.sphere_bodies < 1:
+        raise ValueError('--thread-reps and --sphere-bodies must be >= 1 (got %d, %d)' % (a.thread_reps, a.sphere_bodies))
     if a.feature_steps < 1 or a.feature_reps < 1 or not a.feature_settle > 0:
         raise ValueError('--feature-steps and --feature-reps must be >= 1 and --feature-settle > 0 (got %d, %d, %r)' % (a.feature_steps, a.feature_reps, a.feature_settle))
     return a
@@ -71,10 +81,28 @@ def grid(n):
     return nx, ny
 
 
-def pile(a, nx=8, ny=8):
+ENGINES = (('ForceResetter', 'forces'), ('InsertionSortCollider', 'collider'), ('InteractionLoop', 'interactions'), ('NewtonIntegrator', 'newton'))
+
+
+def timedEngines(w0, w1):
+    """timeWindow(w0, w1) with O.timingEnabled over the window only: adds each engine's time per step
+    (seconds; keys of ENGINES, e.g. 'newtonPerStep')."""
+    if O.iter < w0:
+        O.run(w0 - O.iter, True)
+    O.timingEnabled = True
+    for e in O.engines:
+        e.execTime = 0
+    r = timeWindow(w0, w1)
+    O.timingEnabled = False
+    for name, key in ENGINES:
+        r[key + 'PerStep'] = sum(e.execTime for e in O.engines if e.__class__.__name__ == name) * 1e-9 / r['steps']
+    return r
+
+
+def pile(a, nx=8, ny=8, engines=False):
     buildPile('cube', 1e-3, nx=nx, ny=ny)
-    r = timeWindow(a.w0, a.w1)
-    r.update(bodies=nx * ny * NZ, nx=nx, ny=ny, window='%d:%d' % (a.w0, a.w1), threads=O.numThreads)
+    r = (timedEngines if engines else timeWindow)(a.w0, a.w1)
+    r.update(scene='cube pile', bodies=nx * ny * NZ, nx=nx, ny=ny, window='%d:%d' % (a.w0, a.w1), threads=O.numThreads)
     r['secondsPerBodyStep'] = r['secondsPerStep'] / r['bodies']
     r['secondsPerContactStep'] = r['secondsPerStep'] / max(r['contacts'], 1)
     return r
@@ -172,29 +200,87 @@ def partFeatures(a):
     savefig(fig, stem)
 
 
+def spheres(a):
+    """The peer of the threads part: YADE's spheres with YADE's engines (contact_cost.py's scene)."""
+    buildBox('yade-sphere', a.sphere_bodies)
+    r = timedEngines(a.s0, a.s1)
+    r.update(scene='YADE spheres', bodies=len(O.bodies) - 5, window='%d:%d' % (a.s0, a.s1), threads=O.numThreads)
+    return r
+
+
+def median(xs):
+    xs = sorted(xs)
+    n = len(xs)
+    return xs[n // 2] if n % 2 else 0.5 * (xs[n // 2 - 1] + xs[n // 2])
+
+
 def partThreads(a):
-    rows = [runChild(n, ['--parts=pile', '--window=%d:%d' % (a.w0, a.w1)]) for n in a.nthreads]
-    for r in rows:
-        r['speedup'] = rows[0]['secondsPerStep'] / r['secondsPerStep']
-        print('threads %d: %9.1f us/step, %7.0f contacts, speed-up %.2f (cpu %.0f %%)' % (r['threads'], 1e6 * r['secondsPerStep'], r['contacts'], r['speedup'],
-                                                                                       r['cpuPercent']))
-    keys = ['threads', 'bodies', 'window', 'steps', 'secondsPerStep', 'contacts', 'speedup', 'cpuPercent']
-    stem = write(a.out, 'scaling_threads_%s' % stamp(), rows, keys)
+    children = (('cube pile', ['--parts=pile', '--window=%d:%d' % (a.w0, a.w1)]),
+                ('YADE spheres', ['--parts=spheres', '--sphere-bodies=%d' % a.sphere_bodies, '--sphere-window=%d:%d' % (a.s0, a.s1)]))
+    rows = []
+    for rep in range(a.thread_reps):
+        for n in a.nthreads:
+            for scene, extra in children:
+                r = runChild(n, extra)
+                r['rep'] = rep
+                rows.append(r)
+                print('%-12s threads %d (round %d): %9.1f us/step (interactions %.1f, newton %.1f, collider %.1f), %7.0f contacts (cpu %.0f %%)' %
+                      (scene, r['threads'], rep, 1e6 * r['secondsPerStep'], 1e6 * r['interactionsPerStep'], 1e6 * r['newtonPerStep'],
+                       1e6 * r['colliderPerStep'], r['contacts'], r['cpuPercent']))
+                sys.stdout.flush()
+    engineKeys = [key + 'PerStep' for _, key in ENGINES]
+    summary = []
+    for scene, _ in children:
+        byN = {n: [r for r in rows if r['scene'] == scene and r['threads'] == n] for n in a.nthreads}
+        med = {n: {k: median([r[k] for r in byN[n]]) for k in ['secondsPerStep', 'contacts', 'cpuPercent'] + engineKeys} for n in a.nthreads}
+        ref = med[a.nthreads[0]]
+        for n in a.nthreads:
+            m = dict(med[n], scene=scene, threads=n, bodies=byN[n][0]['bodies'], window=byN[n][0]['window'], runs=len(byN[n]))
+            m['speedup'] = ref['secondsPerStep'] / m['secondsPerStep']
+            for k in engineKeys:
+                m[k.replace('PerStep', 'Speedup')] = ref[k] / m[k] if m[k] > 0 else float('nan')
+            summary.append(m)
+            print('%-12s threads %d: median %9.1f us/step, speed-up x%.2f (interactions x%.2f, newton x%.2f)' %
+                  (scene, n, 1e6 * m['secondsPerStep'], m['speedup'], m['interactionsSpeedup'], m['newtonSpeedup']))
+    keys = ['scene', 'threads', 'bodies', 'window', 'runs', 'secondsPerStep', 'speedup', 'contacts', 'cpuPercent'] + engineKeys + \
+        [k.replace('PerStep', 'Speedup') for k in engineKeys]
+    stem = write(a.out, 'scaling_threads_%s' % stamp(), summary, keys, runs=rows, threadReps=a.thread_reps)
     plt = pyplot()
-    fig, ax = plt.subplots(figsize=(4.5, 3.4))
-    ax.bar([str(r['threads']) for r in rows], [1e3 * r['secondsPerStep'] for r in rows])
-    for k, r in enumerate(rows):
-        ax.annotate('×%.2f' % r['speedup'], (k, 1e3 * r['secondsPerStep']), ha='center', va='bottom', fontsize=9)
-    ax.set_xlabel('OpenMP threads')
-    ax.set_ylabel('ms per step')
-    ax.set_title('320-cube pile, steps %s' % rows[0]['window'], fontsize=10)
+    fig, ax = plt.subplots(1, 2, figsize=(9, 3.6))
+    scenes = [c[0] for c in children]
+    width = 0.8 / len(a.nthreads)
+    for k, n in enumerate(a.nthreads):
+        ms = [next(m for m in summary if m['scene'] == sc and m['threads'] == n) for sc in scenes]
+        xs = [i + (k - (len(a.nthreads) - 1) / 2.0) * width for i in range(len(scenes))]
+        ax[0].bar(xs, [m['speedup'] for m in ms], width, label='%d thread%s' % (n, 's' if n > 1 else ''))
+        for x, m in zip(xs, ms):
+            ax[0].annotate('×%.2f' % m['speedup'], (x, m['speedup']), ha='center', va='bottom', fontsize=8)
+    ax[0].axhline(1, color='gray', lw=0.8)
+    ax[0].set_xticks(range(len(scenes)))
+    ax[0].set_xticklabels(['%s\nsteps %s' % (sc, next(m['window'] for m in summary if m['scene'] == sc)) for sc in scenes], fontsize=8)
+    ax[0].set_ylabel('speed-up against %d thread' % a.nthreads[0])
+    ax[0].legend(fontsize=8)
+    labels = []
+    for sc in scenes:
+        for n in a.nthreads:
+            labels.append('%s\n-j%d' % (sc.replace(' ', '\n', 1), n))
+    bottom = [0.0] * len(labels)
+    for _, key in ENGINES:
+        vals = [1e6 * next(m for m in summary if m['scene'] == sc and m['threads'] == n)[key + 'PerStep'] for sc in scenes for n in a.nthreads]
+        ax[1].bar(range(len(labels)), vals, 0.6, bottom=bottom, label=key)
+        bottom = [b + v for b, v in zip(bottom, vals)]
+    ax[1].set_xticks(range(len(labels)))
+    ax[1].set_xticklabels(labels, fontsize=7)
+    ax[1].set_ylabel('µs per step (O.timingEnabled)')
+    ax[1].legend(fontsize=7)
+    fig.suptitle('OpenMP threads: our cube pile against YADE spheres (median of %d round%s)' % (a.thread_reps, 's' if a.thread_reps > 1 else ''), fontsize=10)
     savefig(fig, stem)
 
 
 def main():
     a = args()
-    if 'pile' in a.parts:
-        r = pile(a)
+    if 'pile' in a.parts or 'spheres' in a.parts:  # a child of the threads part
+        r = pile(a, engines=True) if 'pile' in a.parts else spheres(a)
         with open(a.child_json, 'w') as f:
             json.dump(r, f)
         return
