@@ -1,6 +1,6 @@
-// Two-thread scaling of the narrow phase alone (issue 8, "OpenMP 1 against 2 threads"): no YADE,
-// no body states shared between threads, only FeatureContactFinder on touching pairs, as the
-// YADE Ig2 calls it (Ig2_SpheroPoly_Base::collide): each pair keeps its own CandidateCache with
+// Two-thread scaling of the narrow phase alone (issue 8, "OpenMP 1 against 2 threads"), then with
+// each kind of data sharing that YADE's engine loop adds. No YADE: FeatureContactFinder on touching
+// pairs, as the YADE Ig2 calls it (Ig2_SpheroPoly_Base::collide): each pair keeps its own CandidateCache with
 // the kept terms on (termMargin = ContactTolerances::termMargin x (R1 + R2); a cube or tetrahedron
 // pair has fewer than Ig2.cacheMinFeatures = 64 features, so its candidates are selected anew at
 // each search: keepCandidates off), and each thread has one workspace for all its pairs.
@@ -15,16 +15,34 @@
 // Each step evaluates find() and potential() of every pair.
 //
 // T = 1 and T = 2 std::threads, each owning a contiguous slice of the pairs, meet at a barrier
-// every step. A third run on 2 threads swaps the slices between the threads at every step
-// ("alternating"): every pair's data (its cache, its kept terms) then moves from one core's cache
-// to the other's at every step, the worst case of a dynamic schedule such as the guided one of
-// YADE's InteractionLoop, whose interactions change threads from step to step. Repetitions are
-// interleaved (1, 2, 2 alternating, 1, ...), each from fresh caches; step 0 (the first search of
-// every pair) is not timed. Between repetitions, the round trip of a cache line
-// between two threads (an atomic ping-pong) is measured. Reported: ns per pair-step (median over
-// the repetitions), the speed-ups time(1) / time(2) and time(1) / time(2, alternating), the ping-pong round trip, each thread's busy
+// every step ("own"). Four variants locate what YADE's engine loop adds:
+//  * "alternating" (2 threads): the slices swap threads at every step, so every pair's data (its
+//    cache, its kept terms) moves from one core's cache to the other's at every step: the worst
+//    case of a dynamic schedule such as the guided one of YADE's InteractionLoop, whose
+//    interactions change threads from step to step;
+//  * "bodies" (1 and 2 threads): the poses come from 2P body states, as in YADE: an integrator
+//    phase (a contiguous slice of the bodies per thread, as NewtonIntegrator's static schedule)
+//    writes each body's pose and velocity, a barrier, then each pair reads the states of its two
+//    bodies (seeded random body ids, so half of them were written by the other core) and makes
+//    the relative pose from them. The poses are those of "own" up to rounding;
+//  * "forces" (1 and 2 threads): "bodies", and each pair adds its force and torque to its two
+//    bodies in a force container made as YADE's (core/ForceContainerParallel.cpp: an array per
+//    thread, but every addForce / addTorque also stores the container's shared `synced` flag and
+//    its thread's entry of `_maxId`, one small vector for all threads, so both threads write the
+//    same cache lines at every call); the integrator phase sums the threads' arrays of its bodies
+//    and resets them (sync and ForceResetter);
+//  * "forces-padded": the same with nothing shared written (no flag, each thread's maximum id on
+//    a cache line of its own): the difference to "forces" is what those two stores cost.
+// Repetitions are interleaved (1 own, 2 own, 2 alternating, 1 bodies, 2 bodies, 1 forces, 2 forces,
+// 1 forces-padded, 2 forces-padded, 1 own, ...), each from fresh caches; step 0 (the first search
+// of every pair) is not timed. Before each run, the round trip of a cache line between two threads
+// (an atomic ping-pong) is measured. Reported: ns per pair-step (median over the quiet
+// repetitions: those where every thread got at least 90 % of a core, CPU time over wall time; all
+// are in the CSV), the speed-ups time(1 own) / time(2 own), time(1 own) / time(2 alternating) and
+// time(1 X) / time(2 X) of the other variants, the ping-pong round trip, each thread's busy
 // and CPU share. The summed potential over the run (pairs in order, each summed over its steps)
-// must be bit-identical for every repetition and thread count: the program exits with 1 if not.
+// must be bit-identical for every repetition and thread count (own and alternating: one value;
+// the variants with bodies: another): the program exits with 1 if not.
 //
 //   bench_threads [--pairs=1000] [--steps=400] [--reps=5] [--scenes=cube,tetra] [--depth=0.03]
 //                 [--out=benchmarks/kernel/results]
@@ -59,8 +77,10 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kPeriod = 256;          // steps of one closed path
 constexpr double kCircle = 0.1;       // tangential radius of the path, x (R1 + R2)
 constexpr double kRock = 0.05;        // rocking amplitude [rad]
-constexpr int kPingPongTrips = 20000; // round trips of one ping-pong block
+constexpr int kPingPongTrips = 20000;       // round trips of one ping-pong block, at most
+constexpr double kPingPongSeconds = 0.01;   // and its time, at most
 constexpr int kPingPongBlocks = 5;    // blocks per measurement (the median is kept)
+constexpr double kQuiet = 0.9;        // a run counts when each thread got at least this share of a core (CPU time / wall)
 
 struct Options {
     int pairs = 1000, steps = 400, reps = 5;
@@ -141,36 +161,44 @@ private:
 };
 
 // Median round trip [ns] of one cache line between two threads: one writes 1 and waits for 0,
-// the other waits for 1 and writes 0.
+// the other waits for 1 and writes 0 (-1: stop). Each block stops after kPingPongTrips round trips
+// or kPingPongSeconds, whichever comes first (a descheduled peer makes a trip last a time slice).
 double pingPongNs() {
     std::vector<double> blocks;
     for (int b = 0; b < kPingPongBlocks; ++b) {
         alignas(64) std::atomic<int> flag{0};
         std::thread echo([&flag] {
-            for (int i = 0; i < kPingPongTrips; ++i) {
-                while (flag.load(std::memory_order_acquire) != 1) {
-                }
-                flag.store(0, std::memory_order_release);
-            }
+            for (int f; (f = flag.load(std::memory_order_acquire)) != -1;)
+                if (f == 1) flag.store(0, std::memory_order_release);
         });
         const double t0 = now();
-        for (int i = 0; i < kPingPongTrips; ++i) {
+        int trips = 0;
+        double t1 = t0;
+        for (; trips < kPingPongTrips && t1 - t0 < kPingPongSeconds; ++trips, t1 = now()) {
             flag.store(1, std::memory_order_release);
             while (flag.load(std::memory_order_acquire) != 0) {
             }
         }
-        blocks.push_back(1e9 * (now() - t0) / kPingPongTrips);
+        flag.store(-1, std::memory_order_release);
         echo.join();
+        blocks.push_back(1e9 * (t1 - t0) / trips);
     }
     std::sort(blocks.begin(), blocks.end());
     return blocks[blocks.size() / 2];
 }
 
-// One touching pair: its pose at step 0 and path, what it keeps between steps, what it summed.
-struct alignas(64) Pair {
+// A pair's relative pose at step 0 and its closed path (read only while timed).
+struct Path {
     M rot0;
     V pos0, e1, e2, rockAxis;
     double phase = 0;
+};
+
+// One touching pair: its path, what it keeps between steps, what it summed; in the "bodies"
+// variant, its two bodies.
+struct alignas(64) Pair {
+    Path path;
+    int bodyA = 0, bodyB = 0;
     CandidateCache<double> cache;
     double potentialSum = 0;
     long contacts = 0;
@@ -185,7 +213,7 @@ void configure(CandidateCache<double>& c, double reach) {
 }
 
 // Pose of B in A's frame at step t.
-void pose(const Pair& p, int t, double reach, M& rot, V& pos) {
+void pose(const Path& p, int t, double reach, M& rot, V& pos) {
     const double th = 2 * kPi * t / kPeriod + p.phase;
     const double rho = kCircle * reach;
     pos = p.pos0 + rho * (std::cos(th) - std::cos(p.phase)) * p.e1 + rho * (std::sin(th) - std::sin(p.phase)) * p.e2;
@@ -223,7 +251,8 @@ std::vector<Pair> makePairs(const Poly& A, const Poly& B, int n, double depth, s
     std::mt19937_64 g(seed);
     std::uniform_real_distribution<double> u(0, 1);
     std::vector<Pair> pairs(n);
-    for (auto& p : pairs) {
+    for (auto& pair : pairs) {
+        Path& p = pair.path;
         p.rot0 = randomRotation(g);
         const V dir = randomUnit(g);
         // Distance of the cores along dir grows with s (convex cores): bisect s for the depth.
@@ -237,23 +266,133 @@ std::vector<Pair> makePairs(const Poly& A, const Poly& B, int n, double depth, s
         p.e2 = dir.cross(p.e1);
         p.rockAxis = randomUnit(g);
         p.phase = 2 * kPi * u(g);
-        configure(p.cache, reach);
+        configure(pair.cache, reach);
+    }
+    // Bodies: a random permutation of 0..2n-1 gives each pair its two.
+    std::vector<int> ids(2 * std::size_t(n));
+    for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = int(i);
+    std::shuffle(ids.begin(), ids.end(), g);
+    for (int i = 0; i < n; ++i) {
+        pairs[i].bodyA = ids[2 * i];
+        pairs[i].bodyB = ids[2 * i + 1];
     }
     return pairs;
+}
+
+// The "bodies" variant: a body's state, as a YADE State, written by the integrator phase and read
+// by the pairs; and what the integrator knows of it (read only).
+struct alignas(64) BodyState {
+    M rot;
+    V pos, vel, force = V::Zero(), torque = V::Zero();
+};
+struct BodyPath {
+    int pair = -1;     // the pair whose path moves this body (its body B), or -1: fixed at the anchor
+    M anchorRot;       // world pose of the pair's body A
+    V anchorPos;
+};
+
+std::vector<BodyPath> makeBodyPaths(const std::vector<Pair>& pairs, std::uint64_t seed) {
+    std::mt19937_64 g(seed);
+    std::uniform_real_distribution<double> u(-10, 10);
+    std::vector<BodyPath> bodies(2 * pairs.size());
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+        BodyPath anchor;
+        anchor.anchorRot = randomRotation(g);
+        anchor.anchorPos = V(u(g), u(g), u(g));
+        bodies[pairs[i].bodyA] = anchor;
+        anchor.pair = int(i);
+        bodies[pairs[i].bodyB] = anchor;
+    }
+    return bodies;
 }
 
 struct Rep {
     std::string scene;
     int threads = 0, rep = 0;
-    bool alternate = false; // the slices swapped threads at every step
+    std::string variant;    // own, alternating, bodies
     double seconds = 0, nsPerPairStep = 0, potential = 0, contactsPerPairStep = 0, replaysPerSearch = 0;
     double busyShareMin = 0, cpuShareMin = 0; // over the threads: work time / wall, thread CPU / wall
     double pingPongNs = 0;                    // measured just before this repetition
 };
 
+// Per-thread force arrays as YADE's ForceContainer keeps them; `Shared`: with its shared stores.
+template <bool Shared> class ForceArrays {
+public:
+    ForceArrays(int threads, int bodies) : slots_(threads), maxId_(threads, 0) {
+        for (Slot& s : slots_) s.force.assign(bodies, V::Zero()), s.torque.assign(bodies, V::Zero());
+    }
+    // Out of line, as YADE's (called from the Law2 of another translation unit): each call stores.
+    __attribute__((noinline)) void addForce(int thread, int id, const V& f) {
+        noteId(thread, id);
+        slots_[thread].force[id] += f;
+    }
+    __attribute__((noinline)) void addTorque(int thread, int id, const V& t) {
+        noteId(thread, id);
+        slots_[thread].torque[id] += t;
+    }
+    // Sum of the threads' entries of body id, which are reset.
+    V take(int id, V& torque) {
+        V f = V::Zero();
+        torque = V::Zero();
+        for (Slot& s : slots_) {
+            f += s.force[id];
+            torque += s.torque[id];
+            s.force[id] = s.torque[id] = V::Zero();
+        }
+        synced_.store(true, std::memory_order_relaxed);
+        return f;
+    }
+
+private:
+    struct alignas(64) Slot {
+        std::vector<V> force, torque;
+        int maxId = 0; // padded: the thread's maximum id on its own cache line
+    };
+    void noteId(int thread, int id) {
+        if (Shared) {
+            maxId_[thread] = std::max(maxId_[thread], id); // YADE: _maxId[thread], the threads' entries side by side
+            synced_.store(false, std::memory_order_relaxed); // YADE: synced = false (a plain bool; atomic here only to stay defined)
+        } else
+            slots_[thread].maxId = std::max(slots_[thread].maxId, id);
+    }
+    std::vector<Slot> slots_;
+    std::vector<int> maxId_;
+    std::atomic<bool> synced_{true};
+};
+
+enum class Variant { Own, Alternating, Bodies, Forces, ForcesPadded };
+const char* name(Variant v) {
+    switch (v) {
+        case Variant::Own: return "own";
+        case Variant::Alternating: return "alternating";
+        case Variant::Bodies: return "bodies";
+        case Variant::Forces: return "forces";
+        default: return "forces-padded";
+    }
+}
+
+template <class Forces> void addPairForces(Forces& forces, int k, const Pair& p, const std::vector<FeatureContact<double>>& contacts) {
+    V f = V::Zero(), t = V::Zero();
+    for (const auto& c : contacts) {
+        const V fc = c.weight * c.depth * c.normal;
+        f += fc;
+        t += c.pointB.cross(fc);
+    }
+    forces.addForce(k, p.bodyA, -f);
+    forces.addForce(k, p.bodyB, f);
+    forces.addTorque(k, p.bodyA, -t);
+    forces.addTorque(k, p.bodyB, t);
+}
+
 // One repetition from `start` (the pairs with fresh caches): steps 0..steps (step 0 not timed), T threads.
-Rep run(const Poly& A, const Poly& B, const Options& o, const std::vector<Pair>& start, int T, bool alternate) {
+Rep run(const Poly& A, const Poly& B, const Options& o, const std::vector<Pair>& start, const std::vector<BodyPath>& bodyPaths, int T, Variant variant) {
     std::vector<Pair> pairs = start;
+    std::vector<BodyState> states(bodyPaths.size());
+    std::vector<Path> paths; // what the integrator reads: apart from the pairs' data
+    for (const Pair& p : start) paths.push_back(p.path);
+    const bool alternate = variant == Variant::Alternating, withBodies = variant >= Variant::Bodies;
+    ForceArrays<true> shared(T, int(states.size()));
+    ForceArrays<false> padded(T, int(states.size()));
     const double reach = A.radius + B.radius;
     SpinBarrier barrier(T);
     std::vector<double> busy(T, 0), cpu(T, 0);
@@ -270,16 +409,45 @@ Rep run(const Poly& A, const Poly& B, const Options& o, const std::vector<Pair>&
                 if (k == 0) t0 = now();
                 cpu0 = threadCpu();
             }
+            double w0 = now();
+            if (withBodies) { // the integrator: this thread's slice of the bodies
+                const int nb = int(states.size()), b0 = int(long(nb) * k / T), b1 = int(long(nb) * (k + 1) / T);
+                for (int j = b0; j < b1; ++j) {
+                    const BodyPath& bp = bodyPaths[j];
+                    BodyState& st = states[j];
+                    const V before = st.pos;
+                    if (bp.pair < 0) {
+                        st.rot = bp.anchorRot;
+                        st.pos = bp.anchorPos;
+                    } else {
+                        pose(paths[bp.pair], t, reach, rot, pos);
+                        st.rot = bp.anchorRot * rot;
+                        st.pos = bp.anchorPos + bp.anchorRot * pos;
+                    }
+                    st.vel = st.pos - before;
+                    if (variant == Variant::Forces) st.force = shared.take(j, st.torque);
+                    if (variant == Variant::ForcesPadded) st.force = padded.take(j, st.torque);
+                }
+                if (t >= 1) busySum += now() - w0;
+                barrier.wait();
+                w0 = now();
+            }
             const int slice = alternate ? (k + t) % T : k;
             const int begin = int(long(o.pairs) * slice / T), end = int(long(o.pairs) * (slice + 1) / T);
-            const double w0 = now();
             for (int i = begin; i < end; ++i) {
                 Pair& p = pairs[i];
-                pose(p, t, reach, rot, pos);
+                if (withBodies) {
+                    const BodyState &sa = states[p.bodyA], &sb = states[p.bodyB];
+                    rot = sa.rot.transpose() * sb.rot;
+                    pos = sa.rot.transpose() * (sb.pos - sa.pos);
+                } else
+                    pose(p.path, t, reach, rot, pos);
                 out.clear();
                 FeatureContactFinder<double> finder(A, B, rot, pos, ContactSet::Unique, &p.cache, &workspace);
                 p.contacts += finder.find(out);
                 p.potentialSum += finder.potential();
+                if (variant == Variant::Forces) addPairForces(shared, k, p, out);
+                if (variant == Variant::ForcesPadded) addPairForces(padded, k, p, out);
             }
             if (t >= 1) busySum += now() - w0;
         }
@@ -294,7 +462,7 @@ Rep run(const Poly& A, const Poly& B, const Options& o, const std::vector<Pair>&
 
     Rep r;
     r.threads = T;
-    r.alternate = alternate;
+    r.variant = name(variant);
     r.seconds = t1 - t0;
     r.nsPerPairStep = 1e9 * r.seconds / (double(o.pairs) * o.steps);
     long contacts = 0, refresh = 0, reuse = 0;
@@ -312,6 +480,7 @@ Rep run(const Poly& A, const Poly& B, const Options& o, const std::vector<Pair>&
 }
 
 double median(std::vector<double> v) {
+    if (v.empty()) return std::nan("");
     std::sort(v.begin(), v.end());
     const std::size_t n = v.size();
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
@@ -329,49 +498,78 @@ std::string today() {
 int main(int argc, char** argv) {
     const Options o = parse(argc, argv);
     const std::string stem = o.out + "/threads_" + today();
+    // The runs of one round, in order: threads and variant.
+    const std::pair<int, Variant> runs[] = {{1, Variant::Own},    {2, Variant::Own},    {2, Variant::Alternating},  {1, Variant::Bodies},
+                                            {2, Variant::Bodies}, {1, Variant::Forces}, {2, Variant::Forces}, {1, Variant::ForcesPadded},
+                                            {2, Variant::ForcesPadded}};
+    constexpr int kRuns = 9;
     std::vector<Rep> rows;
     struct Summary {
         std::string scene;
-        double ns1, ns2, ns2alt, speedup, speedupAlt, pingPong;
+        double ns[kRuns];           // median ns per pair-step of each run of the round, over its quiet repetitions
+        int counted[kRuns];         // how many repetitions were quiet (cpuShareMin >= kQuiet)
+        double speedup, speedupAlternating, speedupBodies, speedupForces, speedupForcesPadded, pingPong;
+        double potentialOwn, potentialBodies;
         bool identical;
-        double potential;
     };
     std::vector<Summary> summary;
     bool allIdentical = true;
     for (const std::string& scene : o.scenes) {
         const Poly A = scene == "cube" ? spheropoly_test::box(1, 1, 1, 0.25) : spheropoly_test::tetra(1, 0.25);
         const Poly B = scene == "cube" ? spheropoly_test::box(1, 1, 1, 0.25) : spheropoly_test::tetra(1, 0.25);
-        const std::vector<Pair> start = makePairs(A, B, o.pairs, o.depth, scene == "cube" ? 20091 : 20092);
-        std::vector<double> ns[3], pp;
+        const std::uint64_t seed = scene == "cube" ? 20091 : 20092;
+        const std::vector<Pair> start = makePairs(A, B, o.pairs, o.depth, seed);
+        const std::vector<BodyPath> bodyPaths = makeBodyPaths(start, seed + 1);
+        std::vector<double> ns[kRuns], all[kRuns], pp;
         for (int rep = 0; rep < o.reps; ++rep)
-            for (int mode = 0; mode < 3; ++mode) {
-                const int T = mode == 0 ? 1 : 2;
+            for (int m = 0; m < kRuns; ++m) {
                 const double ping = pingPongNs();
-                Rep r = run(A, B, o, start, T, mode == 2);
+                Rep r = run(A, B, o, start, bodyPaths, runs[m].first, runs[m].second);
                 r.scene = scene;
                 r.rep = rep;
                 r.pingPongNs = ping;
                 pp.push_back(ping);
-                ns[mode].push_back(r.nsPerPairStep);
+                all[m].push_back(r.nsPerPairStep);
+                if (r.cpuShareMin >= kQuiet) ns[m].push_back(r.nsPerPairStep);
                 rows.push_back(r);
-                std::printf("%-5s T=%d%s rep %d: %8.1f ns/pair-step, %.3f contacts/pair-step, %.1f replays/search, busy >= %.2f, CPU >= %.2f, "
+                std::printf("%-5s T=%d %-11s rep %d: %8.1f ns/pair-step, %.3f contacts/pair-step, %.1f replays/search, busy >= %.2f, CPU >= %.2f, "
                             "ping-pong %.0f ns, potential %a\n",
-                            scene.c_str(), T, r.alternate ? " alternating" : "", rep, r.nsPerPairStep, r.contactsPerPairStep, r.replaysPerSearch, r.busyShareMin, r.cpuShareMin, ping,
-                            r.potential);
+                            scene.c_str(), r.threads, r.variant.c_str(), rep, r.nsPerPairStep, r.contactsPerPairStep, r.replaysPerSearch, r.busyShareMin,
+                            r.cpuShareMin, ping, r.potential);
                 std::fflush(stdout);
             }
-        Summary s{scene, median(ns[0]), median(ns[1]), median(ns[2]), 0, 0, median(pp), true, 0};
-        s.speedup = s.ns1 / s.ns2;
-        s.speedupAlt = s.ns1 / s.ns2alt;
-        for (const Rep& r : rows)
-            if (r.scene == scene) {
-                if (r.threads == 1 && r.rep == 0) s.potential = r.potential;
-                s.identical = s.identical && std::memcmp(&r.potential, &s.potential, sizeof(double)) == 0;
-            }
+        Summary s{};
+        s.scene = scene;
+        for (int m = 0; m < kRuns; ++m) {
+            s.counted[m] = int(ns[m].size());
+            s.ns[m] = median(ns[m].empty() ? all[m] : ns[m]); // no quiet run: all of them (counted 0 says so)
+        }
+        s.speedup = s.ns[0] / s.ns[1];
+        s.speedupAlternating = s.ns[0] / s.ns[2];
+        s.speedupBodies = s.ns[3] / s.ns[4];
+        s.speedupForces = s.ns[5] / s.ns[6];
+        s.speedupForcesPadded = s.ns[7] / s.ns[8];
+        s.pingPong = median(pp);
+        s.identical = true;
+        bool firstOwn = true, firstBodies = true;
+        for (const Rep& r : rows) {
+            if (r.scene != scene) continue;
+            const bool bodies = r.variant != "own" && r.variant != "alternating";
+            double& ref = bodies ? s.potentialBodies : s.potentialOwn;
+            bool& first = bodies ? firstBodies : firstOwn;
+            if (first) ref = r.potential;
+            first = false;
+            s.identical = s.identical && std::memcmp(&r.potential, &ref, sizeof(double)) == 0;
+        }
         allIdentical = allIdentical && s.identical;
-        std::printf("%-5s: median %.1f ns/pair-step on 1 thread, %.1f on 2: speed-up x%.3f; slices alternating %.1f: x%.3f; "
-                    "ping-pong round trip %.0f ns; summed potential %s (%.17g)\n",
-                    scene.c_str(), s.ns1, s.ns2, s.speedup, s.ns2alt, s.speedupAlt, s.pingPong, s.identical ? "bit-identical" : "DIFFERS", s.potential);
+        std::printf("%-5s: median ns/pair-step (1 thread, 2 threads, speed-up): own %.1f %.1f x%.3f, alternating %.1f x%.3f; bodies %.1f %.1f x%.3f; "
+                    "forces %.1f %.1f x%.3f; forces-padded %.1f %.1f x%.3f; ping-pong round trip %.0f ns; summed potential %s (own %.17g, bodies %.17g)\n",
+                    scene.c_str(), s.ns[0], s.ns[1], s.speedup, s.ns[2], s.speedupAlternating, s.ns[3], s.ns[4], s.speedupBodies, s.ns[5], s.ns[6],
+                    s.speedupForces, s.ns[7], s.ns[8], s.speedupForcesPadded, s.pingPong,
+                    s.identical ? "bit-identical" : "DIFFERS", s.potentialOwn, s.potentialBodies);
+        std::printf("%-5s: quiet repetitions counted per run:", scene.c_str());
+        for (int m = 0; m < kRuns; ++m) std::printf(" %d %s %d/%d;", runs[m].first, name(runs[m].second), s.counted[m], o.reps);
+        std::printf("\n");
         summary.push_back(s);
     }
 
@@ -381,27 +579,33 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "bench_threads: cannot write %s.csv/.json (does --out=%s exist?)\n", stem.c_str(), o.out.c_str());
         return 2;
     }
-    std::fprintf(csv, "scene,threads,alternating,rep,seconds,nsPerPairStep,contactsPerPairStep,replaysPerSearch,busyShareMin,cpuShareMin,pingPongNs,potential\n");
+    std::fprintf(csv, "scene,threads,variant,rep,seconds,nsPerPairStep,contactsPerPairStep,replaysPerSearch,busyShareMin,cpuShareMin,pingPongNs,potential\n");
     for (const Rep& r : rows)
-        std::fprintf(csv, "%s,%d,%d,%d,%.6g,%.6g,%.6g,%.6g,%.4f,%.4f,%.6g,%.17g\n", r.scene.c_str(), r.threads, int(r.alternate), r.rep, r.seconds, r.nsPerPairStep,
-                     r.contactsPerPairStep, r.replaysPerSearch, r.busyShareMin, r.cpuShareMin, r.pingPongNs, r.potential);
+        std::fprintf(csv, "%s,%d,%s,%d,%.6g,%.6g,%.6g,%.6g,%.4f,%.4f,%.6g,%.17g\n", r.scene.c_str(), r.threads, r.variant.c_str(), r.rep, r.seconds,
+                     r.nsPerPairStep, r.contactsPerPairStep, r.replaysPerSearch, r.busyShareMin, r.cpuShareMin, r.pingPongNs, r.potential);
     std::fclose(csv);
     std::fprintf(json, "{\n \"date\": \"%s\",\n \"pairs\": %d,\n \"steps\": %d,\n \"reps\": %d,\n \"depth\": %g,\n \"period\": %d,\n \"circle\": %g,\n"
-                       " \"rock\": %g,\n \"termMargin\": %g,\n \"hardwareThreads\": %u,\n \"summary\": [\n",
-                 today().c_str(), o.pairs, o.steps, o.reps, o.depth, kPeriod, kCircle, kRock, ContactTolerances::termMargin,
+                       " \"rock\": %g,\n \"termMargin\": %g,\n \"quietShare\": %g,\n \"hardwareThreads\": %u,\n \"summary\": [\n",
+                 today().c_str(), o.pairs, o.steps, o.reps, o.depth, kPeriod, kCircle, kRock, ContactTolerances::termMargin, kQuiet,
                  std::thread::hardware_concurrency());
     for (std::size_t i = 0; i < summary.size(); ++i) {
         const Summary& s = summary[i];
-        std::fprintf(json, "  {\"scene\": \"%s\", \"nsPerPairStep1\": %.6g, \"nsPerPairStep2\": %.6g, \"nsPerPairStep2Alternating\": %.6g, "
-                           "\"speedup\": %.6g, \"speedupAlternating\": %.6g, \"pingPongNs\": %.6g, \"potential\": %.17g, \"bitIdentical\": %s}%s\n",
-                     s.scene.c_str(), s.ns1, s.ns2, s.ns2alt, s.speedup, s.speedupAlt, s.pingPong, s.potential, s.identical ? "true" : "false", i + 1 < summary.size() ? "," : "");
+        std::fprintf(json, "  {\"scene\": \"%s\", \"nsOwn1\": %.6g, \"nsOwn2\": %.6g, \"nsAlternating2\": %.6g, \"nsBodies1\": %.6g, \"nsBodies2\": %.6g, "
+                           "\"nsForces1\": %.6g, \"nsForces2\": %.6g, \"nsForcesPadded1\": %.6g, \"nsForcesPadded2\": %.6g, "
+                           "\"speedup\": %.6g, \"speedupAlternating\": %.6g, \"speedupBodies\": %.6g, \"speedupForces\": %.6g, \"speedupForcesPadded\": %.6g, "
+                           "\"pingPongNs\": %.6g, \"potentialOwn\": %.17g, \"potentialBodies\": %.17g, \"bitIdentical\": %s, \"quietCounted\": [%d, %d, %d, %d, %d, %d, %d, %d, %d]}%s\n",
+                     s.scene.c_str(), s.ns[0], s.ns[1], s.ns[2], s.ns[3], s.ns[4], s.ns[5], s.ns[6], s.ns[7], s.ns[8], s.speedup, s.speedupAlternating,
+                     s.speedupBodies, s.speedupForces, s.speedupForcesPadded, s.pingPong,
+                     s.potentialOwn, s.potentialBodies, s.identical ? "true" : "false", s.counted[0], s.counted[1], s.counted[2], s.counted[3], s.counted[4],
+                     s.counted[5], s.counted[6], s.counted[7], s.counted[8], i + 1 < summary.size() ? "," : "");
     }
     std::fprintf(json, " ],\n \"rows\": [\n");
     for (std::size_t i = 0; i < rows.size(); ++i) {
         const Rep& r = rows[i];
-        std::fprintf(json, "  {\"scene\": \"%s\", \"threads\": %d, \"alternating\": %s, \"rep\": %d, \"seconds\": %.6g, \"nsPerPairStep\": %.6g, \"contactsPerPairStep\": %.6g, "
-                           "\"replaysPerSearch\": %.6g, \"busyShareMin\": %.4f, \"cpuShareMin\": %.4f, \"pingPongNs\": %.6g, \"potential\": %.17g}%s\n",
-                     r.scene.c_str(), r.threads, r.alternate ? "true" : "false", r.rep, r.seconds, r.nsPerPairStep, r.contactsPerPairStep, r.replaysPerSearch,
+        std::fprintf(json, "  {\"scene\": \"%s\", \"threads\": %d, \"variant\": \"%s\", \"rep\": %d, \"seconds\": %.6g, \"nsPerPairStep\": %.6g, "
+                           "\"contactsPerPairStep\": %.6g, \"replaysPerSearch\": %.6g, \"busyShareMin\": %.4f, \"cpuShareMin\": %.4f, \"pingPongNs\": %.6g, "
+                           "\"potential\": %.17g}%s\n",
+                     r.scene.c_str(), r.threads, r.variant.c_str(), r.rep, r.seconds, r.nsPerPairStep, r.contactsPerPairStep, r.replaysPerSearch,
                      r.busyShareMin, r.cpuShareMin, r.pingPongNs, r.potential, i + 1 < rows.size() ? "," : "");
     }
     std::fprintf(json, " ]\n}\n");
