@@ -168,17 +168,21 @@ double pingPongNs() {
     for (int b = 0; b < kPingPongBlocks; ++b) {
         alignas(64) std::atomic<int> flag{0};
         std::thread echo([&flag] {
+            flag.store(2, std::memory_order_release); // running
             for (int f; (f = flag.load(std::memory_order_acquire)) != -1;)
                 if (f == 1) flag.store(0, std::memory_order_release);
         });
-        const double t0 = now();
-        int trips = 0;
-        double t1 = t0;
-        for (; trips < kPingPongTrips && t1 - t0 < kPingPongSeconds; ++trips, t1 = now()) {
+        while (flag.load(std::memory_order_acquire) != 2) std::this_thread::yield(); // a new thread may first share this core
+        const auto trip = [&flag] {
             flag.store(1, std::memory_order_release);
             while (flag.load(std::memory_order_acquire) != 0) {
             }
-        }
+        };
+        for (int i = 0; i < kPingPongTrips / 10; ++i) trip(); // warm-up, not timed
+        const double t0 = now();
+        int trips = 0;
+        double t1 = t0;
+        for (; trips < kPingPongTrips && t1 - t0 < kPingPongSeconds; ++trips, t1 = now()) trip();
         flag.store(-1, std::memory_order_release);
         echo.join();
         blocks.push_back(1e9 * (t1 - t0) / trips);
