@@ -20,8 +20,9 @@ against two OpenMP threads, in one run.
   'yade-sphere' scene of benchmarks/contact_cost.py, --sphere-bodies in a box, timed over
   --sphere-window after settling) in child processes `yade -jN` (this script with --parts=pile or
   --parts=spheres), --thread-reps rounds interleaved (1, 2, 1, 2, ...); the speed-up is the median
-  time(1 thread) / median time(N threads) of each scene, with each engine's time per step
-  (O.timingEnabled). The machine's 2 cores are shared: read the ratio as a bound.
+  time(1 thread) / median time(N threads) of each scene (and the same from the fastest round of
+  each count), with each engine's time per step (O.timingEnabled). The machine's 2 cores are
+  shared: read the ratio as a bound.
 
 Writes scaling_bodies_<date>, scaling_features_<date>, scaling_threads_<date> (.csv/.json/.png)
 into --out.
@@ -237,12 +238,16 @@ def partThreads(a):
         for n in a.nthreads:
             m = dict(med[n], scene=scene, threads=n, bodies=byN[n][0]['bodies'], window=byN[n][0]['window'], runs=len(byN[n]))
             m['speedup'] = ref['secondsPerStep'] / m['secondsPerStep']
+            # The fastest round of each count: the least disturbed by other jobs on a shared machine.
+            m['secondsPerStepBest'] = min(r['secondsPerStep'] for r in byN[n])
+            m['speedupBest'] = min(r['secondsPerStep'] for r in byN[a.nthreads[0]]) / m['secondsPerStepBest']
             for k in engineKeys:
                 m[k.replace('PerStep', 'Speedup')] = ref[k] / m[k] if m[k] > 0 else float('nan')
             summary.append(m)
-            print('%-12s threads %d: median %9.1f us/step, speed-up x%.2f (interactions x%.2f, newton x%.2f)' %
-                  (scene, n, 1e6 * m['secondsPerStep'], m['speedup'], m['interactionsSpeedup'], m['newtonSpeedup']))
-    keys = ['scene', 'threads', 'bodies', 'window', 'runs', 'secondsPerStep', 'speedup', 'contacts', 'cpuPercent'] + engineKeys + \
+            print('%-12s threads %d: median %9.1f us/step, speed-up x%.2f (interactions x%.2f, newton x%.2f); fastest round %.1f us/step, x%.2f' %
+                  (scene, n, 1e6 * m['secondsPerStep'], m['speedup'], m['interactionsSpeedup'], m['newtonSpeedup'], 1e6 * m['secondsPerStepBest'],
+                   m['speedupBest']))
+    keys = ['scene', 'threads', 'bodies', 'window', 'runs', 'secondsPerStep', 'speedup', 'secondsPerStepBest', 'speedupBest', 'contacts', 'cpuPercent'] + engineKeys + \
         [k.replace('PerStep', 'Speedup') for k in engineKeys]
     stem = write(a.out, 'scaling_threads_%s' % stamp(), summary, keys, runs=rows, threadReps=a.thread_reps)
     plt = pyplot()
