@@ -13,6 +13,7 @@
 #include <limits>
 #include <optional>
 #include <random>
+#include <thread>
 
 using namespace spheropoly;
 using V3    = Eigen::Vector3d;
@@ -525,4 +526,86 @@ TEST(Contacts, CachesFollowTheShapeNotItsAddress)
 		slot.emplace(box(1, 1, 1, 0.25));
 	}
 	EXPECT_GT(cache.termReuse, 0); // between rebuilds the kept terms were replayed
+}
+
+// The Ig2 calls the finder from YADE's OpenMP threads: each thread has its own workspace
+// (thread_local), each interaction its own cache, and under the guided schedule an interaction is
+// evaluated by a different thread, hence with a different workspace, from one step to the next.
+// The contacts must not depend on that: 48 touching pairs (cubes, tetrahedra, cube on tetrahedron)
+// moved along their own paths for 150 steps, once on one thread with one workspace, once on two
+// threads whose halves of the pairs swap at every step (each pair alternates between the two
+// workspaces); every contact and potential must be bit-identical. It fails when some buffer the
+// result depends on is shared between calls of different threads (a race) or is carried in the
+// workspace instead of the pair's cache.
+TEST(Contacts, TwoThreadsSwappingPairsChangeNothing)
+{
+	const Poly   cube = box(1, 1, 1, 0.25), tet = tetra(1, 0.25);
+	const Poly*  shapes[][2] = { { &cube, &cube }, { &tet, &tet }, { &cube, &tet } };
+	const int    nPairs = 48, nSteps = 150;
+	std::mt19937 rng(20);
+	std::uniform_real_distribution<double> u(-1, 1);
+	struct Pair {
+		const Poly *           a, *b;
+		Mat3                   r0;
+		V3                     dir, spin;
+		double                 phase;
+		CandidateCache<double> cache;
+	};
+	std::vector<Pair> start;
+	for (int i = 0; i < nPairs; ++i) {
+		Pair p { shapes[i % 3][0], shapes[i % 3][1], rot(3 * u(rng), V3(u(rng), u(rng), 1)), V3(u(rng), u(rng), u(rng) + 2).normalized(), V3(u(rng), 1, u(rng)), 3 * u(rng), {} };
+		const double reach = p.a->radius + p.b->radius;
+		p.cache.keepCandidates = false; // as the Ig2 for pairs below cacheMinFeatures
+		p.cache.keepTerms      = true;
+		p.cache.termMargin     = ContactTolerances::termMargin * reach;
+		start.push_back(p);
+	}
+	// Pose of pair i at step s: B rocks and slides about a touching pose (centre distance chosen
+	// inside the bounding reach, so most steps touch).
+	const auto pose = [&](const Pair& p, int s, Mat3& R, V3& t) {
+		const double th = 0.05 * s + p.phase;
+		R               = rot(0.2 * std::sin(th), p.spin) * p.r0;
+		t               = (0.8 * (p.a->boundingRadius + p.b->boundingRadius) + 0.1 * std::cos(th)) * p.dir + 0.1 * std::sin(th) * p.dir.unitOrthogonal();
+	};
+	using Record = std::vector<std::vector<FeatureContact<double>>>; // [pair * nSteps + step]
+	using Sums   = std::vector<double>;
+	const auto evaluate = [&](std::vector<Pair>& pairs, CandidateCache<double>& workspace, int s, int begin, int end, Record& rec, Sums& pot) {
+		for (int i = begin; i < end; ++i) {
+			Mat3 R;
+			V3   t;
+			pose(pairs[i], s, R, t);
+			FeatureContactFinder<double> f(*pairs[i].a, *pairs[i].b, R, t, ContactSet::Unique, &pairs[i].cache, &workspace);
+			f.find(rec[std::size_t(i) * nSteps + s]);
+			pot[std::size_t(i) * nSteps + s] = f.potential();
+		}
+	};
+	std::vector<Pair>      one = start, two = start;
+	Record                 recOne(std::size_t(nPairs) * nSteps), recTwo(recOne.size());
+	Sums                   potOne(recOne.size()), potTwo(recOne.size());
+	CandidateCache<double> workspaceOne, workspaces[2];
+	for (int s = 0; s < nSteps; ++s) {
+		evaluate(one, workspaceOne, s, 0, nPairs, recOne, potOne);
+		std::thread other([&, s] {
+			const int half = (1 + s) % 2;
+			evaluate(two, workspaces[1], s, half * nPairs / 2, (half + 1) * nPairs / 2, recTwo, potTwo);
+		});
+		const int half = s % 2;
+		evaluate(two, workspaces[0], s, half * nPairs / 2, (half + 1) * nPairs / 2, recTwo, potTwo);
+		other.join();
+	}
+	long touching = 0, replays = 0;
+	for (std::size_t k = 0; k < recOne.size(); ++k) {
+		ASSERT_EQ(potOne[k], potTwo[k]) << "pair " << k / nSteps << " step " << k % nSteps;
+		ASSERT_EQ(recOne[k].size(), recTwo[k].size()) << "pair " << k / nSteps << " step " << k % nSteps;
+		for (std::size_t c = 0; c < recOne[k].size(); ++c) {
+			const auto &x = recOne[k][c], &y = recTwo[k][c];
+			ASSERT_TRUE(x.key == y.key && x.depth == y.depth && x.weight == y.weight && x.pointA == y.pointA && x.pointB == y.pointB && x.normal == y.normal)
+			        << "pair " << k / nSteps << " step " << k % nSteps << " contact " << c;
+		}
+		touching += !recOne[k].empty();
+	}
+	for (const Pair& p : two) replays += p.cache.termReuse;
+	EXPECT_GT(touching, long(recOne.size()) / 2); // the paths did touch
+	EXPECT_GT(replays, long(recOne.size()) / 2);  // and the kept terms were replayed, from either workspace
+	std::printf("two threads: %ld of %zu pair-steps touching, %ld replays\n", touching, recOne.size(), replays);
 }
