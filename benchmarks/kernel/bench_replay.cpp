@@ -5,6 +5,7 @@
 // workspace, the Ig2's default margins), with each caching stage on and off, in the same run.
 //
 //   bench_replay POSES [--reps=3] [--out=DIR]
+//   bench_replay POSES --only=kept [--reps=N]   one mode, no check, no files (for a profiler)
 //
 // Modes (each a peer of the others, interleaved rep by rep):
 //   fresh     the reference: no kept terms, every call searches the candidate features and all
@@ -233,13 +234,16 @@ int main(int argc, char** argv)
 {
 	std::string path, outDir = "benchmarks/kernel/results";
 	int         reps = 3;
+	std::string only;
 	for (int i = 1; i < argc; ++i) {
 		const std::string a = argv[i];
 		if (a.rfind("--reps=", 0) == 0) reps = std::atoi(a.c_str() + 7);
+		else if (a.rfind("--only=", 0) == 0)
+			only = a.substr(7);
 		else if (a.rfind("--out=", 0) == 0)
 			outDir = a.substr(6);
 		else if (a.rfind("--", 0) == 0) {
-			std::fprintf(stderr, "bench_replay: unknown option %s (known: --reps=N, --out=DIR)\n", a.c_str());
+			std::fprintf(stderr, "bench_replay: unknown option %s (known: --reps=N, --out=DIR, --only=MODE)\n", a.c_str());
 			return 2;
 		} else
 			path = a;
@@ -257,7 +261,17 @@ int main(int argc, char** argv)
 	}
 	const double steps = double(t.steps.size());
 	std::printf("%s: %zu steps, %d pairs, %zu shapes\n", path.c_str(), t.steps.size(), t.pairs, t.shapes.size());
-	const int                        nModes = int(sizeof modes / sizeof modes[0]);
+	const int nModes = int(sizeof modes / sizeof modes[0]);
+	if (!only.empty()) {
+		const Mode* m = std::find_if(modes, modes + nModes, [&](const Mode& x) { return only == x.name; });
+		if (m == modes + nModes) {
+			std::fprintf(stderr, "bench_replay: unknown mode %s (known: fresh, kept, cached)\n", only.c_str());
+			return 2;
+		}
+		for (int rep = 0; rep < reps; ++rep)
+			std::printf("%s: %.1f us/step\n", m->name, 1e6 * run(t, *m, false).seconds / steps);
+		return 0;
+	}
 	std::vector<std::vector<double>> times(nModes);
 	std::vector<Result>              first(nModes), timedPass(nModes);
 	for (int rep = 0; rep < reps; ++rep)

@@ -140,6 +140,10 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 	const bool energy = scene->trackEnergy;
 	Real       elastic = 0, visc = 0, plast = 0, switched = 0;
 	Vector3r   sumN = Vector3r::Zero(), sumS = Vector3r::Zero();
+	// The pair's total force on body 2 and torques on both, added to the ForceContainer once: each
+	// add of YADE's parallel container writes a flag and a per-thread maximum that the other threads
+	// share, so that on two threads an add per contact costs a cache-line transfer per contact.
+	Vector3r force = Vector3r::Zero(), torque1 = Vector3r::Zero(), torque2 = Vector3r::Zero();
 	ph.forces.resize(n);
 	for (int i = 0; i < n; ++i) {
 		const Vector3r& nn = g.normals[i];
@@ -205,10 +209,9 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 		ph.forces[i]      = F;
 		sumN += fn * nn;
 		sumS += fs - gt * vt;
-		scene->forces.addForce(b1->id, -F);
-		scene->forces.addForce(b2->id, F);
-		scene->forces.addTorque(b1->id, (c - x1).cross(-F));
-		scene->forces.addTorque(b2->id, (c - x2).cross(F));
+		force += F;
+		torque1 += (c - x1).cross(-F);
+		torque2 += (c - x2).cross(F);
 		if (energy) {
 			// The normal springs' potential is the pair's (kn/2 potential, added below), less what
 			// an offset takes off this contact's spring.
@@ -218,6 +221,10 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 	}
 	ph.normalForce = sumN;
 	ph.shearForce  = sumS;
+	scene->forces.addForce(b1->id, -force);
+	scene->forces.addForce(b2->id, force);
+	scene->forces.addTorque(b1->id, torque1);
+	scene->forces.addTorque(b2->id, torque2);
 	if (energy) elastic += 0.5 * ph.kn * g.potential;
 
 	// Contacts of last step that vanished with their normal spring still loaded: that potential
