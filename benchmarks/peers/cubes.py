@@ -3,7 +3,7 @@
 package (body rounded/polyhedron), the same scene built in both codes and timed in one run.
 
     build/bin/yade -j1 -n -x benchmarks/peers/cubes.py [--window=2000:3000] [--dt=1e-3] [--stability=1e-3,2e-3]
-                   [--shape=cube|tetra] [--verlet=0.2] [--gamma=20] [--lmp=/usr/bin/lmp] [--out=benchmarks/results]
+                   [--shape=cube|tetra] [--verlet=0.2] [--lmp-skin=0.5] [--gamma=20] [--lmp=/usr/bin/lmp] [--out=benchmarks/results]
 
 Scene: 320 bodies (core edge 1, spheroradius 0.25, density 1) on an 8 x 8 x 5 grid of spacing 2.3
 with seeded random orientations, gravity 1 along -z, a plane floor at z = 0, periodic in x and y
@@ -47,8 +47,9 @@ def args():
     ap.add_argument('--shape', default='cube', choices=('cube', 'tetra'))
     ap.add_argument('--verlet', type=float, default=0.2)
     ap.add_argument('--lmp-skin', type=float, default=None,
-                    help="LAMMPS's neighbor skin (default: --verlet). Its list cutoff is the two cores' enclosing radii plus the skin, "
-                    "so the skin must also cover the rounding, 2R = 0.5, to list every pair in contact (its examples use 0.5)")
+                    help="LAMMPS's neighbor skin (default: 2R = 0.5, as its examples). Its list cutoff is the two cores' enclosing radii "
+                    "plus the skin (pair_body_rounded_polyhedron's init_one leaves the rounding out), so a smaller skin leaves pairs in "
+                    "contact out of the list until the next build: faster, and wrong")
     ap.add_argument('--gamma', type=float, default=20.0, help='normal viscous damping per feature contact (c_n, gammaN)')
     ap.add_argument('--lmp', default='/usr/bin/lmp')
     ap.add_argument('--skip-lammps', action='store_true')
@@ -57,7 +58,7 @@ def args():
     a = options(ap)
     a.w0, a.w1 = window(a.window)
     if a.lmp_skin is None:
-        a.lmp_skin = a.verlet
+        a.lmp_skin = 2 * RADIUS
     a.dts = [a.dt] + [float(s) for s in a.stability.split(',') if s.strip() and float(s) != a.dt]
     return a
 
