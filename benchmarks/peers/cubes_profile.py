@@ -38,6 +38,8 @@ def main():
     a = ap.parse_args([x for x in sys.argv[1:] if x.startswith('--')])
     if bool(a.save) == bool(a.load):
         raise ValueError('give exactly one of --save=PATH and --load=PATH')
+    if a.dump and not a.load:
+        raise ValueError('--dump replays a loaded state: give --load=PATH with it')
     if a.step < 0 or a.steps < 1:
         raise ValueError('--step must be >= 0 and --steps >= 1')
     if a.save:

@@ -50,7 +50,9 @@ def dump(O, steps, path, meta):
                 f.write(struct.pack('<i%di' % len(loop), len(loop), *loop))
         f.write(struct.pack('<i', steps))
         total = 0
-        for _ in range(steps):
+        for k in range(steps):
+            if k and k % max(1, steps // 10) == 0:
+                print('poses: %d of %d steps written' % (k, steps), flush=True)
             O.run(1, True)
             rows = []
             for i in O.interactions.all(False):
