@@ -54,6 +54,9 @@ def main():
     rows = [measure('yade-sphere', a), measure('one-vertex', a)]
     for cull, margin in (() if a.spheres_only else ((True, 1.0), (True, 0.2), (True, 0.0), (False, 0.0))):
         rows.append(measure('cube', a, cull=cull, margin=margin))
+    empty = [r['scene'] for r in rows if not r['contacts'] > 0]
+    if empty:  # no time per contact to compare (the bodies still fall: a short --settle)
+        raise ValueError('no contact in the timed window of %s after --settle=%d steps: settle longer' % (', '.join(empty), a.settle))
     peer = rows[0]['secondsPerContactStep']
     for r in rows:
         r['ratioToYadeSpheres'] = r['secondsPerContactStep'] / peer
