@@ -30,6 +30,7 @@ into --out.
 import argparse
 import json
 import os
+import statistics
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
@@ -209,12 +210,6 @@ def spheres(a):
     return r
 
 
-def median(xs):
-    xs = sorted(xs)
-    n = len(xs)
-    return xs[n // 2] if n % 2 else 0.5 * (xs[n // 2 - 1] + xs[n // 2])
-
-
 def partThreads(a):
     children = (('cube pile', ['--parts=pile', '--window=%d:%d' % (a.w0, a.w1)]),
                 ('YADE spheres', ['--parts=spheres', '--sphere-bodies=%d' % a.sphere_bodies, '--sphere-window=%d:%d' % (a.s0, a.s1)]))
@@ -233,7 +228,7 @@ def partThreads(a):
     summary = []
     for scene, _ in children:
         byN = {n: [r for r in rows if r['scene'] == scene and r['threads'] == n] for n in a.nthreads}
-        med = {n: {k: median([r[k] for r in byN[n]]) for k in ['secondsPerStep', 'contacts', 'cpuPercent'] + engineKeys} for n in a.nthreads}
+        med = {n: {k: statistics.median([r[k] for r in byN[n]]) for k in ['secondsPerStep', 'contacts', 'cpuPercent'] + engineKeys} for n in a.nthreads}
         ref = med[a.nthreads[0]]
         for n in a.nthreads:
             m = dict(med[n], scene=scene, threads=n, bodies=byN[n][0]['bodies'], window=byN[n][0]['window'], runs=len(byN[n]))

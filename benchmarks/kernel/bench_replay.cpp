@@ -26,12 +26,13 @@
 // replay_<date>.csv and .json into --out (default benchmarks/kernel/results).
 #include <spheropoly/kernel/FeatureContacts.hpp>
 
+#include "BenchCommon.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <ctime>
 #include <fstream>
 #include <map>
 #include <stdexcept>
@@ -41,6 +42,7 @@
 namespace {
 
 using spheropoly::CandidateCache;
+using spheropoly_bench::median;
 using spheropoly::ContactSet;
 using spheropoly::ContactTolerances;
 using spheropoly::FeatureContact;
@@ -162,7 +164,6 @@ Result run(const Trajectory& t, const Mode& m, bool timed)
 	CandidateCache<double>              workspace;
 	std::vector<FeatureContact<double>> out;
 	Result                              r;
-	const auto                          features = [](const Poly& p) { return int(p.vertices.size() + p.edges.size() + p.faces.size()); };
 	const auto                          start    = Clock::now();
 	for (std::size_t s = 0; s < t.steps.size(); ++s)
 		for (std::size_t k = 0; k < t.steps[s].size(); ++k) {
@@ -180,8 +181,8 @@ Result run(const Trajectory& t, const Mode& m, bool timed)
 			const Vec&  xP   = swap ? p.pos2 : p.pos1;
 			const Vec&  xQ   = swap ? p.pos1 : p.pos2;
 			auto&       cc   = caches[t.pair[s][k]];
-			const bool  keep = m.candidatesAlways || features(A) + features(B) >= 64; // Ig2 cacheMinFeatures
-			cc.margin        = 1.0 * reach;                                           // Ig2 candidateMargin
+			const bool  keep = m.candidatesAlways || A.featureCount() + B.featureCount() >= ContactTolerances::cacheMinFeatures;
+			cc.margin        = ContactTolerances::candidateMargin * reach;
 			if (cc.keepCandidates != keep) cc.valid = false;
 			cc.keepCandidates = keep;
 			cc.keepTerms      = m.keepTerms;
@@ -211,12 +212,6 @@ Result run(const Trajectory& t, const Mode& m, bool timed)
 		}
 	r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
 	return r;
-}
-
-double median(std::vector<double> v)
-{
-	std::sort(v.begin(), v.end());
-	return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
 }
 
 // The timed YADE run's InteractionLoop seconds per step, from POSES.json (0 if absent).
@@ -284,10 +279,7 @@ int main(int argc, char** argv)
 		timedPass[m] = run(t, modes[m], true);
 	bool         same = true;
 	const double loop = loopSeconds(path);
-	char         date[16];
-	const std::time_t now = std::time(nullptr);
-	std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
-	const std::string stem = outDir + "/replay_" + date;
+	const std::string stem = outDir + "/replay_" + spheropoly_bench::today();
 	std::ofstream     csv(stem + ".csv"), json(stem + ".json");
 	csv << "mode,steps,callsPerStep,usPerStep,speedUp,searchesPerStep,nsPerSearch,replaysPerStep,nsPerReplay,keptTermsPerReplay,contactsPerCall,potential,checksum,sameAsFresh\n";
 	json << "{\"poses\": \"" << path << "\", \"steps\": " << t.steps.size() << ", \"pairs\": " << t.pairs << ", \"yadeLoopSecondsPerStep\": " << loop << ", \"rows\": [";

@@ -51,6 +51,7 @@
 #include <spheropoly/kernel/FeatureContacts.hpp>
 
 #include "../../tests/kernel/tools/Shapes.hpp"
+#include "BenchCommon.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -72,6 +73,9 @@ using V = Eigen::Vector3d;
 using M = Eigen::Matrix3d;
 
 namespace {
+
+using spheropoly_bench::median;
+using spheropoly_bench::today;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kPeriod = 256;          // steps of one closed path
@@ -210,7 +214,7 @@ struct alignas(64) Pair {
 
 void configure(CandidateCache<double>& c, double reach) {
     // As Ig2_SpheroPoly_Base::collide for a pair of fewer than cacheMinFeatures features.
-    c.margin = reach;
+    c.margin = ContactTolerances::candidateMargin * reach;
     c.keepCandidates = false;
     c.keepTerms = true;
     c.termMargin = ContactTolerances::termMargin * reach;
@@ -481,20 +485,6 @@ Rep run(const Poly& A, const Poly& B, const Options& o, const std::vector<Pair>&
     r.busyShareMin = *std::min_element(busy.begin(), busy.end()) / r.seconds;
     r.cpuShareMin = *std::min_element(cpu.begin(), cpu.end()) / r.seconds;
     return r;
-}
-
-double median(std::vector<double> v) {
-    if (v.empty()) return std::nan("");
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-std::string today() {
-    char buf[32];
-    const std::time_t t = std::time(nullptr);
-    std::strftime(buf, sizeof buf, "%Y-%m-%d", std::gmtime(&t));
-    return buf;
 }
 
 } // namespace

@@ -129,8 +129,7 @@ bool Ig2_SpheroPoly_Base::collide(
 	const Vector3r xP   = swap ? pos2 : pos1;
 	// The cache pays off for bodies with many features (hoppers, rough plates); for small ones
 	// selecting the candidates anew is cheaper than testing the wider cached set.
-	const auto features = [](const SpheroPoly::Core& c) { return int(c.vertices.size() + c.edges.size() + c.faces.size()); };
-	const bool cached   = !cullFeatures || (candidateMargin > 0 && features(A) + features(B) >= cacheMinFeatures);
+	const bool cached = !cullFeatures || (candidateMargin > 0 && A.featureCount() + B.featureCount() >= cacheMinFeatures);
 	g.cache.margin      = cullFeatures ? candidateMargin * reach : std::numeric_limits<Real>::infinity(); // infinite: every feature, selected once
 	if (g.cache.keepCandidates != cached) g.cache.valid = false;
 	g.cache.keepCandidates = cached; // not cached: the cache only lends its buffers (no allocation per step)

@@ -108,6 +108,12 @@ struct ContactTolerances {
 	// The grid's pairs are kept (in the candidate cache) and reused while B has moved, relative to
 	// A, by less than this times the pair reach R_A + R_B; they are found that much wider.
 	static constexpr double pairMargin = 0.25;
+	// Defaults of the YADE Ig2's candidate cache (Ig2_SpheroPoly_Base.candidateMargin,
+	// .cacheMinFeatures): candidates are selected with a margin of candidateMargin (R_A + R_B) and
+	// kept only for pairs of at least cacheMinFeatures features (Polytope::featureCount summed);
+	// smaller pairs select them anew at each search, which is cheaper than testing the wider set.
+	static constexpr double candidateMargin  = 1.0;
+	static constexpr int    cacheMinFeatures = 64;
 	// Default margin of the kept terms (CandidateCache::termMargin), times R_A + R_B: the feature
 	// pairs closer than R_A + R_B + margin are kept and only they are evaluated until B has moved,
 	// relative to A, by the margin. A body falling at speed v for a step dt moves v dt; 0.1 (R_A +

@@ -84,6 +84,7 @@ template <class Real> struct Polytope {
 
 	int  edgeSphere(int e) const { return e; }
 	int  faceSphere(int f) const { return int(edges.size()) + f; }
+	int  featureCount() const { return int(vertices.size() + edges.size() + faces.size()); }
 	bool vertexIsConvex(int v) const
 	{
 		for (int e : vertexEdges[v])
