@@ -33,6 +33,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <stdexcept>
@@ -140,7 +141,7 @@ struct Result {
 	double        seconds = 0;         // of the whole trajectory
 	double        potential = 0;       // summed over every call
 	std::uint64_t checksum = 0;        // of every call's contacts
-	long          calls = 0, searches = 0, replays = 0, keptTerms = 0, contacts = 0;
+	long          calls = 0, searches = 0, replays = 0, keptTerms = 0, evaluated = 0, contacts = 0;
 	double        searchSeconds = 0, replaySeconds = 0; // timed pass only
 };
 
@@ -188,7 +189,7 @@ Result run(const Trajectory& t, const Mode& m, bool timed)
 			cc.keepTerms      = m.keepTerms;
 			cc.termMargin     = ContactTolerances::termMargin * reach;
 			out.clear();
-			const long refreshed = cc.termRefresh, rejected = cc.rejected;
+			const long refreshed = cc.termRefresh, rejected = cc.rejected, evaluations = cc.termEvaluations;
 			const auto t0        = timed ? Clock::now() : start;
 			FeatureContactFinder<double> finder(P, Q, RP.transpose() * RQ, RP.transpose() * (xQ - xP), ContactSet::Unique, &cc, &workspace);
 			finder.blend(ContactTolerances::exclusionBlend).find(out);
@@ -199,7 +200,10 @@ Result run(const Trajectory& t, const Mode& m, bool timed)
 			}
 			++r.calls;
 			++(searched ? r.searches : r.replays);
-			if (!searched) r.keptTerms += long(cc.terms.size());
+			if (!searched) {
+				r.keptTerms += long(cc.terms.size());
+				r.evaluated += cc.termEvaluations - evaluations;
+			}
 			r.potential += finder.potential();
 			r.contacts += long(out.size());
 			for (const auto& c : out) {
@@ -280,8 +284,14 @@ int main(int argc, char** argv)
 	bool         same = true;
 	const double loop = loopSeconds(path);
 	const std::string stem = outDir + "/replay_" + spheropoly_bench::today();
-	std::ofstream     csv(stem + ".csv"), json(stem + ".json");
-	csv << "mode,steps,callsPerStep,usPerStep,speedUp,searchesPerStep,nsPerSearch,replaysPerStep,nsPerReplay,keptTermsPerReplay,contactsPerCall,potential,checksum,sameAsFresh\n";
+	std::error_code   made;
+	std::filesystem::create_directories(outDir, made);
+	std::ofstream csv(stem + ".csv"), json(stem + ".json");
+	if (!csv || !json) {
+		std::fprintf(stderr, "bench_replay: cannot write %s.csv / .json (--out=%s)\n", stem.c_str(), outDir.c_str());
+		return 2;
+	}
+	csv << "mode,steps,callsPerStep,usPerStep,speedUp,searchesPerStep,nsPerSearch,replaysPerStep,nsPerReplay,keptTermsPerReplay,evaluatedPerReplay,contactsPerCall,potential,checksum,sameAsFresh\n";
 	json << "{\"poses\": \"" << path << "\", \"steps\": " << t.steps.size() << ", \"pairs\": " << t.pairs << ", \"yadeLoopSecondsPerStep\": " << loop << ", \"rows\": [";
 	const double fresh = median(times[0]), kept = median(times[1]);
 	for (int m = 0; m < nModes; ++m) {
@@ -293,19 +303,20 @@ int main(int argc, char** argv)
 		const double nsS = tp.searches ? 1e9 * tp.searchSeconds / double(tp.searches) : 0;
 		const double nsR = tp.replays ? 1e9 * tp.replaySeconds / double(tp.replays) : 0;
 		const double kpr = r.replays ? double(r.keptTerms) / double(r.replays) : 0;
-		std::printf("%-7s %8.1f us/step (speed-up x%.2f), %.0f calls/step: %.0f searches (%.0f ns), %.0f replays (%.0f ns, %.1f kept terms), "
+		const double epr = r.replays ? double(r.evaluated) / double(r.replays) : 0;
+		std::printf("%-7s %8.1f us/step (speed-up x%.2f), %.0f calls/step: %.0f searches (%.0f ns), %.0f replays (%.0f ns, %.1f kept terms, %.1f evaluated), "
 		            "%.2f contacts/call, potential %.17g %s\n",
-		            modes[m].name, us, fresh / median(times[m]), double(r.calls) / steps, double(r.searches) / steps, nsS, double(r.replays) / steps, nsR, kpr,
+		            modes[m].name, us, fresh / median(times[m]), double(r.calls) / steps, double(r.searches) / steps, nsS, double(r.replays) / steps, nsR, kpr, epr,
 		            double(r.contacts) / double(std::max(1L, r.calls)), r.potential, eq ? "same contacts" : "DIFFERENT CONTACTS from fresh");
 		char line[512];
-		std::snprintf(line, sizeof line, "%s,%zu,%.1f,%.3f,%.4f,%.1f,%.1f,%.1f,%.1f,%.2f,%.4f,%.17g,%016llx,%d\n", modes[m].name, t.steps.size(), double(r.calls) / steps, us,
-		              fresh / median(times[m]), double(r.searches) / steps, nsS, double(r.replays) / steps, nsR, kpr, double(r.contacts) / double(std::max(1L, r.calls)),
+		std::snprintf(line, sizeof line, "%s,%zu,%.1f,%.3f,%.4f,%.1f,%.1f,%.1f,%.1f,%.2f,%.2f,%.4f,%.17g,%016llx,%d\n", modes[m].name, t.steps.size(), double(r.calls) / steps, us,
+		              fresh / median(times[m]), double(r.searches) / steps, nsS, double(r.replays) / steps, nsR, kpr, epr, double(r.contacts) / double(std::max(1L, r.calls)),
 		              r.potential, static_cast<unsigned long long>(r.checksum), int(eq));
 		csv << line;
 		std::snprintf(line, sizeof line,
 		              "%s{\"mode\": \"%s\", \"usPerStep\": %.3f, \"speedUp\": %.4f, \"searchesPerStep\": %.1f, \"nsPerSearch\": %.1f, \"replaysPerStep\": %.1f, "
-		              "\"nsPerReplay\": %.1f, \"keptTermsPerReplay\": %.2f, \"potential\": %.17g, \"sameAsFresh\": %s}",
-		              m ? ", " : "", modes[m].name, us, fresh / median(times[m]), double(r.searches) / steps, nsS, double(r.replays) / steps, nsR, kpr, r.potential, eq ? "true" : "false");
+		              "\"nsPerReplay\": %.1f, \"keptTermsPerReplay\": %.2f, \"evaluatedPerReplay\": %.2f, \"potential\": %.17g, \"sameAsFresh\": %s}",
+		              m ? ", " : "", modes[m].name, us, fresh / median(times[m]), double(r.searches) / steps, nsS, double(r.replays) / steps, nsR, kpr, epr, r.potential, eq ? "true" : "false");
 		json << line;
 	}
 	json << "]}\n";

@@ -488,6 +488,46 @@ TEST(Contacts, KeptTermsChangeNothing)
 	std::printf("kept terms: %ld contacts compared, %ld replays, %ld searches\n", compared, replays, searches);
 }
 
+// A replay evaluates a kept pair only if B's motion may have brought it into touch, counted from
+// the last pose where it was evaluated (its gap found there) as well as from the pose where it was
+// kept. A cube tilted by 0.04 rad rests with its lowest bottom edge 0.02 deep on another (terms
+// kept within 0.05 of touch) and is lifted by 0.002 a step: its other bottom vertices, 0.02 out of
+// touch at the kept pose, are evaluated once B has moved that far, and their gap found there then
+// leaves them out for the rest of the lift. Counted from the kept pose alone (the rule before),
+// they would be evaluated at every replay from then on: the test counts what that rule evaluates
+// from the kept gaps and B's displacement. The contacts equal a full search's throughout.
+TEST(Contacts, ReplaysSkipPairsFoundOutOfTouch)
+{
+	const Poly             A = box(1, 1, 1, 0.25), B = box(1, 1, 1, 0.25);
+	CandidateCache<double> cache, workspace;
+	cache.keepCandidates = false;
+	cache.keepTerms      = true;
+	cache.termMargin     = 0.05;
+	const double theta = 0.04;
+	const Mat3   R     = rot(theta, V3(0, 1, 0));
+	const V3     t0(0.2, 0.1, 0.98 + 0.5 * (std::cos(theta) + std::sin(theta))); // lowest core vertex 0.48 above A's core
+	long         before = 0, touched = 0;
+	for (int step = 0; step <= 20; ++step) {
+		const V3                            t = t0 + V3(0, 0, 0.002 * step);
+		std::vector<FeatureContact<double>> kept, full;
+		FeatureContactFinder<double>(A, B, R, t, ContactSet::Unique, &cache, &workspace).find(kept);
+		FeatureContactFinder<double>(A, B, R, t, ContactSet::Unique).find(full);
+		ASSERT_EQ(kept.size(), full.size()) << "step " << step;
+		for (std::size_t i = 0; i < full.size(); ++i)
+			ASSERT_TRUE(kept[i].key == full[i].key && kept[i].depth == full[i].depth && kept[i].weight == full[i].weight) << "step " << step;
+		touched += long(full.size());
+		if (step > 0)
+			for (const auto& term : cache.terms)
+				before += term.gap <= (t - t0).norm(); // the former rule: kept gap against the motion since
+	}
+	ASSERT_GT(touched, 0);
+	ASSERT_EQ(cache.termRefresh, 1); // one search, then replays only
+	ASSERT_EQ(cache.termReuse, 20);
+	EXPECT_GT(before, 60); // the former rule evaluates the lifted vertices' pairs at every replay after step 10
+	EXPECT_LT(cache.termEvaluations, before * 3 / 4) << "the former rule: " << before;
+	std::printf("replayed pairs evaluated: %ld (the former rule: %ld), %zu kept\n", cache.termEvaluations, before, cache.terms.size());
+}
+
 // What a pair's cache keeps (candidates, kept terms, the exclusion lattice) belongs to the two
 // polytopes it was made for, named by their serial (unique per build), not by their address: a
 // shape rebuilt in the same storage (here the same std::optional, as a YADE shape's core can be

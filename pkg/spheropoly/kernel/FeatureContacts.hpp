@@ -192,11 +192,15 @@ template <class Real> struct CandidateCache {
 	// same order, as a full search. termMargin: the slack asked for (a length; the candidates'
 	// margin may allow less when they are kept too). Valid for one pair of polytopes and one set.
 	// Each kept pair with its gap at the pose: distance - (R_A + R_B) (negative: touching). It cannot
-	// touch while B has moved by less than the gap, and is not evaluated meanwhile.
+	// touch while B has moved by less than the gap, and is not evaluated meanwhile. `recent`: a
+	// lower bound of that gap at the pose of the last replay (recentRot, recentPos): the distance
+	// found there when the pair was evaluated, else the bound carried on by the motion. A pair is
+	// evaluated only if neither bound, less B's motion since its pose, leaves it out of touch:
+	// a pair found just out of touch is not evaluated again until B has moved that far.
 	struct KeptTerm {
 		std::uint8_t family; // FeatureContactFinder::Family
 		int          first, second;
-		Real         gap;
+		Real         gap, recent;
 	};
 	bool                      keepTerms  = false;
 	Real                      termMargin = 0;
@@ -207,7 +211,11 @@ template <class Real> struct CandidateCache {
 	Eigen::Matrix<Real, 3, 1> termPos    = Eigen::Matrix<Real, 3, 1>::Zero();
 	std::uint64_t             termOwners[2] = { 0, 0 }; // the polytopes' serials
 	std::uint8_t              termSet       = 0;
+	bool                      recentIsKept  = true; // the last replay's pose is the kept one (no replay since)
+	Eigen::Matrix<Real, 3, 3> recentRot     = Eigen::Matrix<Real, 3, 3>::Identity();
+	Eigen::Matrix<Real, 3, 1> recentPos     = Eigen::Matrix<Real, 3, 1>::Zero();
 	long                      termRefresh = 0, termReuse = 0; // how many calls recorded the terms, replayed them
+	long                      termEvaluations = 0; // kept pairs the replays evaluated (the others were left out by their gaps)
 	// Unique set's inclusion-exclusion (FeatureContactFinder::exclude): terms by key, by level,
 	// their excesses and weights.
 	std::vector<std::pair<std::uint64_t, int>> exclusionIndex;
@@ -406,6 +414,7 @@ private:
 	// Kept terms: while recording, the pairs closer than sqrt(recordSq_) go to *rec_; while
 	// replaying, the pairs are evaluated without their culling tests (whose boxes are not built).
 	std::vector<typename CandidateCache<Real>::KeptTerm>* rec_      = nullptr;
+	typename CandidateCache<Real>::KeptTerm*              replayed_ = nullptr; // the kept pair a replay evaluates
 	Real                                                 recordSq_ = 0;
 	bool                                                 replay_   = false;
 
@@ -421,7 +430,11 @@ private:
 	};
 	void note(Family f, int first, int second, Real sqrDistance) const
 	{
-		if (rec_ && sqrDistance < recordSq_) rec_->push_back({ std::uint8_t(f), first, second, std::sqrt(sqrDistance) - touchRadius });
+		if (rec_ && sqrDistance < recordSq_) {
+			const Real gap = std::sqrt(sqrDistance) - touchRadius;
+			rec_->push_back({ std::uint8_t(f), first, second, gap, gap });
+		} else if (replayed_)
+			replayed_->recent = std::sqrt(sqrDistance) - touchRadius; // the pair being replayed: its gap here
 	}
 	// Are the kept terms valid here? `since`: how far B has moved since they were kept.
 	bool termsStillValid(Real& since) const
@@ -439,6 +452,7 @@ private:
 		cc->termSet       = std::uint8_t(set_);
 		cc->termOwners[0] = a.serial;
 		cc->termOwners[1] = b.serial;
+		cc->recentIsKept  = true;
 		++cc->termRefresh;
 	}
 	// Evaluate the kept terms (in their order) that B's motion since they were kept (`since`, an
@@ -448,8 +462,14 @@ private:
 	{
 		replay_ = true;
 		nfB.resize(b.faces.size());
-		for (const auto& t : cc->terms) {
-			if (t.gap > since + cullSlack) continue;
+		const Real sinceRecent = cc->recentIsKept ? since : moved(cc->recentRot, cc->recentPos);
+		for (auto& t : cc->terms) {
+			// Two lower bounds of the gap here; the pair cannot touch if one exceeds the slack
+			// that covers the rounding of the gaps. The better one is carried on.
+			t.recent = std::max(t.gap - since, t.recent - sinceRecent);
+			if (t.recent > cullSlack) continue;
+			replayed_ = &t; // note() writes the gap found here
+			++cc->termEvaluations;
 			switch (Family(t.family)) {
 				case VertexOfAFaceOfB:
 					nfB[t.second] = rotB_ * b.faceNormals[t.second];
@@ -463,7 +483,11 @@ private:
 				default: isolatedPair(t.first, t.second, out); break; // IsolatedVertices
 			}
 		}
-		replay_ = false;
+		replayed_       = nullptr;
+		replay_         = false;
+		cc->recentIsKept = false;
+		cc->recentRot    = rotB_;
+		cc->recentPos    = cB;
 	}
 	// After the pairs: the set's rules and the potential.
 	int finish(std::vector<FeatureContact<Real>>& out, std::size_t start)
