@@ -6,6 +6,7 @@
 //
 //   bench_replay POSES [--reps=3] [--out=DIR]
 //   bench_replay POSES --only=kept [--reps=N]   one mode, no check, no files (for a profiler)
+//   --term-margin=F   the kept terms' margin, F (R1 + R2) (default the Ig2's, ContactTolerances::termMargin)
 //
 // Modes (each a peer of the others, interleaved rep by rep):
 //   fresh     the reference: no kept terms, every call searches the candidate features and all
@@ -30,8 +31,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -158,6 +161,8 @@ std::uint64_t bits(double x)
 }
 
 // One pass over the trajectory in mode m; `timed`: a clock read around every call.
+double termMargin = ContactTolerances::termMargin; // --term-margin, a fraction of R1 + R2
+
 Result run(const Trajectory& t, const Mode& m, bool timed)
 {
 	using Clock = std::chrono::steady_clock;
@@ -187,7 +192,7 @@ Result run(const Trajectory& t, const Mode& m, bool timed)
 			if (cc.keepCandidates != keep) cc.valid = false;
 			cc.keepCandidates = keep;
 			cc.keepTerms      = m.keepTerms;
-			cc.termMargin     = ContactTolerances::termMargin * reach;
+			cc.termMargin     = termMargin * reach;
 			out.clear();
 			const long refreshed = cc.termRefresh, rejected = cc.rejected, evaluations = cc.termEvaluations;
 			const auto t0        = timed ? Clock::now() : start;
@@ -241,8 +246,15 @@ int main(int argc, char** argv)
 			only = a.substr(7);
 		else if (a.rfind("--out=", 0) == 0)
 			outDir = a.substr(6);
-		else if (a.rfind("--", 0) == 0) {
-			std::fprintf(stderr, "bench_replay: unknown option %s (known: --reps=N, --out=DIR, --only=MODE)\n", a.c_str());
+		else if (a.rfind("--term-margin=", 0) == 0) {
+			char* end  = nullptr;
+			termMargin = std::strtod(a.c_str() + 14, &end);
+			if (*end || !(termMargin > 0 && std::isfinite(termMargin))) {
+				std::fprintf(stderr, "bench_replay: --term-margin must be a number > 0 (got %s)\n", a.c_str() + 14);
+				return 2;
+			}
+		} else if (a.rfind("--", 0) == 0) {
+			std::fprintf(stderr, "bench_replay: unknown option %s (known: --reps=N, --out=DIR, --only=MODE, --term-margin=F)\n", a.c_str());
 			return 2;
 		} else
 			path = a;
@@ -292,7 +304,7 @@ int main(int argc, char** argv)
 		return 2;
 	}
 	csv << "mode,steps,callsPerStep,usPerStep,speedUp,searchesPerStep,nsPerSearch,replaysPerStep,nsPerReplay,keptTermsPerReplay,evaluatedPerReplay,contactsPerCall,potential,checksum,sameAsFresh\n";
-	json << "{\"poses\": \"" << path << "\", \"steps\": " << t.steps.size() << ", \"pairs\": " << t.pairs << ", \"yadeLoopSecondsPerStep\": " << loop << ", \"rows\": [";
+	json << "{\"poses\": \"" << path << "\", \"termMargin\": " << termMargin << ", \"steps\": " << t.steps.size() << ", \"pairs\": " << t.pairs << ", \"yadeLoopSecondsPerStep\": " << loop << ", \"rows\": [";
 	const double fresh = median(times[0]), kept = median(times[1]);
 	for (int m = 0; m < nModes; ++m) {
 		const Result& r  = first[m];

@@ -310,8 +310,9 @@ public:
 				if (gap > touchRadius + cullSlack) {
 					++cc->rejected;
 					cc->touching = false;
-					// Kept: no pair can touch until B has moved by what the gap leaves.
-					if (keepTerms && gap > touchRadius + cullSlack + cc->termMargin) recordTerms(cc->termMargin);
+					// Kept (no pair): none can touch until B has moved by what the gap leaves (the gap
+					// along u falls by at most B's motion), up to the margin.
+					if (keepTerms) recordTerms(std::min(cc->termMargin, gap - touchRadius - cullSlack));
 					return 0;
 				}
 				project(u);
