@@ -197,10 +197,14 @@ template <class Real> struct CandidateCache {
 	// found there when the pair was evaluated, else the bound carried on by the motion. A pair is
 	// evaluated only if neither bound, less B's motion since its pose, leaves it out of touch:
 	// a pair found just out of touch is not evaluated again until B has moved that far.
+	// Packed (a pair's list is read at every replay, mostly from memory): the family in the top
+	// bits of the first feature's index (indices are below 2^29, as in FeatureId).
 	struct KeptTerm {
-		std::uint8_t family; // FeatureContactFinder::Family
-		int          first, second;
-		Real         gap, recent;
+		std::uint32_t familyFirst; // family << 29 | first
+		std::int32_t  second;
+		Real          gap, recent;
+		int           family() const { return int(familyFirst >> 29); }
+		int           first() const { return FeatureId::index(familyFirst); }
 	};
 	bool                      keepTerms  = false;
 	Real                      termMargin = 0;
@@ -216,14 +220,17 @@ template <class Real> struct CandidateCache {
 	Eigen::Matrix<Real, 3, 1> recentPos     = Eigen::Matrix<Real, 3, 1>::Zero();
 	long                      termRefresh = 0, termReuse = 0; // how many calls recorded the terms, replayed them
 	long                      termEvaluations = 0; // kept pairs the replays evaluated (the others were left out by their gaps)
-	// Unique set's inclusion-exclusion (FeatureContactFinder::exclude): terms by key, by level,
-	// their excesses and weights.
-	std::vector<std::pair<std::uint64_t, int>> exclusionIndex;
-	std::vector<std::size_t>                   exclusionOrder;
-	std::vector<Real>                          exclusionExcess, exclusionByDepth, exclusionByBoundary, exclusionWeight;
-	std::vector<int>                           exclusionSubs, exclusionSubStart; // each term's boundary terms (indices from the first term)
-	std::vector<std::uint64_t>                 exclusionKeys; // the keys those were found for: the same keys in the same order reuse them
+	// Unique set's inclusion-exclusion (FeatureContactFinder::exclude). In the pair's cache: the
+	// lattice of the last call's n terms and the keys it was found for (the same keys in the same
+	// order reuse it), in one block (read at every call, mostly from memory): the keys (2n words:
+	// low, high), the terms' order by level (n), where each term's boundary terms start in what
+	// follows (n + 1 offsets, from word 4n + 1), and those terms (indices from the first term).
+	// In the workspace: the terms by key, their excesses and weights.
+	std::vector<std::uint32_t>                 exclusionLattice;
+	std::size_t                                exclusionTerms     = 0; // n
 	std::uint64_t                              exclusionOwners[2] = { 0, 0 }; // and the polytopes' serials
+	std::vector<std::pair<std::uint64_t, int>> exclusionIndex;
+	std::vector<Real>                          exclusionExcess, exclusionByDepth, exclusionByBoundary, exclusionWeight;
 	Eigen::Matrix<Real, 3, 1>              axis     = Eigen::Matrix<Real, 3, 1>::Zero();
 	bool                                   touching = false; // the last call found contacts: the axis search is skipped
 };
@@ -433,7 +440,7 @@ private:
 	{
 		if (rec_ && sqrDistance < recordSq_) {
 			const Real gap = std::sqrt(sqrDistance) - touchRadius;
-			rec_->push_back({ std::uint8_t(f), first, second, gap, gap });
+			rec_->push_back({ std::uint32_t(f) << 29 | std::uint32_t(first), second, gap, gap });
 		} else if (replayed_)
 			replayed_->recent = std::sqrt(sqrDistance) - touchRadius; // the pair being replayed: its gap here
 	}
@@ -471,17 +478,18 @@ private:
 			if (t.recent > cullSlack) continue;
 			replayed_ = &t; // note() writes the gap found here
 			++cc->termEvaluations;
-			switch (Family(t.family)) {
+			const int first = t.first();
+			switch (Family(t.family())) {
 				case VertexOfAFaceOfB:
 					nfB[t.second] = rotB_ * b.faceNormals[t.second];
-					vertexFace(Side::A, t.first, t.second, out);
+					vertexFace(Side::A, first, t.second, out);
 					break;
-				case VertexOfBFaceOfA: vertexFace(Side::B, t.first, t.second, out); break;
-				case EdgeEdge: edgePair(t.first, t.second, out); break;
-				case VertexOfAEdgeOfB: vertexEdgePair(Side::A, t.first, t.second, out); break;
-				case VertexOfBEdgeOfA: vertexEdgePair(Side::B, t.first, t.second, out); break;
-				case VertexVertex: vertexPair(t.first, t.second, out); break;
-				default: isolatedPair(t.first, t.second, out); break; // IsolatedVertices
+				case VertexOfBFaceOfA: vertexFace(Side::B, first, t.second, out); break;
+				case EdgeEdge: edgePair(first, t.second, out); break;
+				case VertexOfAEdgeOfB: vertexEdgePair(Side::A, first, t.second, out); break;
+				case VertexOfBEdgeOfA: vertexEdgePair(Side::B, first, t.second, out); break;
+				case VertexVertex: vertexPair(first, t.second, out); break;
+				default: isolatedPair(first, t.second, out); break; // IsolatedVertices
 			}
 		}
 		replayed_       = nullptr;
@@ -987,21 +995,23 @@ private:
 		const std::size_t n = out.size() - start;
 		if (n == 0) return;
 		const auto level = [&](std::size_t t) { return dimension(out[t].key.a) + dimension(out[t].key.b); };
-		auto&      order    = cc->exclusionOrder;
-		auto&      subs     = cc->exclusionSubs;
-		auto&      subStart = cc->exclusionSubStart;
-		auto&      keys     = cc->exclusionKeys;
+		auto&      L     = cc->exclusionLattice;
+		const auto keyAt = [&](std::size_t t) { return std::uint64_t(L[2 * t]) | std::uint64_t(L[2 * t + 1]) << 32; };
 		// The lattice (order, boundary terms) depends on the keys alone: the last call's is reused
 		// when the keys are the same, in the same order (a pair whose terms did not change).
-		bool same = keys.size() == n && cc->exclusionOwners[0] == a.serial && cc->exclusionOwners[1] == b.serial;
+		bool same = cc->exclusionTerms == n && cc->exclusionOwners[0] == a.serial && cc->exclusionOwners[1] == b.serial;
 		for (std::size_t t = 0; t < n && same; ++t)
-			same = keys[t] == out[start + t].key.packed();
+			same = keyAt(t) == out[start + t].key.packed();
 		if (!same) {
 			cc->exclusionOwners[0] = a.serial;
 			cc->exclusionOwners[1] = b.serial;
-			keys.resize(n);
-			for (std::size_t t = 0; t < n; ++t)
-				keys[t] = out[start + t].key.packed();
+			cc->exclusionTerms     = n;
+			L.assign(4 * n + 1, 0);
+			for (std::size_t t = 0; t < n; ++t) {
+				const std::uint64_t k = out[start + t].key.packed();
+				L[2 * t]              = std::uint32_t(k);
+				L[2 * t + 1]          = std::uint32_t(k >> 32);
+			}
 			auto& m = tmp->exclusionIndex;
 			m.clear();
 			for (std::size_t t = start; t < out.size(); ++t)
@@ -1009,19 +1019,20 @@ private:
 			std::sort(m.begin(), m.end());
 			// The terms by level (0 vertex-vertex, 1 vertex-edge, 2 edge-edge and vertex-face), in
 			// their order within each level.
-			order.clear();
+			std::size_t k = 2 * n;
 			for (int l = 0; l <= 2; ++l)
 				for (std::size_t t = start; t < out.size(); ++t)
-					if (level(t) == l) order.push_back(t - start);
-			// Each term's boundary terms, found once: subs[subStart[t] ..] (from the first term).
-			subs.clear();
-			subStart.assign(n + 1, 0);
+					if (level(t) == l) L[k++] = std::uint32_t(t - start);
+			// Each term's boundary terms, found once (from the first term).
 			for (std::size_t t = start; t < out.size(); ++t) {
-				subStart[t - start] = int(subs.size());
-				if (n > 1) boundaryTerms(out, t, [&](std::size_t q) { subs.push_back(int(q - start)); });
+				L[3 * n + (t - start)] = std::uint32_t(L.size() - (4 * n + 1));
+				if (n > 1) boundaryTerms(out, t, [&](std::size_t q) { L.push_back(std::uint32_t(q - start)); });
 			}
-			subStart[n] = int(subs.size());
+			L[4 * n] = std::uint32_t(L.size() - (4 * n + 1));
 		}
+		const std::uint32_t* order    = L.data() + 2 * n;
+		const std::uint32_t* subStart = L.data() + 3 * n;
+		const std::uint32_t* subs     = L.data() + 4 * n + 1;
 		// Indices from here on count from the first term (t: out[start + t]).
 		auto& x  = tmp->exclusionExcess;
 		auto& dD = tmp->exclusionByDepth; // dX/dD
@@ -1034,10 +1045,11 @@ private:
 		const Real slack   = Real(2 * ContactTolerances::exclusionSlack) * (a.lengthScale + b.lengthScale + cB.norm());
 		const Real eta     = blend_;
 		const auto forSubs = [&](std::size_t t, auto fn) {
-			for (int k = subStart[t]; k < subStart[t + 1]; ++k)
+			for (std::uint32_t k = subStart[t]; k < subStart[t + 1]; ++k)
 				fn(std::size_t(subs[k]));
 		};
-		for (std::size_t t : order) {
+		for (std::size_t j = 0; j < n; ++j) {
+			const std::size_t t = order[j];
 			// S is raised by the slack times (1 + level): of terms that coincide to rounding (all
 			// holding the lowest one in their boundary) only the lowest keeps an excess.
 			Real s = Real(1 + level(start + t)) * slack * out[start + t].depth;
@@ -1059,8 +1071,8 @@ private:
 			dD[t] = r > 1 - eta && r < 1 ? f - r * df : (r < 1 ? Real(1) : Real(0)); // exactly 1 on the line (integer weights stay exact)
 			dS[t] = df;
 		}
-		for (auto it = order.rbegin(); it != order.rend(); ++it) {
-			const std::size_t t = *it;
+		for (std::size_t j = n; j-- > 0;) {
+			const std::size_t t = order[j];
 			potential_ += x[t];
 			if (!(x[t] > 0)) continue;
 			const Real at = 1 + w[t]; // w holds the supers' contributions until here
