@@ -110,8 +110,9 @@ def floorHalfWidth(Lx, Ly):
     return 2.5 * max(Lx, Ly)
 
 
-def buildPile(shape='cube', dt=1e-3, gamma=20.0, verlet=0.2, bodies=None, nx=NX, ny=NY, nz=NZ, contactSet='unique'):
-    """The pile in YADE with our bodies; bodies: list of (centre, quaternion) (default: the seeded layout)."""
+def buildPile(shape='cube', dt=1e-3, gamma=20.0, verlet=None, bodies=None, nx=NX, ny=NY, nz=NZ, contactSet='unique'):
+    """The pile in YADE with our bodies; bodies: list of (centre, quaternion) (default: the seeded layout);
+    verlet: the collider's verletDist (default: spheropoly.engines' own, 0.1 x the spheroradius)."""
     Lx, Ly = periodicFloor(nx, ny)
     # Floor: a fixed plate (spheroradius RADIUS, top face at z = 0). YADE's infinite utils.wall hangs
     # the periodic collider here (doc/peers.md).

@@ -3,7 +3,7 @@
 package (body rounded/polyhedron), the same scene built in both codes and timed in one run.
 
     build/bin/yade -j1 -n -x benchmarks/peers/cubes.py [--window=2000:3000] [--dt=1e-3] [--stability=1e-3,2e-3]
-                   [--shape=cube|tetra] [--verlet=0.2] [--lmp-skin=0.5] [--gamma=20] [--lmp=/usr/bin/lmp] [--out=benchmarks/results]
+                   [--shape=cube|tetra] [--verlet=D] [--lmp-skin=0.5] [--gamma=20] [--lmp=/usr/bin/lmp] [--out=benchmarks/results]
 
 Scene: 320 bodies (core edge 1, spheroradius 0.25, density 1) on an 8 x 8 x 5 grid of spacing 2.3
 with seeded random orientations, gravity 1 along -z, a plane floor at z = 0, periodic in x and y
@@ -45,7 +45,8 @@ def args():
     ap.add_argument('--dt', type=float, default=1e-3)
     ap.add_argument('--stability', default='', help='comma-separated extra time steps run for stability (and timed)')
     ap.add_argument('--shape', default='cube', choices=('cube', 'tetra'))
-    ap.add_argument('--verlet', type=float, default=0.2)
+    ap.add_argument('--verlet', type=float, default=None,
+                    help="our collider's verletDist (default: spheropoly.engines' own, 0.1 x the smallest spheroradius = 0.025 here)")
     ap.add_argument('--lmp-skin', type=float, default=None,
                     help="LAMMPS's neighbor skin (default: 2R = 0.5, as its examples). Its list cutoff is the two cores' enclosing radii "
                     "plus the skin (pair_body_rounded_polyhedron's init_one leaves the rounding out), so a smaller skin leaves pairs in "
@@ -268,7 +269,7 @@ def runYade(a, dt):
     zs = [b.state.pos[2] for b in dynamicBodies()]
     ke = sum(0.5 * b.state.mass * b.state.vel.squaredNorm() for b in dynamicBodies())
     res.update(code='yade', kineticEnd=ke, interactions=sum(1 for i in O.interactions if i.isReal), bodies=n, badBodies=bad, zmin=min(zs), zmax=max(zs),
-               stable=(bad == 0), deepOverlaps=sum(f.deepOverlaps for f in O.engines[2].geomDispatcher.functors))
+               stable=(bad == 0), deepOverlaps=sum(f.deepOverlaps for f in O.engines[2].geomDispatcher.functors), verletDistUsed=O.engines[1].verletDist)
     return res
 
 
@@ -289,6 +290,7 @@ def main():
             rows.append(lm)
         yd = runYade(a, dt)
         yd.update(base)
+        yd['verletDist'] = yd.pop('verletDistUsed')  # the value the collider had (also when the default was taken)
         rows.append(yd)
         if not a.skip_lammps:
             lm = rows[-2]
