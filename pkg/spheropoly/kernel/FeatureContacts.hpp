@@ -526,7 +526,7 @@ private:
 	// (some 1e-15) to about 3e-8 near theta = 0: ContactTolerances::movedSlack r covers it.
 	Real moved(const Mat3& rot, const Vec3& pos) const
 	{
-		const Real t = Real(3) - (rot.transpose() * rotB_).trace();
+		const Real t = Real(3) - rot.cwiseProduct(rotB_).sum(); // trace(rot^T rotB), without the product
 		return (cB - pos).norm() + (std::sqrt(std::max(Real(0), t)) + Real(ContactTolerances::movedSlack)) * b.boundingRadius;
 	}
 
