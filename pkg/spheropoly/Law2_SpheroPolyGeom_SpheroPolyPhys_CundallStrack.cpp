@@ -45,6 +45,73 @@ namespace {
 			if ((!used || !(*used)[j]) && lastDepth(ph, j) > lastOffset(ph, j)) e += 0.5 * lastWeight(ph, j) * ph.kn * math::pow(lastDepth(ph, j) - lastOffset(ph, j), 2);
 		return e;
 	}
+	// Match this step's contacts to last step's springs (into w: from, inherited, xi, nOld, used).
+	void matchSprings(const SpheroPolyGeom& g, const SpheroPolyPhys& ph, const Shape* s1, const Shape* s2, Real followRadius, Scratch& w)
+	{
+		const int              n         = g.size();
+		std::vector<Vector3r>& xi        = w.xi;
+		std::vector<Vector3r>& nOld      = w.nOld;
+		std::vector<char>&     inherited = w.inherited;
+		std::vector<char>&     used      = w.used;
+		std::vector<int>&      from      = w.from;
+		xi.assign(n, Vector3r::Zero());
+		nOld.assign(g.normals.begin(), g.normals.end());
+		inherited.assign(n, 0);
+		used.assign(ph.springKeys.size(), 0);
+		from.assign(n, -1);
+		for (int i = 0; i < n; ++i)
+			for (std::size_t j = 0; j < ph.springKeys.size(); ++j)
+				if (!used[j] && ph.springKeys[j] == g.keys[i]) {
+					from[i] = int(j);
+					used[j] = 1;
+					break;
+				}
+		// The spring j nearest to contact i, within followRadius x the smaller spheroradius and with
+		// a normal within 60 degrees, among those `eligible(j)` accepts; -1 if none.
+		Real       follow  = -1; // computed when a contact is left without a spring by key
+		const auto nearest = [&](int i, auto eligible) {
+			if (follow < 0) follow = followRadius * math::min(spheroRadius(s1), spheroRadius(s2));
+			Real best  = follow;
+			int  found = -1;
+			for (std::size_t j = 0; j < ph.springKeys.size(); ++j) {
+				if (!eligible(j) || ph.springNormals[j].dot(g.normals[i]) < 0.5) continue;
+				const Real d = (ph.springPoints[j] - g.points[i]).norm();
+				if (d <= best) {
+					best  = d;
+					found = int(j);
+				}
+			}
+			return found;
+		};
+		for (int i = 0; i < n; ++i) {
+			if (from[i] >= 0) continue;
+			// A spring no key matched: its contact vanished this step (or earlier, when stale springs
+			// are kept). The nearest one is this contact's.
+			from[i] = nearest(i, [&](std::size_t j) { return !used[j]; });
+			if (from[i] >= 0) {
+				used[from[i]] = 1;
+				inherited[i]  = 1;
+			}
+		}
+		for (int i = 0; i < n; ++i)
+			if (from[i] >= 0) {
+				xi[i]   = ph.springs[from[i]];
+				nOld[i] = ph.springNormals[from[i]];
+			}
+		// A contact that starts to push (new, or of weight <= 0 until now, so with no spring) next to
+		// one that pushed last step starts from a copy of that one's spring: the default set hands a
+		// contact over gradually, both terms sharing it for a while, and the friction they carry
+		// together must not restart from zero.
+		for (int i = 0; i < n; ++i) {
+			if (!(g.weight(i) > 0) || (from[i] >= 0 && lastWeight(ph, from[i]) > 0)) continue; // has its own, or a vanished neighbour's
+			const int src = nearest(i, [&](std::size_t j) { return int(j) != from[i] && lastWeight(ph, j) > 0; });
+			if (src >= 0) {
+				xi[i]        = ph.springs[src];
+				inherited[i] = 1;
+			}
+		}
+		w.offsets.assign(n, 0);
+	}
 }
 
 bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig, shared_ptr<IPhys>& ip, Interaction* I)
@@ -68,7 +135,15 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 		return false;
 	}
 
-	if (continuesSingle(g, ph)) return goSingle(g, ph, *b1, *b2, x1, x2, shiftVel);
+	if (fastPaths && continuesSingle(g, ph)) {
+		singleCount += 1;
+		return goSingle(g, ph, *b1, *b2, x1, x2, shiftVel);
+	}
+	// Every contact on last step's feature pair, in last step's order, none starting to push: the
+	// matching below would pair contact i with spring i and keep no stale spring, so the springs
+	// are updated where they are (the same operations on the same numbers, without the buffers).
+	const bool inPlace = fastPaths && continuesAll(g, ph);
+	if (inPlace) inPlaceCount += 1;
 
 	// ---- match this step's contacts to last step's springs ----
 	Scratch&               w         = scratch();
@@ -77,64 +152,8 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 	std::vector<char>&     inherited = w.inherited;
 	std::vector<char>&     used      = w.used;
 	std::vector<int>&      from      = w.from;
-	xi.assign(n, Vector3r::Zero());
-	nOld.assign(g.normals.begin(), g.normals.end());
-	inherited.assign(n, 0);
-	used.assign(ph.springKeys.size(), 0);
-	from.assign(n, -1);
-	for (int i = 0; i < n; ++i)
-		for (std::size_t j = 0; j < ph.springKeys.size(); ++j)
-			if (!used[j] && ph.springKeys[j] == g.keys[i]) {
-				from[i] = int(j);
-				used[j] = 1;
-				break;
-			}
-	// The spring j nearest to contact i, within followRadius x the smaller spheroradius and with
-	// a normal within 60 degrees, among those `eligible(j)` accepts; -1 if none.
-	Real       follow  = -1; // computed when a contact is left without a spring by key
-	const auto nearest = [&](int i, auto eligible) {
-		if (follow < 0) follow = followRadius * math::min(spheroRadius(b1->shape.get()), spheroRadius(b2->shape.get()));
-		Real best  = follow;
-		int  found = -1;
-		for (std::size_t j = 0; j < ph.springKeys.size(); ++j) {
-			if (!eligible(j) || ph.springNormals[j].dot(g.normals[i]) < 0.5) continue;
-			const Real d = (ph.springPoints[j] - g.points[i]).norm();
-			if (d <= best) {
-				best  = d;
-				found = int(j);
-			}
-		}
-		return found;
-	};
-	for (int i = 0; i < n; ++i) {
-		if (from[i] >= 0) continue;
-		// A spring no key matched: its contact vanished this step (or earlier, when stale springs
-		// are kept). The nearest one is this contact's.
-		from[i] = nearest(i, [&](std::size_t j) { return !used[j]; });
-		if (from[i] >= 0) {
-			used[from[i]] = 1;
-			inherited[i]  = 1;
-		}
-	}
-	for (int i = 0; i < n; ++i)
-		if (from[i] >= 0) {
-			xi[i]   = ph.springs[from[i]];
-			nOld[i] = ph.springNormals[from[i]];
-		}
-	// A contact that starts to push (new, or of weight <= 0 until now, so with no spring) next to
-	// one that pushed last step starts from a copy of that one's spring: the default set hands a
-	// contact over gradually, both terms sharing it for a while, and the friction they carry
-	// together must not restart from zero.
-	for (int i = 0; i < n; ++i) {
-		if (!(g.weight(i) > 0) || (from[i] >= 0 && lastWeight(ph, from[i]) > 0)) continue; // has its own, or a vanished neighbour's
-		const int src = nearest(i, [&](std::size_t j) { return int(j) != from[i] && lastWeight(ph, j) > 0; });
-		if (src >= 0) {
-			xi[i]        = ph.springs[src];
-			inherited[i] = 1;
-		}
-	}
-	std::vector<Real>& offsets = w.offsets;
-	offsets.assign(n, 0);
+	if (!inPlace) matchSprings(g, ph, b1->shape.get(), b2->shape.get(), followRadius, w);
+	std::vector<Real>& offsets = inPlace ? ph.depthOffsets : w.offsets; // in place: read, then written, at contact i only
 
 	// ---- forces ----
 	const bool energy = scene->trackEnergy;
@@ -146,42 +165,46 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 	Vector3r force = Vector3r::Zero(), torque1 = Vector3r::Zero(), torque2 = Vector3r::Zero();
 	ph.forces.resize(n);
 	for (int i = 0; i < n; ++i) {
-		const Vector3r& nn = g.normals[i];
-		const Vector3r& c  = g.points[i];
-		const Real      d  = g.depths[i];
-		Vector3r&       s  = xi[i];
-		if (inherited[i]) {
+		const Vector3r& nn   = g.normals[i];
+		const Vector3r& c    = g.points[i];
+		const Real      d    = g.depths[i];
+		Vector3r&       s    = inPlace ? ph.springs[i] : xi[i];
+		const Vector3r& nO   = inPlace ? ph.springNormals[i] : nOld[i];
+		const bool      inh  = !inPlace && inherited[i];
+		const int       src  = inPlace ? i : from[i];
+		if (inh) {
 			// A spring handed over from a neighbouring feature pair: put it in the new tangent plane.
 			const Real     len = s.norm();
 			const Vector3r t   = s - s.dot(nn) * nn;
 			s                  = t.norm() > 0 ? Vector3r(t * (len / t.norm())) : Vector3r::Zero();
 		} else {
 			// Rotate with the contact frame: normal change and twist (as ScGeom::rotate).
-			s -= s.cross(nOld[i].cross(nn));
-			s -= s.cross((dt * 0.5 * nOld[i].dot(s1.angVel + s2.angVel)) * nOld[i]);
+			s -= s.cross(nO.cross(nn));
+			s -= s.cross((dt * 0.5 * nO.dot(s1.angVel + s2.angVel)) * nO);
 		}
 		const Vector3r vRel = (s2.vel + s2.angVel.cross(c - x2)) - (s1.vel + s1.angVel.cross(c - x1)) + shiftVel;
 		const Real     vn   = nn.dot(vRel);
 		const Vector3r vt   = vRel - vn * nn;
 		s += vt * dt;
 		// Normal spring on the effective depth d - offset (see offsetDeepBirths).
-		Real& off = offsets[i];
+		Real off = 0;
 		// A pair's first contacts (a new interaction: bodies that met, or were created overlapping)
 		// are not switches: they push from their first depth, as in YADE's own laws.
 		if (offsetDeepBirths && !ph.springKeys.empty()) {
 			// How much deeper than last step the approach speed explains.
 			const Real approach  = birthTolerance * math::max(Real(0), -vn) * dt;
-			const bool continued = from[i] >= 0 && lastDepth(ph, from[i]) > 0;
-			if (continued && !inherited[i]) off = lastOffset(ph, from[i]); // the same contact
+			const bool continued = src >= 0 && lastDepth(ph, src) > 0;
+			if (continued && !inh) off = lastOffset(ph, src); // the same contact
 			else if (continued) {
 				// Handed over from a vanished neighbour: keep its force, not more.
-				const Real before = lastDepth(ph, from[i]) - lastOffset(ph, from[i]);
+				const Real before = lastDepth(ph, src) - lastOffset(ph, src);
 				off               = math::max(Real(0), d - before - approach);
 				if (d < before) switched += 0.5 * ph.kn * (before * before - d * d);
 			} else // born: as deep as the approach explains at most
 				off = math::max(Real(0), d - approach);
 			off = math::min(off, d);
 		}
+		offsets[i]    = off;
 		const Real de = d - off;
 		// Weight w of the contact in the pair's potential (see SpheroPolyGeom): the elastic force
 		// is w kn delta. A contact of w > 0 is damped and carries friction as w contacts; one of
@@ -229,36 +252,44 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 
 	// Contacts of last step that vanished with their normal spring still loaded: that potential
 	// leaves the system (a switch of the count-once set, or the last step of a separation).
-	if (energy) switched += vanishedPotential(ph, &used);
-
+	if (energy && !inPlace) switched += vanishedPotential(ph, &used); // (in place, none vanished)
 	// ---- keep this step's springs (and, for the paper's behaviour, the stale ones after them) ----
-	// Assigned in place: the vectors keep their capacity from step to step.
-	w.staleS.clear();
-	w.staleN.clear();
-	w.staleP.clear();
-	w.staleK.clear();
-	if (!resetSprings)
-		for (std::size_t j = 0; j < ph.springKeys.size(); ++j)
-			if (!used[j]) {
-				w.staleS.push_back(ph.springs[j]);
-				w.staleN.push_back(ph.springNormals[j]);
-				w.staleP.push_back(ph.springPoints[j]);
-				w.staleK.push_back(ph.springKeys[j]);
-			}
-	const auto keep = [](auto& dst, const auto& now, const auto& stale) {
-		dst.assign(now.begin(), now.end());
-		dst.insert(dst.end(), stale.begin(), stale.end());
-	};
-	keep(ph.springs, xi, w.staleS);
-	keep(ph.springNormals, g.normals, w.staleN);
-	keep(ph.springPoints, g.points, w.staleP);
-	keep(ph.springKeys, g.keys, w.staleK);
-	w.staleZero.assign(w.staleK.size(), 0); // stale springs touch again as new contacts
-	keep(ph.springDepths, g.depths, w.staleZero);
-	keep(ph.depthOffsets, offsets, w.staleZero);
-	w.staleOne.assign(w.staleK.size(), 1);
-	if (g.weights.empty()) w.weightsNow.assign(n, 1);
-	keep(ph.springWeights, g.weights.empty() ? w.weightsNow : g.weights, w.staleOne);
+	if (inPlace) { // springs and offsets are already in place; the rest is this step's
+		ph.springNormals.assign(g.normals.begin(), g.normals.end());
+		ph.springPoints.assign(g.points.begin(), g.points.end());
+		ph.springDepths.assign(g.depths.begin(), g.depths.end());
+		if (g.weights.empty()) ph.springWeights.assign(n, 1);
+		else
+			ph.springWeights.assign(g.weights.begin(), g.weights.end());
+	} else {
+		// Assigned in place: the vectors keep their capacity from step to step.
+		w.staleS.clear();
+		w.staleN.clear();
+		w.staleP.clear();
+		w.staleK.clear();
+		if (!resetSprings)
+			for (std::size_t j = 0; j < ph.springKeys.size(); ++j)
+				if (!used[j]) {
+					w.staleS.push_back(ph.springs[j]);
+					w.staleN.push_back(ph.springNormals[j]);
+					w.staleP.push_back(ph.springPoints[j]);
+					w.staleK.push_back(ph.springKeys[j]);
+				}
+		const auto keep = [](auto& dst, const auto& now, const auto& stale) {
+			dst.assign(now.begin(), now.end());
+			dst.insert(dst.end(), stale.begin(), stale.end());
+		};
+		keep(ph.springs, xi, w.staleS);
+		keep(ph.springNormals, g.normals, w.staleN);
+		keep(ph.springPoints, g.points, w.staleP);
+		keep(ph.springKeys, g.keys, w.staleK);
+		w.staleZero.assign(w.staleK.size(), 0); // stale springs touch again as new contacts
+		keep(ph.springDepths, g.depths, w.staleZero);
+		keep(ph.depthOffsets, offsets, w.staleZero);
+		w.staleOne.assign(w.staleK.size(), 1);
+		if (g.weights.empty()) w.weightsNow.assign(n, 1);
+		keep(ph.springWeights, g.weights.empty() ? w.weightsNow : g.weights, w.staleOne);
+	}
 
 	if (energy) {
 		scene->energy->add(elastic, "elastPotential", elastPotentialIx, /*reset*/ true);
@@ -273,6 +304,20 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 // (a sphere on a sphere or a wall, a vertex resting on a face): what the general loop above does
 // for a contact that kept its key, without the matching, the scratch buffers and the stale
 // springs; the same operations in the same order, so the same numbers.
+
+bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::continuesAll(const SpheroPolyGeom& g, const SpheroPolyPhys& ph)
+{
+	// (What the general loop's matching would give: contact i takes spring i by key, none is left
+	// without one, none starts to push (weight > 0 now, <= 0 last step: it would look for a
+	// neighbour's spring), no spring is left over; every spring list of that length.)
+	const std::size_t n = g.keys.size();
+	if (ph.springKeys.size() != n || ph.springs.size() != n || ph.springNormals.size() != n || ph.springPoints.size() != n || ph.springDepths.size() != n
+	    || ph.depthOffsets.size() != n || ph.springWeights.size() != n)
+		return false;
+	for (std::size_t i = 0; i < n; ++i)
+		if (ph.springKeys[i] != g.keys[i] || (g.weight(int(i)) > 0 && !(ph.springWeights[i] > 0))) return false;
+	return true;
+}
 
 bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::continuesSingle(const SpheroPolyGeom& g, const SpheroPolyPhys& ph)
 {

@@ -13,8 +13,12 @@ namespace yade {
 class Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack : public LawFunctor {
 public:
 	bool go(shared_ptr<IGeom>& geom, shared_ptr<IPhys>& phys, Interaction* I) override;
+	// Pairs that took each shortcut (see fastPaths), summed over the steps.
+	OpenMPAccumulator<Real> singleCount, inPlaceCount; // (Real: exact counts up to 2^53)
+	long                    getSingle() const { return long(singleCount.get()); }
+	long                    getInPlace() const { return long(inPlaceCount.get()); }
 	// clang-format off
-	YADE_CLASS_BASE_DOC_ATTRS(Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack,LawFunctor,
+	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack,LawFunctor,
 		"Multi-contact law of [GalindoTorres2009]_ for :yref:`SpheroPolyGeom` + :yref:`SpheroPolyPhys`. For each feature contact (normal $\\vec n$ from body 1 to 2, depth $\\delta$, point $\\vec x_c$), the force on body 2 is\n\n"
 		"$\\vec F = w(k_n\\delta - \\gamma_n v_n)\\,\\vec n - w k_s\\vec\\xi - w\\gamma_t\\vec v_t$, with $w$ the contact's weight (:yref:`SpheroPolyGeom.weights`; 1 in the paper set), $v_n$, $\\vec v_t$ the normal and tangential relative velocity of body 2 at $\\vec x_c$, "
 		"the normal part clamped at 0 unless :yref:`allowAttraction<Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.allowAttraction>`, "
@@ -39,14 +43,21 @@ public:
 		((int,contactSwitchIx,-1,(Attr::hidden|Attr::noSave),"Index in O.energy"))
 		((int,elastPotentialIx,-1,(Attr::hidden|Attr::noSave),"Index in O.energy"))
 		((int,viscDampIx,-1,(Attr::hidden|Attr::noSave),"Index in O.energy"))
+		((bool,fastPaths,true,Attr::noSave,"Take the shortcuts of a pair whose contacts all continue on last step's feature pairs, in the same order, none starting to push: with one contact of weight 1 a law of its own; with several, the springs updated where they are, without matching them. The same operations on the same numbers as the general matching: False sends every pair through it (for tests and benchmarks; not saved: a loaded simulation takes them). Counted in :yref:`singlePairs<Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.singlePairs>` and :yref:`inPlacePairs<Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.inPlacePairs>`."))
 		((int,plastDissipIx,-1,(Attr::hidden|Attr::noSave),"Index in O.energy"))
+		,
+		/*ctor*/,
+		/*py*/ .add_property("singlePairs",&Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::getSingle,"Pair evaluations, summed over steps, that took the one-contact shortcut (see :yref:`fastPaths<Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.fastPaths>`).")
+		.add_property("inPlacePairs",&Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::getInPlace,"Pair evaluations, summed over steps, whose springs were updated in place (see :yref:`fastPaths<Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.fastPaths>`).")
 	);
 	// clang-format on
 	FUNCTOR2D(SpheroPolyGeom, SpheroPolyPhys);
 	DECLARE_LOGGER;
 
 private:
-	// The fast path: the pair's only contact is on last step's only spring's feature pair.
+	// The fast paths: every contact is on last step's spring of the same index (continuesAll: in
+	// place); the pair's only contact is on last step's only spring's feature pair (goSingle).
+	static bool continuesAll(const SpheroPolyGeom& g, const SpheroPolyPhys& ph);
 	static bool continuesSingle(const SpheroPolyGeom& g, const SpheroPolyPhys& ph);
 	bool        goSingle(const SpheroPolyGeom& g, SpheroPolyPhys& ph, const Body& b1, const Body& b2, const Vector3r& x1, const Vector3r& x2, const Vector3r& shiftVel);
 };

@@ -230,6 +230,16 @@ def slidingTetras():
         O.bodies.append(b)
 
 
+def tumblingCubes():
+    """Tetrahedra landing and sliding with friction (slidingTetras), three cubes tumbling onto them."""
+    slidingTetras()
+    for k in range(3):
+        b = spheropoly.cube(edge=0.6, radius=0.06, center=(0.9 * k - 0.8, 0.2, 2.2 + 0.4 * k))
+        b.state.ori = Quaternion(Vector3(k, 1, 2).normalized(), 0.3 + k)
+        b.state.angVel = Vector3(1, -2, 0.5)
+        O.bodies.append(b)
+
+
 class TestKeptTerms(unittest.TestCase):
     """Ig2.termMargin: each pair evaluates only the feature pairs kept within reach + margin while
     the pose moves less than the margin. Tetrahedra landing and sliding with friction, cubes
@@ -237,12 +247,7 @@ class TestKeptTerms(unittest.TestCase):
     rounding that the two threads' force partition leaves), with the kept lists mostly replayed."""
 
     def simulate(self, margin):
-        slidingTetras()
-        for k in range(3):
-            b = spheropoly.cube(edge=0.6, radius=0.06, center=(0.9 * k - 0.8, 0.2, 2.2 + 0.4 * k))
-            b.state.ori = Quaternion(Vector3(k, 1, 2).normalized(), 0.3 + k)
-            b.state.angVel = Vector3(1, -2, 0.5)
-            O.bodies.append(b)
+        tumblingCubes()
         O.engines = spheropoly.engines(gravity=(0, 0, -G), kn=1e4, en=0.5)
         ig2 = O.engines[2].geomDispatcher.functors[0]
         ig2.termMargin = margin
@@ -259,6 +264,33 @@ class TestKeptTerms(unittest.TestCase):
         self.assertGreater(len(counts), 3, counts)
         self.assertGreater(reuses, 5 * refreshes, counts)
         for (p, q), (p2, q2) in zip(full, kept):
+            self.assertLess((p - p2).norm(), 1e-9)
+            self.assertLess(min(max(abs(q[i] - q2[i]) for i in range(4)), max(abs(q[i] + q2[i]) for i in range(4))), 1e-9)
+
+
+class TestLawShortcuts(unittest.TestCase):
+    """Law2.fastPaths: a pair whose contacts all continue on last step's feature pairs takes a
+    shortcut (one contact: a law of its own; several: the springs updated in place, unmatched).
+    The scene of TestKeptTerms (tetrahedra sliding with friction, cubes tumbling onto them) gives
+    the same trajectories with the shortcuts as through the general matching alone, and both
+    shortcuts were taken many times."""
+
+    def simulate(self, fast):
+        tumblingCubes()
+        O.engines = spheropoly.engines(gravity=(0, 0, -G), kn=1e4, en=0.5)
+        law = O.engines[2].lawDispatcher.functors[0]
+        law.fastPaths = fast
+        O.dt = spheropoly.timeStep(safety=0.1)
+        O.run(int(1.2 / O.dt), True)
+        return [(Vector3(b.state.pos), Quaternion(b.state.ori)) for b in O.bodies], (law.singlePairs, law.inPlacePairs)
+
+    def test_same_trajectories(self):
+        general, none = self.simulate(False)
+        fast, (single, inPlace) = self.simulate(True)
+        self.assertEqual(none, (0, 0))
+        self.assertGreater(single, 100)
+        self.assertGreater(inPlace, 100)
+        for (p, q), (p2, q2) in zip(general, fast):
             self.assertLess((p - p2).norm(), 1e-9)
             self.assertLess(min(max(abs(q[i] - q2[i]) for i in range(4)), max(abs(q[i] + q2[i]) for i in range(4))), 1e-9)
 
