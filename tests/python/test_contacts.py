@@ -240,6 +240,23 @@ def tumblingCubes():
         O.bodies.append(b)
 
 
+def runTumbling(configure):
+    """tumblingCubes under our engines, configure(O.engines) applied, for 1.2 time units; returns
+    every body's pose."""
+    tumblingCubes()
+    O.engines = spheropoly.engines(gravity=(0, 0, -G), kn=1e4, en=0.5)
+    configure(O.engines)
+    O.dt = spheropoly.timeStep(safety=0.1)
+    O.run(int(1.2 / O.dt), True)
+    return [(Vector3(b.state.pos), Quaternion(b.state.ori)) for b in O.bodies]
+
+
+def assertSamePoses(test, poses, others):
+    for (p, q), (p2, q2) in zip(poses, others):
+        test.assertLess((p - p2).norm(), 1e-9)
+        test.assertLess(min(max(abs(q[i] - q2[i]) for i in range(4)), max(abs(q[i] + q2[i]) for i in range(4))), 1e-9)  # q and -q: one rotation
+
+
 class TestKeptTerms(unittest.TestCase):
     """Ig2.termMargin: each pair evaluates only the feature pairs kept within reach + margin while
     the pose moves less than the margin. Tetrahedra landing and sliding with friction, cubes
@@ -247,14 +264,9 @@ class TestKeptTerms(unittest.TestCase):
     rounding that the two threads' force partition leaves), with the kept lists mostly replayed."""
 
     def simulate(self, margin):
-        tumblingCubes()
-        O.engines = spheropoly.engines(gravity=(0, 0, -G), kn=1e4, en=0.5)
-        ig2 = O.engines[2].geomDispatcher.functors[0]
-        ig2.termMargin = margin
-        O.dt = spheropoly.timeStep(safety=0.1)
-        O.run(int(1.2 / O.dt), True)
+        poses = runTumbling(lambda engines: setattr(engines[2].geomDispatcher.functors[0], 'termMargin', margin))
         counts = [(i.geom.termReuses, i.geom.termRefreshes) for i in O.interactions if i.isReal and type(i.geom).__name__ == 'SpheroPolyGeom']
-        return [(Vector3(b.state.pos), Quaternion(b.state.ori)) for b in O.bodies], counts
+        return poses, counts
 
     def test_same_trajectories(self):
         full, none = self.simulate(0)
@@ -263,9 +275,7 @@ class TestKeptTerms(unittest.TestCase):
         reuses, refreshes = sum(r for r, _ in counts), sum(f for _, f in counts)
         self.assertGreater(len(counts), 3, counts)
         self.assertGreater(reuses, 5 * refreshes, counts)
-        for (p, q), (p2, q2) in zip(full, kept):
-            self.assertLess((p - p2).norm(), 1e-9)
-            self.assertLess(min(max(abs(q[i] - q2[i]) for i in range(4)), max(abs(q[i] + q2[i]) for i in range(4))), 1e-9)
+        assertSamePoses(self, full, kept)
 
 
 class TestLawShortcuts(unittest.TestCase):
@@ -276,13 +286,9 @@ class TestLawShortcuts(unittest.TestCase):
     shortcuts were taken many times."""
 
     def simulate(self, fast):
-        tumblingCubes()
-        O.engines = spheropoly.engines(gravity=(0, 0, -G), kn=1e4, en=0.5)
+        poses = runTumbling(lambda engines: setattr(engines[2].lawDispatcher.functors[0], 'fastPaths', fast))
         law = O.engines[2].lawDispatcher.functors[0]
-        law.fastPaths = fast
-        O.dt = spheropoly.timeStep(safety=0.1)
-        O.run(int(1.2 / O.dt), True)
-        return [(Vector3(b.state.pos), Quaternion(b.state.ori)) for b in O.bodies], (law.singlePairs, law.inPlacePairs)
+        return poses, (law.singlePairs, law.inPlacePairs)
 
     def test_same_trajectories(self):
         general, none = self.simulate(False)
@@ -290,9 +296,7 @@ class TestLawShortcuts(unittest.TestCase):
         self.assertEqual(none, (0, 0))
         self.assertGreater(single, 100)
         self.assertGreater(inPlace, 100)
-        for (p, q), (p2, q2) in zip(general, fast):
-            self.assertLess((p - p2).norm(), 1e-9)
-            self.assertLess(min(max(abs(q[i] - q2[i]) for i in range(4)), max(abs(q[i] + q2[i]) for i in range(4))), 1e-9)
+        assertSamePoses(self, general, fast)
 
 
 class TestSaveLoadHistory(unittest.TestCase):
