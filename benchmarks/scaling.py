@@ -5,7 +5,7 @@ against two OpenMP threads, in one run.
     build/bin/yade -j1 -n -x benchmarks/scaling.py [--bodies=100,300,1000,3000] [--asperities=50,100,200,400]
                    [--feature-steps=60] [--feature-reps=3]
                    [--threads=1,2] [--thread-reps=1] [--sphere-bodies=1000] [--sphere-window=10000:13000]
-                   [--parts=bodies,features,threads] [--out=benchmarks/results]
+                   [--parts=bodies,features,threads] [--term-margins=0.1,0.3] [--out=benchmarks/results]
 
 * bodies: the cube pile of benchmarks/peers/cubes.py (benchmarks/benchlib.py) at fixed density
   (the same grid spacing, 5 layers, the periodic cell widened: N rounded to nx x ny x 5), timed
@@ -29,6 +29,7 @@ into --out.
 """
 import argparse
 import json
+import math
 import os
 import statistics
 import sys
@@ -52,6 +53,8 @@ def args():
     ap.add_argument('--feature-reps', type=int, default=3, help='consecutive windows of --feature-steps; the median window is reported')
     ap.add_argument('--feature-settle', type=float, default=0.03, help='time under the load before the timed steps (the block touches after about 0.01)')
     ap.add_argument('--speed', type=float, default=0.5, help='spring-tip speed of the rough block')
+    ap.add_argument('--term-margins', default='', help="features: instead of the scan, time each asperity count's block at these Ig2.termMargin "
+                    "values (comma-separated), window by window in turn on the same sliding block; writes scaling_margins_<date>")
     ap.add_argument('--threads', default='1,2')
     ap.add_argument('--thread-reps', type=int, default=1, help='rounds of the thread counts (interleaved); the median per count is reported')
     ap.add_argument('--sphere-bodies', type=int, default=1000, help="YADE spheres of the threads part's peer (contact_cost.py's 'yade-sphere' scene)")
@@ -147,13 +150,43 @@ def features(body):
     return len(s.vertices) + len(s.edges) + len(s.faces)
 
 
+def settledBlock(a, n):
+    rb = RoughBlock(asperities=n, speed=a.speed, travel=1.0, settleTime=a.feature_settle, quiet=True)
+    rb.build()
+    rb.settle()
+    rb.tipStart, rb.recordPeriod = O.time, 10**9
+    return rb
+
+
+def partMargins(a):
+    """The kept terms' margin on the rough block: after settling, windows of --feature-steps timed at
+    each margin in turn (--feature-reps rounds), so that every margin sees the same sliding."""
+    margins = [float(m) for m in a.term_margins.split(',') if m.strip()]
+    if not margins or not all(m >= 0 and math.isfinite(m) for m in margins):
+        raise ValueError('--term-margins must be comma-separated margins >= 0 (got %r)' % a.term_margins)
+    rows = []
+    for n in a.asp:
+        rb = settledBlock(a, n)
+        ig2s = [f for f in O.engines[2].geomDispatcher.functors if hasattr(f, 'termMargin')]
+        times = {m: [] for m in margins}
+        for k in range(a.feature_reps):
+            for m in margins:
+                for f in ig2s:
+                    f.termMargin = m
+                times[m].append(timeWindow(O.iter, O.iter + a.feature_steps)['secondsPerStep'])
+        for m in margins:
+            t = statistics.median(times[m])
+            rows.append(dict(asperities=n, termMargin=m, steps=a.feature_steps, rounds=a.feature_reps, secondsPerStep=t,
+                             secondsPerStepWindows=' '.join('%.4g' % x for x in times[m])))
+            print('asperities %4d, termMargin %.2f: %8.1f us/step (median of %d windows: %s)' % (n, m, 1e6 * t, len(times[m]), rows[-1]['secondsPerStepWindows']))
+        sys.stdout.flush()
+    write(a.out, 'scaling_margins_%s' % stamp(), rows, ['asperities', 'termMargin', 'steps', 'rounds', 'secondsPerStep', 'secondsPerStepWindows'])
+
+
 def partFeatures(a):
     rows = []
     for n in a.asp:
-        rb = RoughBlock(asperities=n, speed=a.speed, travel=1.0, settleTime=a.feature_settle, quiet=True)
-        rb.build()
-        rb.settle()
-        rb.tipStart, rb.recordPeriod = O.time, 10**9
+        rb = settledBlock(a, n)
         base, block = O.bodies[rb.baseId], O.bodies[rb.blockId]
 
         def touching():
@@ -287,7 +320,7 @@ def main():
     if 'bodies' in a.parts:
         partBodies(a)
     if 'features' in a.parts:
-        partFeatures(a)
+        partMargins(a) if a.term_margins else partFeatures(a)
     if 'threads' in a.parts:
         partThreads(a)
 

@@ -117,11 +117,11 @@ struct ContactTolerances {
 	// Default margin of the kept terms (CandidateCache::termMargin), times R_A + R_B: the feature
 	// pairs closer than R_A + R_B + margin are kept and only they are evaluated until B has moved,
 	// relative to A, by the margin. A body falling at speed v for a step dt moves v dt; 0.1 (R_A +
-	// R_B) keeps a list for tens of steps in a collision and for thousands in a resting pile. 0.3:
-	// the kept pairs out of touch cost little in a replay (their gaps leave them out), and a wider
-	// list is searched anew less often (the forming cube pile: 4 % faster than 0.1 per step,
-	// the settled one the same; bench_replay --term-margin scans it on the pile's trajectory).
-	static constexpr double termMargin = 0.3;
+	// R_B) keeps a list for tens of steps in a collision and for thousands in a resting pile. A
+	// wider list is searched anew less often but is longer to replay: 0.3 made the forming cube
+	// pile 4 % faster and the settled one no faster, but the rough block of 400 asperities 12 %
+	// slower (scaling.py --parts=features --term-margins=0.1,0.3; bench_replay --term-margin).
+	static constexpr double termMargin = 0.1;
 	// How far B has moved since a kept pose (FeatureContactFinder::moved) is over-estimated by this
 	// times B's bounding radius, more than the rounding of its rotation part (about 3e-8): a kept
 	// selection is dropped a little early rather than a little late.
