@@ -10,7 +10,7 @@ from yade.wrapper import (Omega, ForceResetter, InsertionSortCollider, Interacti
                           Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom, Ig2_Sphere_SpheroPoly_SpheroPolyGeom,
                           Ig2_Wall_SpheroPoly_SpheroPolyGeom, Ig2_Facet_SpheroPoly_SpheroPolyGeom,
                           Ip2_FrictMat_FrictMat_SpheroPolyPhys, Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack,
-                          SpheroPoly, Sphere, SpheroPolyPhys)
+                          InteractionBalancer, SpheroPoly, Sphere, SpheroPolyPhys)
 
 O = Omega()
 
@@ -23,12 +23,13 @@ def _smallestRadius():
 
 
 def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks=None, mu=None, en=None, gammaN=None,
-            resetSprings=True, verletDist=None, withSpheres=True):
+            resetSprings=True, verletDist=None, withSpheres=True, balancePeriod=200):
     """The engine list of a spheropolytope scene, to assign to ``O.engines``::
 
         ForceResetter, InsertionSortCollider (SpheroPoly, Sphere, Wall, Facet bounds),
         InteractionLoop (Ig2 for SpheroPoly against SpheroPoly, Sphere, Wall and Facet;
                          Ip2_FrictMat_FrictMat_SpheroPolyPhys; the multi-contact Law2),
+        InteractionBalancer (OpenMP threads only; absent if balancePeriod is 0),
         NewtonIntegrator(exactAsphericalRot=True)
 
     :param gravity: gravity vector.
@@ -45,6 +46,10 @@ def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks
         the bodies already in the scene (so add bodies first, or give it).
     :param withSpheres: also dispatch YADE's own spheres against each other (Ig2_Sphere_Sphere_ScGeom
         with the FrictPhys law) when True.
+    :param balancePeriod: steps between two reorders of the interaction container by
+        :yref:`InteractionBalancer`, which spreads the pairs' work evenly along it for the OpenMP
+        loop (inactive on one thread: the results there stay those of a run without it); 0: no
+        balancer.
 
     In a periodic cell, a floor bigger than the period (a plate, ``utils.wall``; the Wall bounds
     come from :yref:`Bo1_Wall_PeriodicAabb`, finite there) needs
@@ -64,6 +69,8 @@ def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks
         verletDist = 0.1 * r
     if not (isinstance(verletDist, (int, float)) and math.isfinite(verletDist) and verletDist >= 0):
         raise ValueError('verletDist must be a finite length >= 0 (got %r)' % (verletDist, ))
+    if isinstance(balancePeriod, bool) or not isinstance(balancePeriod, int) or balancePeriod < 0:
+        raise ValueError('balancePeriod must be an integer number of steps >= 0 (got %r)' % (balancePeriod, ))
     ip2 = Ip2_FrictMat_FrictMat_SpheroPolyPhys()
     for name, value in (('kn', kn), ('ks', ks), ('mu', mu), ('en', en), ('gammaN', gammaN)):
         if value is not None:
@@ -76,10 +83,12 @@ def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks
         from yade.wrapper import Ig2_Sphere_Sphere_ScGeom, Ip2_FrictMat_FrictMat_FrictPhys, Law2_ScGeom_FrictPhys_CundallStrack
         ig2.append(Ig2_Sphere_Sphere_ScGeom())
         law2.append(Law2_ScGeom_FrictPhys_CundallStrack())
+    balancer = [InteractionBalancer(iterPeriod=balancePeriod)] if balancePeriod > 0 else []
     return [
         ForceResetter(),
         InsertionSortCollider([Bo1_SpheroPoly_Aabb(), Bo1_Sphere_Aabb(), Bo1_Wall_PeriodicAabb(), Bo1_Facet_Aabb()], verletDist=verletDist),
         InteractionLoop(ig2, ip2s, law2),
+    ] + balancer + [
         NewtonIntegrator(gravity=gravity, damping=damping, exactAsphericalRot=True, label='newton'),
     ]
 

@@ -6,7 +6,7 @@ import warnings
 
 from common import O, reset, spheropoly, Vector3, Quaternion, tmpfile, plate
 from yade.wrapper import (FrictMat, SpheroPoly, Ip2_FrictMat_FrictMat_SpheroPolyPhys, Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom,
-                          Ig2_Sphere_SpheroPoly_SpheroPolyGeom, Ig2_Facet_SpheroPoly_SpheroPolyGeom)
+                          Ig2_Sphere_SpheroPoly_SpheroPolyGeom, Ig2_Facet_SpheroPoly_SpheroPolyGeom, InteractionBalancer)
 
 NAN, INF = float('nan'), float('inf')
 BAD_NUMBERS = (NAN, INF, -INF)
@@ -304,6 +304,16 @@ class TestFunctors(SceneKept):
             self.bad(ValueError, 'verletDist', spheropoly.engines, verletDist=v)
         for s in (0.0, -0.1, 1.5, NAN):
             self.bad(ValueError, 'safety', spheropoly.timeStep, safety=s)
+        for p in (-1, 1.5, NAN, True, '200'):
+            self.bad(ValueError, 'balancePeriod', spheropoly.engines, balancePeriod=p)
+
+    def test_balancer_blocks(self):
+        for v in (0, -3):
+            with self.subTest(value=v):
+                self.bad(ValueError, 'blocks', InteractionBalancer, blocks=v)
+                b = InteractionBalancer(blocks=8)
+                self.bad(ValueError, 'blocks', setattr, b, 'blocks', v)
+                self.assertEqual(b.blocks, 8)  # the old value kept
 
 
 class TestTimeStep(SceneKept):

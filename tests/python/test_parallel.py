@@ -4,7 +4,7 @@ import subprocess
 import unittest
 
 from common import O, reset, tmpfile, spheropoly, Vector3, Quaternion, Matrix3
-from yade.wrapper import FrictMat
+from yade.wrapper import FrictMat, InteractionBalancer
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 YADE = os.path.join(HERE, '..', '..', 'build', 'bin', 'yade')
@@ -180,12 +180,15 @@ class TestPeriodicFloor(unittest.TestCase):
         self.check('wall', 0.25)
 
 
-def runPile(threads, steps):
+def runPile(threads, steps, balancePeriod=200, reorders=False):
+    """scenes/pile.py in a child `yade -jN`: the final poses (and the balancer's reorders)."""
     out = tmpfile('.txt')
-    subprocess.run([YADE, '-j%d' % threads, '-n', '-x', os.path.join(HERE, 'scenes', 'pile.py'), out, str(steps)], check=True,
+    subprocess.run([YADE, '-j%d' % threads, '-n', '-x', os.path.join(HERE, 'scenes', 'pile.py'), out, str(steps), str(balancePeriod)], check=True,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     with open(out) as f:
-        return [[float(x) for x in line.split()] for line in f]
+        lines = f.read().splitlines()
+    poses = [[float(x) for x in line.split()] for line in lines[:-1]]
+    return (poses, int(lines[-1].split()[1])) if reorders else poses
 
 
 class TestThreads(unittest.TestCase):
@@ -198,6 +201,98 @@ class TestThreads(unittest.TestCase):
         self.assertEqual(len(one), len(two))
         worst = max(abs(x - y) for r1, r2 in zip(one, two) for x, y in zip(r1, r2))
         print('\n  1 vs 2 threads, 600 steps: max difference %.3g' % worst)
+        self.assertLess(worst, 1e-8)
+
+
+def pairsScene(balancePeriod):
+    """Twelve cube pairs that touch, found by the collider first, then twelve pairs within its reach
+    that do not touch: YADE's container holds the touching pairs in its first half."""
+    reset(1e-4)
+    O.materials.append(FrictMat(density=1.0, frictionAngle=0.3))
+    O.engines = spheropoly.engines(gravity=(0, 0, 0), kn=1e4, verletDist=0.1, balancePeriod=balancePeriod)
+
+    def row(y, gap):
+        for k in range(12):
+            a = spheropoly.cube(edge=1.0, radius=0.1, center=(4.0 * k, y, 0))
+            b = spheropoly.cube(edge=1.0, radius=0.1, center=(4.0 * k + 1.2 + gap, y + 0.03 * k, 0.02 * k))
+            b.state.vel = Vector3(-0.05 * (k % 3), 0.01, 0.002 * k)  # some approach, some slide
+            O.bodies.append([a, b])
+
+    row(0.0, -0.05)  # cores 1.15 apart: overlap 0.05
+    O.step()
+    row(10.0, 0.05)  # 0.05 apart, within twice the verletDist: found by the collider, not touching
+    O.step()
+
+
+def inOrder():
+    """The interactions in the container's order (the order InteractionLoop visits them)."""
+    return O.interactions.all(False)
+
+
+def frontShare():
+    """Share of the real interactions in the first half of the container."""
+    real = [i.isReal for i in inOrder()]
+    return sum(real[:len(real) // 2]) / float(sum(real))
+
+
+class TestBalancer(unittest.TestCase):
+    """InteractionBalancer: the container reordered so that InteractionLoop's guided schedule gives
+    every thread an equal share of the pairs in contact (doc/benchmarks.md, 'Threads')."""
+
+    def test_spreads_the_touching_pairs(self):
+        pairsScene(0)
+        pairs = sorted((i.id1, i.id2) for i in inOrder())
+        self.assertEqual((len(pairs), sum(i.isReal for i in inOrder())), (24, 12))
+        self.assertEqual(frontShare(), 1.0)  # YADE's own order: what the balancer is for
+        bal = InteractionBalancer()
+        bal.balance()
+        self.assertEqual(bal.reorders, 1)
+        # Balanced by the estimated costs (the pairs apart keep feature pairs too): within one pair of half.
+        self.assertLessEqual(abs(frontShare() - 0.5), 1 / 12.0 + 1e-12)
+        self.assertGreater(bal.firstHalfBefore, 0.8)
+        self.assertAlmostEqual(bal.firstHalfAfter, 0.5, delta=0.02)
+        self.assertLess(bal.peakAfter, bal.peakBefore)
+        # The container is whole and finds every interaction from its bodies.
+        self.assertEqual(sorted((i.id1, i.id2) for i in inOrder()), pairs)
+        for id1, id2 in pairs:
+            I = O.interactions[id1, id2]
+            self.assertEqual((I.id1, I.id2), (id1, id2))
+        # Erasing a body erases its interactions through their slots (InteractionContainer keeps
+        # each one's index and moves the last one into the hole): those pairs leave, all the others
+        # stay. A stale index would drop another pair and keep the erased one.
+        order = inOrder()
+        gone = [order[k].id2 for k in (0, 5, 11, len(order) // 2, len(order) - 1)]
+        for b in gone:
+            O.bodies.erase(b)
+        self.assertEqual(sorted((i.id1, i.id2) for i in inOrder()), sorted(p for p in pairs if p[1] not in gone))
+        O.step()  # and the loop runs on it
+
+    def test_same_trajectories(self):
+        # Every body has one interaction: its force is one term whatever the order or the thread,
+        # so reordering at every step must leave the trajectories bit for bit.
+        runs = []
+        for period in (1, 0):
+            pairsScene(period)
+            O.run(300, True)
+            runs.append([list(b.state.pos) + list(b.state.vel) for b in O.bodies])
+            if period:
+                bal = next(e for e in O.engines if isinstance(e, InteractionBalancer))
+                if O.numThreads < 2:
+                    self.skipTest('one OpenMP thread: the balancer is inactive (run the tests with yade -j2)')
+                self.assertEqual(bal.reorders, O.iter - 1)  # every step but the first (a PeriodicEngine's first period ends at step 1)
+        self.assertEqual(runs[0], runs[1])
+
+    def test_threads_only(self):
+        # One thread: the balancer does nothing, and the run is the run without it, bit for bit.
+        # Two threads, reordering at every step: the 2-thread rounding of the sums only (the
+        # tolerance of test_one_and_two_threads).
+        one, n1 = runPile(1, 400, balancePeriod=1, reorders=True)
+        plain, n0 = runPile(1, 400, balancePeriod=0, reorders=True)
+        two, n2 = runPile(2, 400, balancePeriod=1, reorders=True)
+        self.assertEqual((n1, n0, n2), (0, 0, 399))  # a PeriodicEngine's first period ends at step 1
+        self.assertEqual(one, plain)
+        worst = max(abs(x - y) for r1, r2 in zip(one, two) for x, y in zip(r1, r2))
+        print('\n  1 thread vs 2 threads reordered at every step, 400 steps: max difference %.3g' % worst)
         self.assertLess(worst, 1e-8)
 
 
