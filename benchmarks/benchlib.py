@@ -110,9 +110,10 @@ def floorHalfWidth(Lx, Ly):
     return 2.5 * max(Lx, Ly)
 
 
-def buildPile(shape='cube', dt=1e-3, gamma=20.0, verlet=None, bodies=None, nx=NX, ny=NY, nz=NZ, contactSet='unique'):
+def buildPile(shape='cube', dt=1e-3, gamma=20.0, verlet=None, bodies=None, nx=NX, ny=NY, nz=NZ, contactSet='unique', balancePeriod=200):
     """The pile in YADE with our bodies; bodies: list of (centre, quaternion) (default: the seeded layout);
-    verlet: the collider's verletDist (default: spheropoly.engines' own, 0.1 x the spheroradius)."""
+    verlet: the collider's verletDist (default: spheropoly.engines' own, 0.1 x the spheroradius);
+    balancePeriod: spheropoly.engines' InteractionBalancer period (0: none; it acts on threads only)."""
     Lx, Ly = periodicFloor(nx, ny)
     # Floor: a fixed plate (spheroradius RADIUS, top face at z = 0). YADE's infinite utils.wall hangs
     # the periodic collider here (doc/peers.md).
@@ -120,7 +121,8 @@ def buildPile(shape='cube', dt=1e-3, gamma=20.0, verlet=None, bodies=None, nx=NX
     O.bodies.append(spheropoly.polygon([(-W, -W, 0), (W, -W, 0), (W, W, 0), (-W, W, 0)], radius=RADIUS, center=(Lx / 2, Ly / 2, -RADIUS), fixed=True))
     for c, q in (bodies if bodies is not None else layout(nx, ny, nz)):
         O.bodies.append(makeBody(shape, c, q))
-    O.engines = spheropoly.engines(gravity=(0, 0, -1), kn=KN, mu=0, gammaN=gamma, verletDist=verlet, withSpheres=False, contactSet=contactSet)
+    O.engines = spheropoly.engines(gravity=(0, 0, -1), kn=KN, mu=0, gammaN=gamma, verletDist=verlet, withSpheres=False, contactSet=contactSet,
+                                   balancePeriod=balancePeriod)
     # The floor is larger than the period: the periodic collider must be told that this is intended.
     O.engines[1].allowBiggerThanPeriod = True
     O.dt = dt

@@ -4,8 +4,9 @@ against two OpenMP threads, in one run.
 
     build/bin/yade -j1 -n -x benchmarks/scaling.py [--bodies=100,300,1000,3000] [--asperities=50,100,200,400]
                    [--feature-steps=60] [--feature-reps=3]
-                   [--threads=1,2] [--thread-reps=1] [--sphere-bodies=1000] [--sphere-window=10000:13000]
-                   [--parts=bodies,features,threads] [--term-margins=0.1,0.3] [--out=benchmarks/results]
+                   [--threads=1,2] [--thread-reps=1] [--balance-periods=200,0] [--sphere-bodies=1000] [--sphere-window=10000:13000]
+                   [--parts=bodies,features,threads,order] [--term-margins=0.1,0.3] [--order-steps=2000,3000,6000,10000]
+                   [--out=benchmarks/results]
 
 * bodies: the cube pile of benchmarks/peers/cubes.py (benchmarks/benchlib.py) at fixed density
   (the same grid spacing, 5 layers, the periodic cell widened: N rounded to nx x ny x 5), timed
@@ -19,13 +20,21 @@ against two OpenMP threads, in one run.
 * threads: the 320-cube pile (steps --window) and, as the peer, YADE's own spheres (the
   'yade-sphere' scene of benchmarks/contact_cost.py, --sphere-bodies in a box, timed over
   --sphere-window after settling) in child processes `yade -jN` (this script with --parts=pile or
-  --parts=spheres), --thread-reps rounds interleaved (1, 2, 1, 2, ...); the speed-up is the median
+  --parts=spheres), --thread-reps rounds interleaved (1, 2, 1, 2, ...); the pile once for every
+  InteractionBalancer period of --balance-periods (0: without the balancer, the container in
+  YADE's own order), as separate scenes of the same run; the speed-up is the median
   time(1 thread) / median time(N threads) of each scene (and the same from the fastest round of
   each count), with each engine's time per step (O.timingEnabled). The machine's 2 cores are
   shared: read the ratio as a bound.
 
-Writes scaling_bodies_<date>, scaling_features_<date>, scaling_threads_<date> (.csv/.json/.png)
-into --out.
+* order (not in the default parts): where the contacts sit in YADE's interaction container, the
+  order InteractionLoop's guided schedule deals out (its first thread takes the first 1/N at
+  once): the pile's contacts in each eighth of the container at --order-steps, in YADE's own order
+  (a run without the balancer), then in a second run after InteractionBalancer.balance() at each
+  of those steps.
+
+Writes scaling_bodies_<date>, scaling_features_<date>, scaling_threads_<date>, scaling_order_<date>
+(.csv/.json/.png) into --out.
 """
 import argparse
 import json
@@ -57,20 +66,27 @@ def args():
                     "values (comma-separated), window by window in turn on the same sliding block; writes scaling_margins_<date>")
     ap.add_argument('--threads', default='1,2')
     ap.add_argument('--thread-reps', type=int, default=1, help='rounds of the thread counts (interleaved); the median per count is reported')
+    ap.add_argument('--balance-periods', default='200,0', help="threads: the pile with each of these InteractionBalancer periods (0: none), as separate scenes")
+    ap.add_argument('--balance-period', type=int, default=200, help='(internal) the period of a --parts=pile child')
     ap.add_argument('--sphere-bodies', type=int, default=1000, help="YADE spheres of the threads part's peer (contact_cost.py's 'yade-sphere' scene)")
     ap.add_argument('--sphere-window', default='10000:13000', help='steps of the spheres timed (after settling from step 0)')
+    ap.add_argument('--order-steps', default='2000,3000,6000,10000', help='order: the steps where the contacts in the container are counted')
     ap.add_argument('--child-json', default='', help='(internal) where a --parts=pile child writes its timing')
     ap.add_argument('--out', default=os.path.join('benchmarks', 'results'))
     a = options(ap)
     a.parts = [p.strip() for p in a.parts.split(',') if p.strip()]
-    bad = [p for p in a.parts if p not in ('bodies', 'features', 'threads', 'pile', 'spheres')]
+    bad = [p for p in a.parts if p not in ('bodies', 'features', 'threads', 'order', 'pile', 'spheres')]
     if bad:
-        raise ValueError('--parts: unknown part(s) %s (known: bodies, features, threads)' % bad)
+        raise ValueError('--parts: unknown part(s) %s (known: bodies, features, threads, order)' % bad)
+    a.orderSteps = sorted(intList(a.order_steps, '--order-steps'))
     a.w0, a.w1 = window(a.window)
     a.ns = intList(a.bodies, '--bodies', minimum=NZ)
     a.asp = intList(a.asperities, '--asperities', minimum=1)
     a.nthreads = intList(a.threads, '--threads')
     a.s0, a.s1 = window(a.sphere_window)
+    a.periods = intList(a.balance_periods, '--balance-periods', minimum=0)
+    if a.balance_period < 0:
+        raise ValueError('--balance-period must be >= 0 (got %d)' % a.balance_period)
     if a.thread_reps < 1 or a.sphere_bodies < 1:
         raise ValueError('--thread-reps and --sphere-bodies must be >= 1 (got %d, %d)' % (a.thread_reps, a.sphere_bodies))
     if a.feature_steps < 1 or a.feature_reps < 1 or not a.feature_settle > 0:
@@ -86,7 +102,8 @@ def grid(n):
     return nx, ny
 
 
-ENGINES = (('ForceResetter', 'forces'), ('InsertionSortCollider', 'collider'), ('InteractionLoop', 'interactions'), ('NewtonIntegrator', 'newton'))
+ENGINES = (('ForceResetter', 'forces'), ('InsertionSortCollider', 'collider'), ('InteractionLoop', 'interactions'), ('InteractionBalancer', 'balancer'),
+           ('NewtonIntegrator', 'newton'))
 
 
 def timedEngines(w0, w1):
@@ -104,10 +121,15 @@ def timedEngines(w0, w1):
     return r
 
 
+def pileName(period):
+    return 'cube pile' if period == 200 else 'cube pile, no balancer' if period == 0 else 'cube pile, balancer %d' % period
+
+
 def pile(a, nx=8, ny=8, engines=False):
-    buildPile('cube', 1e-3, nx=nx, ny=ny)
+    buildPile('cube', 1e-3, nx=nx, ny=ny, balancePeriod=a.balance_period)
     r = (timedEngines if engines else timeWindow)(a.w0, a.w1)
-    r.update(scene='cube pile', bodies=nx * ny * NZ, nx=nx, ny=ny, window='%d:%d' % (a.w0, a.w1), threads=O.numThreads)
+    r.update(scene=pileName(a.balance_period), bodies=nx * ny * NZ, nx=nx, ny=ny, window='%d:%d' % (a.w0, a.w1), threads=O.numThreads,
+             balancePeriod=a.balance_period)
     r['secondsPerBodyStep'] = r['secondsPerStep'] / r['bodies']
     r['secondsPerContactStep'] = r['secondsPerStep'] / max(r['contacts'], 1)
     return r
@@ -243,9 +265,50 @@ def spheres(a):
     return r
 
 
+def contactsByEighth():
+    """The feature contacts of the interactions in each eighth of the container, in its order."""
+    L = O.interactions.all(False)
+    c = [i.geom.nContacts if i.isReal and hasattr(i.geom, 'nContacts') else 0 for i in L]
+    return len(L), [sum(c[k * len(c) // 8:(k + 1) * len(c) // 8]) for k in range(8)]
+
+
+def partOrder(a):
+    from yade.wrapper import InteractionBalancer
+    rows = []
+    for balanced in (False, True):
+        buildPile('cube', 1e-3, balancePeriod=0)
+        for step in a.orderSteps:
+            O.run(step - O.iter, True)
+            if balanced:
+                InteractionBalancer().balance()
+            n, eighths = contactsByEighth()
+            total = max(sum(eighths), 1)
+            rows.append(dict(order='balanced' if balanced else "YADE's", step=step, interactions=n, contacts=sum(eighths),
+                             firstHalf=sum(eighths[:4]) / float(total), **{'eighth%d' % (k + 1): eighths[k] for k in range(8)}))
+            print('%-9s step %5d: %4d interactions, contacts by eighth of the container %s, %.0f %% in the first half' %
+                  (rows[-1]['order'], step, n, eighths, 100 * rows[-1]['firstHalf']))
+            sys.stdout.flush()
+    keys = ['order', 'step', 'interactions', 'contacts', 'firstHalf'] + ['eighth%d' % (k + 1) for k in range(8)]
+    stem = write(a.out, 'scaling_order_%s' % stamp(), rows, keys)
+    plt = pyplot()
+    fig, ax = plt.subplots(1, 2, figsize=(9, 3.4), sharey=True)
+    for k, order in enumerate(("YADE's", 'balanced')):
+        for r in (r for r in rows if r['order'] == order):
+            total = max(r['contacts'], 1)
+            ax[k].plot(range(1, 9), [100.0 * r['eighth%d' % (j + 1)] / total for j in range(8)], 'o-', label='step %d' % r['step'])
+        ax[k].axhline(12.5, color='gray', lw=0.8)
+        ax[k].axvline(4.5, color='gray', lw=0.8, ls=':')
+        ax[k].set_xlabel('eighth of the interaction container')
+        ax[k].set_title("YADE's own order" if k == 0 else 'after InteractionBalancer.balance()', fontsize=9)
+    ax[0].set_ylabel('% of the contacts')
+    ax[1].legend(fontsize=7)
+    fig.suptitle('cube pile: where the contacts sit in the order InteractionLoop deals out (guided: the first half to one thread of two)', fontsize=9)
+    savefig(fig, stem)
+
+
 def partThreads(a):
-    children = (('cube pile', ['--parts=pile', '--window=%d:%d' % (a.w0, a.w1)]),
-                ('YADE spheres', ['--parts=spheres', '--sphere-bodies=%d' % a.sphere_bodies, '--sphere-window=%d:%d' % (a.s0, a.s1)]))
+    children = [(pileName(p), ['--parts=pile', '--window=%d:%d' % (a.w0, a.w1), '--balance-period=%d' % p]) for p in a.periods]
+    children.append(('YADE spheres', ['--parts=spheres', '--sphere-bodies=%d' % a.sphere_bodies, '--sphere-window=%d:%d' % (a.s0, a.s1)]))
     rows = []
     for rep in range(a.thread_reps):
         for n in a.nthreads:
@@ -253,9 +316,9 @@ def partThreads(a):
                 r = runChild(n, extra)
                 r['rep'] = rep
                 rows.append(r)
-                print('%-12s threads %d (round %d): %9.1f us/step (interactions %.1f, newton %.1f, collider %.1f), %7.0f contacts (cpu %.0f %%)' %
+                print('%-22s threads %d (round %d): %9.1f us/step (interactions %.1f, newton %.1f, collider %.1f, balancer %.1f), %7.0f contacts (cpu %.0f %%)' %
                       (scene, r['threads'], rep, 1e6 * r['secondsPerStep'], 1e6 * r['interactionsPerStep'], 1e6 * r['newtonPerStep'],
-                       1e6 * r['colliderPerStep'], r['contacts'], r['cpuPercent']))
+                       1e6 * r['colliderPerStep'], 1e6 * r['balancerPerStep'], r['contacts'], r['cpuPercent']))
                 sys.stdout.flush()
     engineKeys = [key + 'PerStep' for _, key in ENGINES]
     summary = []
@@ -272,11 +335,26 @@ def partThreads(a):
             for k in engineKeys:
                 m[k.replace('PerStep', 'Speedup')] = ref[k] / m[k] if m[k] > 0 else float('nan')
             summary.append(m)
-            print('%-12s threads %d: median %9.1f us/step, speed-up x%.2f (interactions x%.2f, newton x%.2f); fastest round %.1f us/step, x%.2f' %
+            print('%-22s threads %d: median %9.1f us/step, speed-up x%.2f (interactions x%.2f, newton x%.2f); fastest round %.1f us/step, x%.2f' %
                   (scene, n, 1e6 * m['secondsPerStep'], m['speedup'], m['interactionsSpeedup'], m['newtonSpeedup'], 1e6 * m['secondsPerStepBest'],
                    m['speedupBest']))
-    keys = ['scene', 'threads', 'bodies', 'window', 'runs', 'secondsPerStep', 'speedup', 'secondsPerStepBest', 'speedupBest', 'contacts', 'cpuPercent'] + engineKeys + \
-        [k.replace('PerStep', 'Speedup') for k in engineKeys]
+    # Paired by round (the runs of one round are seconds apart, so share more of the machine's
+    # load): each round's 1-thread / N-thread time of a scene, and the balancer's gain, the pile
+    # without the balancer over the pile with it at the same thread count; medians over the rounds.
+    def perRound(scene, n):
+        return {r['rep']: r['secondsPerStep'] for r in rows if r['scene'] == scene and r['threads'] == n}
+
+    plain = pileName(0) if 0 in a.periods else None
+    for m in summary:
+        ref1, mine = perRound(m['scene'], a.nthreads[0]), perRound(m['scene'], m['threads'])
+        m['speedupPaired'] = statistics.median([ref1[k] / mine[k] for k in mine if k in ref1])
+        if plain and m['scene'].startswith('cube pile') and m['scene'] != plain:
+            other = perRound(plain, m['threads'])
+            m['balancerGainPaired'] = statistics.median([other[k] / mine[k] for k in mine if k in other])
+            print('%-22s threads %d: x%.2f per round against 1 thread, x%.2f per round against the pile without the balancer' %
+                  (m['scene'], m['threads'], m['speedupPaired'], m['balancerGainPaired']))
+    keys = ['scene', 'threads', 'bodies', 'window', 'runs', 'secondsPerStep', 'speedup', 'speedupPaired', 'balancerGainPaired', 'secondsPerStepBest',
+            'speedupBest', 'contacts', 'cpuPercent'] + engineKeys + [k.replace('PerStep', 'Speedup') for k in engineKeys]
     stem = write(a.out, 'scaling_threads_%s' % stamp(), summary, keys, runs=rows, threadReps=a.thread_reps)
     plt = pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(9, 3.6))
@@ -285,18 +363,18 @@ def partThreads(a):
     for k, n in enumerate(a.nthreads):
         ms = [next(m for m in summary if m['scene'] == sc and m['threads'] == n) for sc in scenes]
         xs = [i + (k - (len(a.nthreads) - 1) / 2.0) * width for i in range(len(scenes))]
-        ax[0].bar(xs, [m['speedup'] for m in ms], width, label='%d thread%s' % (n, 's' if n > 1 else ''))
+        ax[0].bar(xs, [m['speedupPaired'] for m in ms], width, label='%d thread%s' % (n, 's' if n > 1 else ''))
         for x, m in zip(xs, ms):
-            ax[0].annotate('×%.2f' % m['speedup'], (x, m['speedup']), ha='center', va='bottom', fontsize=8)
+            ax[0].annotate('×%.2f' % m['speedupPaired'], (x, m['speedupPaired']), ha='center', va='bottom', fontsize=8)
     ax[0].axhline(1, color='gray', lw=0.8)
     ax[0].set_xticks(range(len(scenes)))
-    ax[0].set_xticklabels(['%s\nsteps %s' % (sc, next(m['window'] for m in summary if m['scene'] == sc)) for sc in scenes], fontsize=8)
-    ax[0].set_ylabel('speed-up against %d thread' % a.nthreads[0])
+    ax[0].set_xticklabels(['%s\nsteps %s' % (sc.replace(', ', ',\n'), next(m['window'] for m in summary if m['scene'] == sc)) for sc in scenes], fontsize=7)
+    ax[0].set_ylabel('speed-up against %d thread\n(median of the rounds\' ratios)' % a.nthreads[0])
     ax[0].legend(fontsize=8)
     labels = []
     for sc in scenes:
         for n in a.nthreads:
-            labels.append('%s\n-j%d' % (sc.replace(' ', '\n', 1), n))
+            labels.append('%s\n-j%d' % (sc.replace('cube pile', 'pile').replace(', ', '\n').replace('YADE spheres', 'YADE\nspheres'), n))
     bottom = [0.0] * len(labels)
     for _, key in ENGINES:
         vals = [1e6 * next(m for m in summary if m['scene'] == sc and m['threads'] == n)[key + 'PerStep'] for sc in scenes for n in a.nthreads]
@@ -323,6 +401,8 @@ def main():
         partMargins(a) if a.term_margins else partFeatures(a)
     if 'threads' in a.parts:
         partThreads(a)
+    if 'order' in a.parts:
+        partOrder(a)
 
 
 main()
