@@ -2,7 +2,7 @@
 """Rounded cubes (or tetrahedra) falling onto a floor: our spheropolytopes against LAMMPS's BODY
 package (body rounded/polyhedron), the same scene built in both codes and timed in one run.
 
-    build/bin/yade -j1 -n -x benchmarks/peers/cubes.py [--window=2000:3000] [--dt=1e-3] [--stability=1e-3,2e-3]
+    build/bin/yade -j1 -n -x benchmarks/peers/cubes.py [--window=2000:3000] [--dt=1e-3] [--stability=1e-3,2e-3] [--yade-reps=1]
                    [--shape=cube|tetra] [--verlet=D] [--lmp-skin=0.5] [--gamma=20] [--lmp=/usr/bin/lmp] [--out=benchmarks/results]
 
 Scene: 320 bodies (core edge 1, spheroradius 0.25, density 1) on an 8 x 8 x 5 grid of spacing 2.3
@@ -27,6 +27,7 @@ import argparse
 import math
 import os
 import re
+import statistics
 import subprocess
 import sys
 import time
@@ -54,6 +55,8 @@ def args():
     ap.add_argument('--gamma', type=float, default=20.0, help='normal viscous damping per feature contact (c_n, gammaN)')
     ap.add_argument('--lmp', default='/usr/bin/lmp')
     ap.add_argument('--skip-lammps', action='store_true')
+    ap.add_argument('--yade-reps', type=int, default=1, help='time our window this many times (each a fresh run) and report the median: '
+                    'our time moves by about 10 %% from run to run on a shared machine, LAMMPS\'s by about 3 %%')
     ap.add_argument('--out', default=os.path.join('benchmarks', 'results'))
     ap.add_argument('--work', default=os.path.join('out', 'peers'), help='generated LAMMPS files and logs (not committed)')
     a = options(ap)
@@ -61,6 +64,8 @@ def args():
     if a.lmp_skin is None:
         a.lmp_skin = 2 * RADIUS
     a.dts = [a.dt] + [float(s) for s in a.stability.split(',') if s.strip() and float(s) != a.dt]
+    if a.yade_reps < 1:
+        raise ValueError('--yade-reps must be >= 1 (got %d)' % a.yade_reps)
     return a
 
 
@@ -263,8 +268,13 @@ def countOurs(a, conf):
 
 
 def runYade(a, dt):
-    buildYade(a, dt)
-    res = timeWindow(a.w0, a.w1)
+    times = []
+    for rep in range(a.yade_reps):  # the same run again: the last one's state is reported, the median time
+        buildYade(a, dt)
+        res = timeWindow(a.w0, a.w1)
+        times.append(res['secondsPerStep'])
+    res['secondsPerStepRuns'] = times
+    res['secondsPerStep'] = statistics.median(times)
     n, bad = yadeStable()
     zs = [b.state.pos[2] for b in dynamicBodies()]
     ke = sum(0.5 * b.state.mass * b.state.vel.squaredNorm() for b in dynamicBodies())
@@ -314,7 +324,7 @@ def main():
     name = 'peers_%ss_%s_w%d-%d' % (a.shape, stamp(), a.w0, a.w1) + ('_skin%g' % a.lmp_skin if a.lmp_skin != a.verlet else '')
     keys = ['code', 'shape', 'bodies', 'dt', 'window', 'verletDist', 'lammpsSkin', 'gamma', 'steps', 'secondsPerStep', 'contacts', 'secondsPerContactStep',
             'ratioLammpsPerStep', 'ratioLammpsPerContact', 'stable', 'atomsMin', 'firstLossStep', 'badBodies', 'zmin', 'zmax', 'kineticEnd', 'neighborPairs',
-            'pairSeconds', 'cpuPercent', 'deepOverlaps']
+            'pairSeconds', 'cpuPercent', 'deepOverlaps', 'secondsPerStepRuns']
     write(a.out, name, rows, keys)
 
 
