@@ -4,7 +4,8 @@ against two OpenMP threads, in one run.
 
     build/bin/yade -j1 -n -x benchmarks/scaling.py [--bodies=100,300,1000,3000] [--asperities=50,100,200,400]
                    [--feature-steps=60] [--feature-reps=3]
-                   [--threads=1,2] [--thread-reps=1] [--balance-periods=200,0] [--sphere-bodies=1000] [--sphere-window=10000:13000]
+                   [--threads=1,2] [--thread-reps=1] [--balance-periods=200,0] [--thread-bodies=320] [--sphere-bodies=1000]
+                   [--sphere-window=10000:13000]
                    [--parts=bodies,features,threads,order] [--term-margins=0.1,0.3] [--order-steps=2000,3000,6000,10000]
                    [--out=benchmarks/results]
 
@@ -22,7 +23,8 @@ against two OpenMP threads, in one run.
   --sphere-window after settling) in child processes `yade -jN` (this script with --parts=pile or
   --parts=spheres), --thread-reps rounds interleaved (1, 2, 1, 2, ...); the pile once for every
   InteractionBalancer period of --balance-periods (0: without the balancer, the container in
-  YADE's own order), as separate scenes of the same run; the speed-up is the median
+  YADE's own order) and every body count of --thread-bodies, as separate scenes of the same run;
+  the speed-up is the median
   time(1 thread) / median time(N threads) of each scene (and the same from the fastest round of
   each count), with each engine's time per step (O.timingEnabled). The machine's 2 cores are
   shared: read the ratio as a bound.
@@ -67,6 +69,7 @@ def args():
     ap.add_argument('--threads', default='1,2')
     ap.add_argument('--thread-reps', type=int, default=1, help='rounds of the thread counts (interleaved); the median per count is reported')
     ap.add_argument('--balance-periods', default='200,0', help="threads: the pile with each of these InteractionBalancer periods (0: none), as separate scenes")
+    ap.add_argument('--thread-bodies', default='320', help='threads: the pile at each of these body counts (rounded to nx x ny x 5, as --bodies)')
     ap.add_argument('--balance-period', type=int, default=200, help='(internal) the period of a --parts=pile child')
     ap.add_argument('--sphere-bodies', type=int, default=1000, help="YADE spheres of the threads part's peer (contact_cost.py's 'yade-sphere' scene)")
     ap.add_argument('--sphere-window', default='10000:13000', help='steps of the spheres timed (after settling from step 0)')
@@ -85,6 +88,7 @@ def args():
     a.nthreads = intList(a.threads, '--threads')
     a.s0, a.s1 = window(a.sphere_window)
     a.periods = intList(a.balance_periods, '--balance-periods', minimum=0)
+    a.threadBodies = intList(a.thread_bodies, '--thread-bodies', minimum=NZ)
     if a.balance_period < 0:
         raise ValueError('--balance-period must be >= 0 (got %d)' % a.balance_period)
     if a.thread_reps < 1 or a.sphere_bodies < 1:
@@ -121,14 +125,15 @@ def timedEngines(w0, w1):
     return r
 
 
-def pileName(period):
-    return 'cube pile' if period == 200 else 'cube pile, no balancer' if period == 0 else 'cube pile, balancer %d' % period
+def pileName(period, bodies=320):
+    name = 'cube pile' if bodies == 320 else '%d-cube pile' % bodies
+    return name if period == 200 else name + ', no balancer' if period == 0 else name + ', balancer %d' % period
 
 
 def pile(a, nx=8, ny=8, engines=False):
     buildPile('cube', 1e-3, nx=nx, ny=ny, balancePeriod=a.balance_period)
     r = (timedEngines if engines else timeWindow)(a.w0, a.w1)
-    r.update(scene=pileName(a.balance_period), bodies=nx * ny * NZ, nx=nx, ny=ny, window='%d:%d' % (a.w0, a.w1), threads=O.numThreads,
+    r.update(scene=pileName(a.balance_period, nx * ny * NZ), bodies=nx * ny * NZ, nx=nx, ny=ny, window='%d:%d' % (a.w0, a.w1), threads=O.numThreads,
              balancePeriod=a.balance_period)
     r['secondsPerBodyStep'] = r['secondsPerStep'] / r['bodies']
     r['secondsPerContactStep'] = r['secondsPerStep'] / max(r['contacts'], 1)
@@ -307,7 +312,11 @@ def partOrder(a):
 
 
 def partThreads(a):
-    children = [(pileName(p), ['--parts=pile', '--window=%d:%d' % (a.w0, a.w1), '--balance-period=%d' % p]) for p in a.periods]
+    children = []
+    for n in a.threadBodies:
+        nx, ny = grid(n)
+        children += [(pileName(p, nx * ny * NZ), ['--parts=pile', '--window=%d:%d' % (a.w0, a.w1), '--balance-period=%d' % p, '--thread-bodies=%d' % n])
+                     for p in a.periods]
     children.append(('YADE spheres', ['--parts=spheres', '--sphere-bodies=%d' % a.sphere_bodies, '--sphere-window=%d:%d' % (a.s0, a.s1)]))
     rows = []
     for rep in range(a.thread_reps):
@@ -344,12 +353,13 @@ def partThreads(a):
     def perRound(scene, n):
         return {r['rep']: r['secondsPerStep'] for r in rows if r['scene'] == scene and r['threads'] == n}
 
-    plain = pileName(0) if 0 in a.periods else None
+    plain = 0 in a.periods
     for m in summary:
         ref1, mine = perRound(m['scene'], a.nthreads[0]), perRound(m['scene'], m['threads'])
         m['speedupPaired'] = statistics.median([ref1[k] / mine[k] for k in mine if k in ref1])
-        if plain and m['scene'].startswith('cube pile') and m['scene'] != plain:
-            other = perRound(plain, m['threads'])
+        plainHere = m['scene'].split(', ')[0] + ', no balancer' if plain else None
+        if plain and 'cube pile' in m['scene'] and m['scene'] != plainHere:
+            other = perRound(plainHere, m['threads'])
             m['balancerGainPaired'] = statistics.median([other[k] / mine[k] for k in mine if k in other])
             print('%-22s threads %d: x%.2f per round against 1 thread, x%.2f per round against the pile without the balancer' %
                   (m['scene'], m['threads'], m['speedupPaired'], m['balancerGainPaired']))
@@ -391,7 +401,7 @@ def partThreads(a):
 def main():
     a = args()
     if 'pile' in a.parts or 'spheres' in a.parts:  # a child of the threads part
-        r = pile(a, engines=True) if 'pile' in a.parts else spheres(a)
+        r = pile(a, *grid(a.threadBodies[0]), engines=True) if 'pile' in a.parts else spheres(a)
         with open(a.child_json, 'w') as f:
             json.dump(r, f)
         return
