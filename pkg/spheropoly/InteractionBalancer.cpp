@@ -69,7 +69,9 @@ bool InteractionBalancer::isActivated()
 #endif
 }
 
-void InteractionBalancer::action() { balance(); }
+void InteractionBalancer::action() { reorder(*scene); }
+
+void InteractionBalancer::balance() { reorder(*Omega::instance().getScene()); }
 
 void InteractionBalancer::postLoad(InteractionBalancer&)
 {
@@ -81,11 +83,9 @@ void InteractionBalancer::postLoad(InteractionBalancer&)
 	lastBlocks = blocks;
 }
 
-void InteractionBalancer::balance()
+void InteractionBalancer::reorder(Scene& sc)
 {
-	Scene* sc = scene ? scene : Omega::instance().getScene().get();
-	if (!sc) return;
-	InteractionContainer& ic = *sc->interactions;
+	InteractionContainer& ic = *sc.interactions;
 	const std::size_t     n  = ic.size();
 	if (n < 2) return;
 	std::vector<Real> c(n);

@@ -5,8 +5,8 @@
 // guided schedule hands the first thread ceil(n / threads) interactions at once, so the first half
 // of the container goes to one thread on two. YADE appends interactions as the collider finds them
 // and fills an erased one's slot with the last, so the pairs that touched first stay at the front:
-// in a pile that is forming, the first half holds 75-90 % of the contacts, and a second thread
-// gains nothing. Reordering them every few hundred steps, with an estimate of each pair's cost,
+// in a pile that is forming, the first half holds 87-92 % of the contacts, and a second thread
+// gains nothing (doc/benchmarks.md, section 4, "The container's order"). Reordering them every few hundred steps, with an estimate of each pair's cost,
 // gives both threads equal shares. The engine does nothing on one thread (no work, and the order
 // of the sums, so the results, stay those of a run without it).
 #pragma once
@@ -17,17 +17,19 @@ namespace yade {
 
 class InteractionBalancer : public PeriodicEngine {
 public:
-	// The estimated cost of one interaction's pass through the loop, in units of a pair that
-	// replays a list of kept feature pairs with no contact (see the .cpp).
+	// The estimated cost of one interaction's pass through the loop, in units of a SpheroPolyGeom
+	// pair that replays no kept feature pair (see the .cpp).
 	static Real cost(const Interaction& I);
 	bool        isActivated() override;
-	void        action() override;
-	// Reorder now (also on one thread), whatever the period.
+	void        action() override; // reorders the scene it runs in
+	// From Python: reorder the current scene now (also on one thread), whatever the period. (The
+	// engine's own scene pointer is only set while it runs in O.engines.)
 	void balance();
 	void postLoad(InteractionBalancer&);
 
 private:
-	int lastBlocks = 32; // the last valid `blocks`
+	void reorder(Scene& sc);
+	int  lastBlocks = 32; // the last valid `blocks`
 
 public:
 	// clang-format off
@@ -36,7 +38,7 @@ public:
 		"That loop's guided schedule gives the first thread the first 1/N of the container at once; YADE keeps the interactions in the order the collider found them, so the pairs in contact gather at the front and a second thread is left the cheap ones. "
 		"The engine sorts the interactions by an estimated cost (a :yref:`SpheroPolyGeom`: 1 + its kept feature pairs / 2 + 2 per contact; another geometry: 1; none yet: 0.1), deals them, most costly first, into :yref:`blocks<InteractionBalancer.blocks>` equal slices of the container of at least 4 interactions (each to the slice of least cost so far; ties to the slices in bit-reversed order, so that a few costly pairs spread over the whole container), and keeps the former order within each slice. "
 		"It is inactive on one thread (nothing to balance; the order of the force sums, so the results, stay those of a run without it). "
-		":func:`yade.spheropoly.engines` appends one; ``balance()`` reorders at once. See doc/benchmarks.md, section 'Threads'.",
+		":func:`yade.spheropoly.engines` puts one between InteractionLoop and NewtonIntegrator; ``balance()`` reorders the current scene at once. See doc/benchmarks.md, section 'Threads'.",
 		((int,blocks,32,Attr::triggerPostLoad,"Number of equal slices of the container that get equal estimated costs (>= 1; 32 balances up to about 8 threads)."))
 		((long,reorders,0,(Attr::readonly | Attr::noSave),"How many times the container was reordered."))
 		((Real,firstHalfBefore,0,(Attr::readonly | Attr::noSave),"Share of the estimated cost in the first half of the container, before the last reorder (0.5: even)."))

@@ -204,10 +204,13 @@ class TestThreads(unittest.TestCase):
         self.assertLess(worst, 1e-8)
 
 
-def pairsScene(balancePeriod):
+def pairsScene(balancePeriod, fresh=True):
     """Twelve cube pairs that touch, found by the collider first, then twelve pairs within its reach
-    that do not touch: YADE's container holds the touching pairs in its first half."""
-    reset(1e-4)
+    that do not touch: YADE's container holds the touching pairs in its first half. fresh=False
+    builds them in the current scene without resetting it first."""
+    if fresh:
+        reset(1e-4)
+    O.dt = 1e-4
     O.materials.append(FrictMat(density=1.0, frictionAngle=0.3))
     O.engines = spheropoly.engines(gravity=(0, 0, 0), kn=1e4, verletDist=0.1, balancePeriod=balancePeriod)
 
@@ -266,6 +269,21 @@ class TestBalancer(unittest.TestCase):
             O.bodies.erase(b)
         self.assertEqual(sorted((i.id1, i.id2) for i in inOrder()), sorted(p for p in pairs if p[1] not in gone))
         O.step()  # and the loop runs on it
+
+    def test_balance_reorders_the_current_scene(self):
+        # An engine keeps the scene it was made in until it runs in O.engines; balance() from
+        # Python must reorder the scene that is current, not that one.
+        reset()
+        bal = InteractionBalancer()  # made in scene 0, left empty
+        try:
+            O.switchToScene(O.addScene())
+            pairsScene(0, fresh=False)
+            self.assertEqual(frontShare(), 1.0)
+            bal.balance()
+            self.assertLessEqual(abs(frontShare() - 0.5), 1 / 12.0 + 1e-12)
+        finally:
+            O.switchToScene(0)
+            O.resetAllScenes()
 
     def test_same_trajectories(self):
         # Every body has one interaction: its force is one term whatever the order or the thread,
