@@ -2,12 +2,15 @@
 """The cube scene of cubes.py for profilers: save its state at a step, or load it and run.
 
     build/bin/yade -j1 -n -x benchmarks/peers/cubes_profile.py --save=out/cubes2000.yade.gz [--step=2000]
-    build/bin/yade -j1 -n -x benchmarks/peers/cubes_profile.py --load=out/cubes2000.yade.gz [--steps=100]
+    build/bin/yade -j1 -n -x benchmarks/peers/cubes_profile.py --load=out/cubes2000.yade.gz [--steps=100] [--engines]
     build/bin/yade -j1 -n -x benchmarks/peers/cubes_profile.py --load=out/cubes2000.yade.gz --steps=1000 --dump=out/cubes2000.poses
     valgrind --tool=callgrind --trace-children=yes build/bin/yade -j1 -n -x benchmarks/peers/cubes_profile.py --load=... --steps=100
 
 --load prints wall and CPU time per step and a fingerprint of the final state (sum of force norms,
 sum of heights) that two builds must share to the last digit when the physics is unchanged.
+
+--engines also prints each engine's time per step (O.timingEnabled over the timed steps; run with
+-j2 to see the threads' share).
 
 --dump=PATH then loads the state again and runs the same steps (the same trajectory: -j1 is
 deterministic), writing the pose of every body pair whose narrow phase runs at each step (an
@@ -35,6 +38,7 @@ def main():
     ap.add_argument('--step', type=int, default=2000)
     ap.add_argument('--steps', type=int, default=100)
     ap.add_argument('--dump', help='after timing, run the same steps again and write the narrow-phase poses here')
+    ap.add_argument('--engines', action='store_true', help="print each engine's time per step (O.timingEnabled)")
     a = ap.parse_args([x for x in sys.argv[1:] if x.startswith('--')])
     if bool(a.save) == bool(a.load):
         raise ValueError('give exactly one of --save=PATH and --load=PATH')
@@ -57,8 +61,9 @@ def main():
         return
     O.load(a.load)
     O.run(1, True)
-    O.timingEnabled = bool(a.dump)
+    O.timingEnabled = bool(a.dump or a.engines)
     loop = next(e for e in O.engines if type(e).__name__ == 'InteractionLoop')
+    exec0 = [e.execTime for e in O.engines]
     e0 = loop.execTime
     t0, c0 = time.perf_counter(), time.process_time()
     O.run(a.steps, True)
@@ -67,6 +72,9 @@ def main():
     heights = sum(b.state.pos[2] for b in O.bodies if b.dynamic)
     print('wall %.4f ms/step, cpu %.4f ms/step, real %d, sum|F| %.15g, sum z %.15g' %
           (1e3 * wall, 1e3 * cpu, sum(1 for i in O.interactions if i.isReal), forces, heights))
+    if a.engines:
+        print('threads %d, engines (us/step): %s' % (O.numThreads, ', '.join('%s %.1f' % (type(e).__name__, (e.execTime - t) * 1e-3 / a.steps)
+                                                                                for e, t in zip(O.engines, exec0))))
     if a.dump:
         timed = dict(state=a.load, steps=a.steps, secondsPerStep=wall, cpuSecondsPerStep=cpu, loopSecondsPerStep=(loop.execTime - e0) * 1e-9 / a.steps,
                      threads=O.numThreads)
