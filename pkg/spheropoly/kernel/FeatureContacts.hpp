@@ -967,7 +967,9 @@ private:
 				fn(FeatureId::pack(FeatureType::Vertex, v));
 		}
 	}
-	static int dimension(std::uint32_t id) { return FeatureId::type(id) == FeatureType::Vertex ? 0 : FeatureId::type(id) == FeatureType::Edge ? 1 : 2; }
+	// A feature's dimension is its type's number (vertex 0, edge 1, face 2).
+	static_assert(int(FeatureType::Vertex) == 0 && int(FeatureType::Edge) == 1 && int(FeatureType::Face) == 2, "dimension() reads the type's number");
+	static int dimension(std::uint32_t id) { return int(FeatureId::type(id)); }
 	// Visit the terms (indices into out, from `start`) of the pairs of boundary features of term t:
 	// every (x, y) with x in the closure of t's A feature, y in that of its B feature, other than t.
 	template <class Fn> void boundaryTerms(const std::vector<FeatureContact<Real>>& out, std::size_t t, Fn fn) const
@@ -1086,7 +1088,7 @@ private:
 		std::size_t keep = start;
 		for (std::size_t t = 0; t < n; ++t)
 			if (x[t] > 0 && w[t] != 0) {
-				out[keep]        = out[start + t];
+				if (keep != start + t) out[keep] = out[start + t]; // (a contact is 120 bytes: not onto itself)
 				out[keep].weight = w[t];
 				++keep;
 			}
