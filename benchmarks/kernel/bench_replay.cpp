@@ -1,7 +1,7 @@
 // The narrow phase alone on a real trajectory: the poses of every body pair whose narrow phase ran
 // at each step of a YADE run (written by benchmarks/peers/cubes_profile.py --dump, format in
 // benchmarks/peers/poses.py) replayed through FeatureContactFinder exactly as the YADE Ig2 calls it
-// (Ig2_SpheroPoly_Base::collide: the frame of the body with more vertices, one cache per pair, one
+// (Ig2_SpheroPoly_Base::collide: the frame poseInFirst picks, one cache per pair, one
 // workspace, the Ig2's default margins), with each caching stage on and off, in the same run.
 //
 //   bench_replay POSES [--reps=3] [--out=DIR]
@@ -176,10 +176,10 @@ Result run(const Trajectory& t, const Mode& m, bool timed)
 			const Pose& p = t.steps[s][k];
 			const Poly& A = t.shapes[p.shapeA];
 			const Poly& B = t.shapes[p.shapeB];
-			// As Ig2_SpheroPoly_Base::collide: bounding spheres, then the frame of the body with more vertices.
+			// As Ig2_SpheroPoly_Base::collide: bounding spheres, then the frame poseInFirst picks.
 			const double reach = A.radius + B.radius;
 			if ((p.pos2 - p.pos1).norm() > A.boundingRadius + B.boundingRadius + reach) continue;
-			const bool  swap = B.vertices.size() > A.vertices.size();
+			const bool  swap = !spheropoly::poseInFirst(A, B);
 			const Poly& P    = swap ? B : A;
 			const Poly& Q    = swap ? A : B;
 			const Mat&  RP   = swap ? p.rot2 : p.rot1;

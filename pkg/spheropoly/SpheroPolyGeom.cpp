@@ -118,9 +118,9 @@ bool Ig2_SpheroPoly_Base::collide(
 		g.clear();
 		return force;
 	}
-	// The contacts, in the frame of the body with more vertices (P; the other one, Q, is
-	// transformed).
-	const bool     swap = B.vertices.size() > A.vertices.size();
+	// The contacts, in the frame of P, the much larger body or else the one with more vertices
+	// (spheropoly::poseInFirst; the other one, Q, is transformed).
+	const bool     swap = !spheropoly::poseInFirst(A, B);
 	const auto&    P    = swap ? B : A;
 	const auto&    Q    = swap ? A : B;
 	const Matrix3r RQ   = (swap ? ori1 : ori2).toRotationMatrix();

@@ -98,7 +98,8 @@ public:
 
 protected:
 	// Run the narrow phase of A (pose 1) against B (pose 2) and store world-frame contacts in g.
-	// Computes in the frame of the body with more vertices, so the smaller one is transformed.
+	// Computes in the frame of the much larger body, or else of the one with more vertices
+	// (spheropoly::poseInFirst); the other one is transformed.
 	bool collide(
 	        const SpheroPoly::Core& A,
 	        const SpheroPoly::Core& B,

@@ -528,6 +528,48 @@ TEST(Contacts, ReplaysSkipPairsFoundOutOfTouch)
 	std::printf("replayed pairs evaluated: %ld (the former rule: %ld), %zu kept\n", cache.termEvaluations, before, cache.terms.size());
 }
 
+// poseInFirst: a cube tilting on a plate 50 wide keeps its terms when posed in the plate's frame
+// (its rotation counts with the cube's bounding radius, 0.87), and loses them at every other step
+// the other way round (the plate's, 35: 1e-3 rad per step moves its rim by 0.035, against a margin
+// of 0.05). Both give a fresh search's contacts, bit for bit.
+TEST(Contacts, SmallBodyOnLargePlateKeepsItsTerms)
+{
+	const Poly A = plate(50, 0.25), B = box(1, 1, 1, 0.25), T = tetra(1, 0.25);
+	ASSERT_TRUE(poseInFirst(A, B));
+	ASSERT_FALSE(poseInFirst(B, A));
+	ASSERT_TRUE(poseInFirst(B, T)); // alike in size: the one with more vertices
+	ASSERT_FALSE(poseInFirst(T, B));
+	ASSERT_TRUE(poseInFirst(B, B));
+	long refreshes[2] = { 0, 0 }, touched = 0;
+	for (int frame = 0; frame < 2; ++frame) {
+		CandidateCache<double> cache, workspace;
+		cache.keepCandidates = false;
+		cache.keepTerms      = true;
+		cache.termMargin     = 0.05; // 0.1 (R_A + R_B)
+		for (int step = 0; step <= 20; ++step) {
+			const double theta = 0.03 + 1e-3 * step; // a slow tilt about y, one edge on the plate
+			const Mat3   R     = rot(theta, V3(0, 1, 0));
+			const V3     t(3, -2, 0.5 * (std::cos(theta) + std::sin(theta)) + 0.45); // the low edge 0.05 into the plate's reach
+			const Mat3   rotB = frame == 0 ? R : Mat3(R.transpose());
+			const V3     posB = frame == 0 ? t : V3(-(R.transpose() * t));
+			const Poly&  first  = frame == 0 ? A : B;
+			const Poly&  second = frame == 0 ? B : A;
+			std::vector<FeatureContact<double>> kept, full;
+			FeatureContactFinder<double>(first, second, rotB, posB, ContactSet::Unique, &cache, &workspace).find(kept);
+			FeatureContactFinder<double>(first, second, rotB, posB, ContactSet::Unique).find(full);
+			ASSERT_EQ(kept.size(), full.size()) << "frame " << frame << " step " << step;
+			for (std::size_t i = 0; i < full.size(); ++i)
+				ASSERT_TRUE(kept[i].key == full[i].key && kept[i].depth == full[i].depth && kept[i].weight == full[i].weight) << "frame " << frame << " step " << step;
+			touched += long(full.size());
+		}
+		refreshes[frame] = cache.termRefresh;
+	}
+	ASSERT_GT(touched, 40); // two contacts (the edge's ends) at every step, in both frames
+	EXPECT_LE(refreshes[0], 2) << "posed in the plate's frame";
+	EXPECT_GE(refreshes[1], 8) << "posed in the cube's frame";
+	std::printf("searches in 21 steps: %ld in the plate's frame, %ld in the cube's\n", refreshes[0], refreshes[1]);
+}
+
 // What a pair's cache keeps (candidates, kept terms, the exclusion lattice) belongs to the two
 // polytopes it was made for, named by their serial (unique per build), not by their address: a
 // shape rebuilt in the same storage (here the same std::optional, as a YADE shape's core can be

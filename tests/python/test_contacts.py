@@ -277,6 +277,25 @@ class TestKeptTerms(unittest.TestCase):
         self.assertGreater(reuses, 5 * refreshes, counts)
         assertSamePoses(self, full, kept)
 
+    def test_small_body_on_large_plate_keeps_its_terms(self):
+        """A cube spinning flat (0.5 rad/s, no friction) on a floor plate 40 wide: the Ig2 poses the
+        pair in the plate's frame (kernel poseInFirst), so the spin counts with the cube's bounding
+        radius and one kept list lasts ~100 steps. In the cube's frame the plate's rim (radius 28)
+        moves 0.014 per step against the margin of 0.05: a search every ~4 steps."""
+        reset()
+        O.materials.append(FrictMat(density=1.0, frictionAngle=0))
+        O.bodies.append(spheropoly.polygon([(-20, -20, 0), (20, -20, 0), (20, 20, 0), (-20, 20, 0)], radius=0.25, center=(5, -3, -0.25), fixed=True))
+        cube = spheropoly.cube(edge=1, radius=0.25, center=(5, -3, 0.7497))
+        O.bodies.append(cube)
+        cube.state.angVel = Vector3(0, 0, 0.5)
+        O.engines = spheropoly.engines(gravity=(0, 0, -1), kn=1000)
+        O.dt = 1e-3
+        O.run(600, True)
+        i = O.interactions[0, 1]
+        self.assertTrue(i.isReal)
+        self.assertEqual(i.geom.nContacts, 4)  # resting on its face throughout
+        self.assertGreater(i.geom.termReuses, 20 * i.geom.termRefreshes, (i.geom.termReuses, i.geom.termRefreshes))
+
 
 class TestLawShortcuts(unittest.TestCase):
     """Law2.fastPaths: a pair whose contacts all continue on last step's feature pairs takes a

@@ -126,6 +126,13 @@ struct ContactTolerances {
 	// times B's bounding radius, more than the rounding of its rotation part (about 3e-8): a kept
 	// selection is dropped a little early rather than a little late.
 	static constexpr double movedSlack = 1e-7;
+	// The finder poses B in A's frame, and what a pair keeps (candidates, kept terms) holds while
+	// B has moved, relative to A, by less than a margin, with B's rotation counted times B's
+	// bounding radius. poseInFirst() takes as A a body whose bounding radius is more than this
+	// times the other's (a floor, a container): a small body tilting on a large plate then counts
+	// its own radius, not the plate's. Otherwise A is the body with more vertices (fewer vertices
+	// transformed per call).
+	static constexpr double frameRadiusRatio = 2.0;
 	// Bodies with more faces than this do not offer their face normals as separating axes.
 	static constexpr int axisFaces = 32;
 	// Unique set: the excess X = D - (its boundary pairs' excesses) of a term is lowered by
@@ -237,6 +244,16 @@ template <class Real> struct CandidateCache {
 	Eigen::Matrix<Real, 3, 1>              axis     = Eigen::Matrix<Real, 3, 1>::Zero();
 	bool                                   touching = false; // the last call found contacts: the axis search is skipped
 };
+
+// Which body of a pair the finder takes as A, the frame the other is posed in: true for `first`,
+// false for `second` (see ContactTolerances::frameRadiusRatio).
+template <class Real> bool poseInFirst(const Polytope<Real>& first, const Polytope<Real>& second)
+{
+	const Real ratio = Real(ContactTolerances::frameRadiusRatio);
+	if (first.boundingRadius > ratio * second.boundingRadius) return true;
+	if (second.boundingRadius > ratio * first.boundingRadius) return false;
+	return second.vertices.size() <= first.vertices.size();
+}
 
 template <class Real> class FeatureContactFinder {
 public:
