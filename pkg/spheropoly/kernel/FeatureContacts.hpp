@@ -1079,19 +1079,24 @@ private:
 			// X = D f(S / D): f(r) = 1 - r up to 1 - eta, 0 from 1 on (a boundary pair as deep as t
 			// takes all of it), between them the cubic eta (1 - u)^2 (1 + u), u = (r - 1 + eta) / eta,
 			// which joins both with matching slopes (C1) and never exceeds 1 - r.
-			const Real D = sqr(out[start + t].depth), r = s / D;
-			Real       f = 1 - r, df = -1;
-			if (r >= 1) {
-				f  = 0;
-				df = 0;
-			} else if (r > 1 - eta) {
-				const Real u = (r - 1 + eta) / eta;
-				f            = eta * sqr(1 - u) * (1 + u);
-				df           = (3 * u + 1) * (u - 1);
+			// Compared as S against D, so that only the band divides (the division was the longest
+			// step of this loop, whose terms wait for their boundary terms' excesses).
+			const Real D = sqr(out[start + t].depth);
+			if (s >= D) { // r >= 1
+				x[t]  = 0;
+				dD[t] = 0;
+				dS[t] = 0;
+			} else if (s > (1 - eta) * D) { // the band
+				const Real r = s / D, u = (r - 1 + eta) / eta;
+				const Real f = eta * sqr(1 - u) * (1 + u), df = (3 * u + 1) * (u - 1);
+				x[t]         = D * f;
+				dD[t]        = f - r * df;
+				dS[t]        = df;
+			} else { // on the line f = 1 - r: exactly 1 and -1 (integer weights stay exact)
+				x[t]  = D - s;
+				dD[t] = 1;
+				dS[t] = -1;
 			}
-			x[t]  = D * f;
-			dD[t] = r > 1 - eta && r < 1 ? f - r * df : (r < 1 ? Real(1) : Real(0)); // exactly 1 on the line (integer weights stay exact)
-			dS[t] = df;
 		}
 		for (std::size_t j = n; j-- > 0;) {
 			const std::size_t t = order[j];
