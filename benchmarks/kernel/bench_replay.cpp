@@ -7,6 +7,8 @@
 //   bench_replay POSES [--reps=3] [--out=DIR]
 //   bench_replay POSES --only=kept [--reps=N]   one mode, no check, no files (for a profiler)
 //   --term-margin=F   the kept terms' margin, F (R1 + R2) (default the Ig2's, ContactTolerances::termMargin)
+//   --frame=vertices  pose each pair in the frame of the body with more vertices, the Ig2's rule
+//                     before poseInFirst (default: poseInFirst, the Ig2's)
 //
 // Modes (each a peer of the others, interleaved rep by rep):
 //   fresh     the reference: no kept terms, every call searches the candidate features and all
@@ -23,7 +25,10 @@
 // separately timed pass (a clock read per call), the calls that searched and those that replayed
 // their kept terms, with their mean times; kept terms per replay. With the timed YADE run's
 // InteractionLoop time (POSES.json) the narrow phase's (kept) share of the loop is printed (that run
-// may have been on a differently loaded machine: read it as an estimate). Writes
+// may have been on a differently loaded machine: read it as an estimate). The timed pass also
+// splits the calls of the kept mode into eight classes: pairs of two bodies of one shape (cube and
+// cube) or of two shapes (floor and cube), touching or apart (contacts found or not), searched or
+// replayed; each with its calls per step, mean time and kept terms (classes_<date>.csv). Writes
 // replay_<date>.csv and .json into --out (default benchmarks/kernel/results).
 #include <spheropoly/kernel/FeatureContacts.hpp>
 
@@ -146,7 +151,13 @@ struct Result {
 	std::uint64_t checksum = 0;        // of every call's contacts
 	long          calls = 0, searches = 0, replays = 0, keptTerms = 0, evaluated = 0, contacts = 0;
 	double        searchSeconds = 0, replaySeconds = 0; // timed pass only
+	// Timed pass: per class (classOf), seconds, calls and kept terms after the call.
+	double classSeconds[8] = {};
+	long   classCalls[8] = {}, classTerms[8] = {};
 };
+
+// A call's class: 4 for two shapes (else one shape), + 2 touching (contacts found), + 1 searched.
+int classOf(const Pose& p, bool touching, bool searched) { return (p.shapeA != p.shapeB ? 4 : 0) + (touching ? 2 : 0) + (searched ? 1 : 0); }
 
 std::uint64_t mix(std::uint64_t h, std::uint64_t x)
 {
@@ -162,6 +173,7 @@ std::uint64_t bits(double x)
 
 // One pass over the trajectory in mode m; `timed`: a clock read around every call.
 double termMargin = ContactTolerances::termMargin; // --term-margin, a fraction of R1 + R2
+bool   frameByVertices = false;                     // --frame=vertices
 
 Result run(const Trajectory& t, const Mode& m, bool timed)
 {
@@ -179,7 +191,7 @@ Result run(const Trajectory& t, const Mode& m, bool timed)
 			// As Ig2_SpheroPoly_Base::collide: bounding spheres, then the frame poseInFirst picks.
 			const double reach = A.radius + B.radius;
 			if ((p.pos2 - p.pos1).norm() > A.boundingRadius + B.boundingRadius + reach) continue;
-			const bool  swap = !spheropoly::poseInFirst(A, B);
+			const bool  swap = frameByVertices ? B.vertices.size() > A.vertices.size() : !spheropoly::poseInFirst(A, B);
 			const Poly& P    = swap ? B : A;
 			const Poly& Q    = swap ? A : B;
 			const Mat&  RP   = swap ? p.rot2 : p.rot1;
@@ -202,6 +214,10 @@ Result run(const Trajectory& t, const Mode& m, bool timed)
 			if (timed) {
 				const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
 				(searched ? r.searchSeconds : r.replaySeconds) += dt;
+				const int c = classOf(p, !out.empty(), searched);
+				r.classSeconds[c] += dt;
+				r.classCalls[c] += 1;
+				r.classTerms[c] += long(cc.terms.size());
 			}
 			++r.calls;
 			++(searched ? r.searches : r.replays);
@@ -253,8 +269,10 @@ int main(int argc, char** argv)
 				std::fprintf(stderr, "bench_replay: --term-margin must be a number > 0 (got %s)\n", a.c_str() + 14);
 				return 2;
 			}
-		} else if (a.rfind("--", 0) == 0) {
-			std::fprintf(stderr, "bench_replay: unknown option %s (known: --reps=N, --out=DIR, --only=MODE, --term-margin=F)\n", a.c_str());
+		} else if (a == "--frame=vertices" || a == "--frame=poseInFirst")
+			frameByVertices = a == "--frame=vertices";
+		else if (a.rfind("--", 0) == 0) {
+			std::fprintf(stderr, "bench_replay: unknown option %s (known: --reps=N, --out=DIR, --only=MODE, --term-margin=F, --frame=vertices|poseInFirst)\n", a.c_str());
 			return 2;
 		} else
 			path = a;
@@ -332,6 +350,22 @@ int main(int argc, char** argv)
 		json << line;
 	}
 	json << "]}\n";
+	std::ofstream classes(outDir + "/classes_" + spheropoly_bench::today() + ".csv");
+	classes << "mode,shapes,touching,searched,callsPerStep,nsPerCall,usPerStep,keptTerms\n";
+	for (int m = 0; m < nModes; ++m)
+		for (int c = 0; c < 8; ++c) {
+			const Result& tp = timedPass[m];
+			if (!tp.classCalls[c]) continue;
+			const double perStep = double(tp.classCalls[c]) / steps, ns = 1e9 * tp.classSeconds[c] / double(tp.classCalls[c]);
+			const double terms = double(tp.classTerms[c]) / double(tp.classCalls[c]);
+			const char*  shapes = c & 4 ? "two" : "one";
+			char         line[256];
+			std::snprintf(line, sizeof line, "%s,%s,%d,%d,%.2f,%.1f,%.2f,%.2f\n", modes[m].name, shapes, (c >> 1) & 1, c & 1, perStep, ns, perStep * ns / 1e3, terms);
+			classes << line;
+			if (m == 1)
+				std::printf("  kept, %s shape%s, %s, %s: %6.1f calls/step, %5.0f ns each (%5.1f us/step), %4.1f kept terms\n", shapes, c & 4 ? "s" : " ", c & 2 ? "touching" : "apart   ",
+				            c & 1 ? "searched" : "replayed", perStep, ns, perStep * ns / 1e3, terms);
+		}
 	if (loop > 0)
 		std::printf("narrow phase (kept) %.1f us/step against %.1f us/step of YADE's InteractionLoop in the timed run (%.0f %%; the rest: the Ig2 and Law2 around it and YADE's loop)\n",
 		            1e6 * kept / steps, 1e6 * loop, 100 * kept / steps / loop);
