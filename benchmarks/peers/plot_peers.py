@@ -34,8 +34,9 @@ def main():
     ax.set_xticks(list(x))
     ax.set_xticklabels(labels, fontsize=7)
     ax.set_ylabel("LAMMPS time / our time")
-    ax.set_title("320 rounded bodies (cubes, tetrahedra): LAMMPS body/rounded/polyhedron against ours (1 core each)", fontsize=9)
-    ax.legend(fontsize=7)
+    ax.set_title("320 rounded bodies (cubes, tetrahedra):\nLAMMPS body/rounded/polyhedron against ours (1 core each)", fontsize=9)
+    ax.set_ylim(0, 1.3 * max(perStep + perContact + [35]))  # room for the legend above the bars
+    ax.legend(fontsize=7, loc="upper right", ncol=2)
     fig.tight_layout()
     fig.savefig(sys.argv[1], dpi=110)
     print("wrote", sys.argv[1])
