@@ -143,24 +143,27 @@ bool Ig2_SpheroPoly_Base::collide(
 	finder.blend(handoverBlend).find(g.scratch);
 	const Real potential = finder.potential(); // of the contacts, / (kn / 2)
 
-	g.clear();
-	g.potential = potential;
-	g.deepContacts      = 0;
+	// Sized once and written in place (each push_back was a call of its own, five per contact).
+	const std::size_t nc = g.scratch.size();
+	g.points.resize(nc);
+	g.normals.resize(nc);
+	g.depths.resize(nc);
+	g.keys.resize(nc);
+	g.weights.resize(nc);
+	g.potential    = potential;
+	g.deepContacts = 0;
 	// Deep: the depth reached the smaller spheroradius (a zero-thickness Facet does not count).
 	const Real deepFrom = A.radius > 0 && B.radius > 0 ? math::min(A.radius, B.radius) : math::max(A.radius, B.radius);
-	for (const auto& c : g.scratch) {
-		Vector3r x1 = xP + RP * c.pointA, x2 = xP + RP * c.pointB, n = RP * c.normal;
-		Vector2i key(int(c.key.a), int(c.key.b));
-		if (swap) {
-			std::swap(x1, x2);
-			n   = -n;
-			key = Vector2i(key[1], key[0]);
-		}
-		g.points.push_back(radicalPoint(x1, n, c.distance, A.radius, B.radius));
-		g.normals.push_back(n);
-		g.depths.push_back(c.depth);
-		g.keys.push_back(key);
-		g.weights.push_back(c.weight);
+	for (std::size_t i = 0; i < nc; ++i) {
+		const auto& c = g.scratch[i];
+		// Body 1's closest point and the normal from body 1 to body 2, in the world.
+		const Vector3r x1 = xP + RP * (swap ? c.pointB : c.pointA);
+		const Vector3r n  = swap ? Vector3r(-(RP * c.normal)) : Vector3r(RP * c.normal);
+		g.points[i]       = radicalPoint(x1, n, c.distance, A.radius, B.radius);
+		g.normals[i]      = n;
+		g.depths[i]       = c.depth;
+		g.keys[i]         = swap ? Vector2i(int(c.key.b), int(c.key.a)) : Vector2i(int(c.key.a), int(c.key.b));
+		g.weights[i]      = c.weight;
 		if (c.depth >= deepFrom || c.coreContact) ++g.deepContacts;
 	}
 	if (countDeep) reportDeep(g);
