@@ -62,21 +62,19 @@ def main():
     O.load(a.load)
     O.run(1, True)
     O.timingEnabled = bool(a.dump or a.engines)
-    loop = next(e for e in O.engines if type(e).__name__ == 'InteractionLoop')
     exec0 = [e.execTime for e in O.engines]
-    e0 = loop.execTime
     t0, c0 = time.perf_counter(), time.process_time()
     O.run(a.steps, True)
     wall, cpu = (time.perf_counter() - t0) / a.steps, (time.process_time() - c0) / a.steps
     forces = sum((O.forces.f(b.id).norm() for b in O.bodies), 0.0)
     heights = sum(b.state.pos[2] for b in O.bodies if b.dynamic)
+    nsPerStep = [(type(e).__name__, (e.execTime - t) / a.steps) for e, t in zip(O.engines, exec0)]  # each engine's (O.timingEnabled)
     print('wall %.4f ms/step, cpu %.4f ms/step, real %d, sum|F| %.15g, sum z %.15g' %
           (1e3 * wall, 1e3 * cpu, sum(1 for i in O.interactions if i.isReal), forces, heights))
     if a.engines:
-        print('threads %d, engines (us/step): %s' % (O.numThreads, ', '.join('%s %.1f' % (type(e).__name__, (e.execTime - t) * 1e-3 / a.steps)
-                                                                                for e, t in zip(O.engines, exec0))))
+        print('threads %d, engines (us/step): %s' % (O.numThreads, ', '.join('%s %.1f' % (name, 1e-3 * ns) for name, ns in nsPerStep)))
     if a.dump:
-        timed = dict(state=a.load, steps=a.steps, secondsPerStep=wall, cpuSecondsPerStep=cpu, loopSecondsPerStep=(loop.execTime - e0) * 1e-9 / a.steps,
+        timed = dict(state=a.load, steps=a.steps, secondsPerStep=wall, cpuSecondsPerStep=cpu, loopSecondsPerStep=1e-9 * dict(nsPerStep)['InteractionLoop'],
                      threads=O.numThreads)
         O.load(a.load)
         O.run(1, True)
