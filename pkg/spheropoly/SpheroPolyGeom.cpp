@@ -135,16 +135,17 @@ bool Ig2_SpheroPoly_Base::collide(
 	g.cache.keepCandidates = cached; // not cached: the cache only lends its buffers (no allocation per step)
 	g.cache.keepTerms      = cullFeatures && termMargin > 0;
 	g.cache.termMargin     = termMargin * reach; // (kept terms stay valid for the slack they were kept with)
-	g.scratch.clear();
-	// The call's buffers in one workspace per thread (hot in the cache from pair to pair); the
-	// geometry keeps only what the pair carries from step to step.
-	thread_local spheropoly::CandidateCache<Real> workspace;
-	spheropoly::FeatureContactFinder<Real>        finder(P, Q, RP.transpose() * RQ, RP.transpose() * (xQ - xP), set(), &g.cache, &workspace);
-	finder.blend(handoverBlend).find(g.scratch);
+	// The call's buffers in one workspace per thread (hot in the cache from pair to pair), the
+	// kernel's contacts too; the geometry keeps only what the pair carries from step to step.
+	thread_local spheropoly::CandidateCache<Real>                workspace;
+	thread_local std::vector<spheropoly::FeatureContact<Real>> found;
+	found.clear();
+	spheropoly::FeatureContactFinder<Real> finder(P, Q, RP.transpose() * RQ, RP.transpose() * (xQ - xP), set(), &g.cache, &workspace);
+	finder.blend(handoverBlend).find(found);
 	const Real potential = finder.potential(); // of the contacts, / (kn / 2)
 
 	// Sized once and written in place (each push_back was a call of its own, five per contact).
-	const std::size_t nc = g.scratch.size();
+	const std::size_t nc = found.size();
 	g.points.resize(nc);
 	g.normals.resize(nc);
 	g.depths.resize(nc);
@@ -155,7 +156,7 @@ bool Ig2_SpheroPoly_Base::collide(
 	// Deep: the depth reached the smaller spheroradius (a zero-thickness Facet does not count).
 	const Real deepFrom = A.radius > 0 && B.radius > 0 ? math::min(A.radius, B.radius) : math::max(A.radius, B.radius);
 	for (std::size_t i = 0; i < nc; ++i) {
-		const auto& c = g.scratch[i];
+		const auto& c = found[i];
 		// Body 1's closest point and the normal from body 1 to body 2, in the world.
 		const Vector3r x1 = xP + RP * (swap ? c.pointB : c.pointA);
 		const Vector3r n  = swap ? Vector3r(-(RP * c.normal)) : Vector3r(RP * c.normal);

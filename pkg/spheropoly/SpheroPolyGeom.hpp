@@ -36,7 +36,6 @@ public:
 	// Proxies of non-SpheroPoly shapes (Sphere, Facet), built once per interaction.
 	std::shared_ptr<const SpheroPoly::Core> proxy;
 	Real                                    proxyRadius = -1;
-	std::vector<spheropoly::FeatureContact<Real>> scratch; // reused buffer of the narrow phase
 	spheropoly::CandidateCache<Real>              cache;   // candidate features, reused while the pair moves less than its margin
 	long                                          cacheRefreshes() const { return cache.refresh; }
 	long                                          cacheReuses() const { return cache.reuse; }

@@ -165,36 +165,6 @@ template <class Real> struct FeatureBox {
 // to the next (no allocation once grown), the candidates are selected anew at every call with no
 // margin, and the counters are not touched.
 template <class Real> struct CandidateCache {
-	std::vector<int>          aVertices, aEdges, aFaces, bVertices, bEdges, bFaces;
-	Eigen::Matrix<Real, 3, 3> rotB = Eigen::Matrix<Real, 3, 3>::Identity();
-	Eigen::Matrix<Real, 3, 1> posB = Eigen::Matrix<Real, 3, 1>::Zero();
-	Real                      margin         = 0;
-	bool                      valid          = false;
-	bool                      keepCandidates = true;
-	std::uint64_t             owners[2]      = { 0, 0 }; // serials of the polytopes the candidates are of
-	long                      refresh        = 0; // how many times the candidates were selected
-	long                      reuse          = 0; // how many times they were reused
-	long                      rejected       = 0; // calls ended by the support-gap test (no contact possible; counted in either mode)
-	// Workspace: B's vertices in A's frame, projections on the slab axis, and the last best
-	// separating axis (A's frame; zero: none yet), tried first at the next call.
-	std::vector<Eigen::Matrix<Real, 3, 1>> vB, faceCentresB, faceNormalsB; // faces: of B's candidate faces
-	std::vector<Real>                      projA, projB;
-	std::vector<FeatureBox<Real>>          edgeBoxesA, edgeBoxesB, faceBoxesA, faceBoxesB; // of the candidate edges and faces
-	BoxPairGrid<Real>                pairGrid; // pairing of large candidate sets (FeatureContactFinder::forPairs)
-	// The grid's pairs of each forPairs call of a find() (in call order), with what they hold for:
-	// the candidate selection (refresh count), the list sizes and the pose of B they were found at.
-	struct KeptPairs {
-		std::vector<std::pair<int, int>> pairs;
-		long                             refresh = -1;
-		std::size_t                      nO = 0, nI = 0;
-		Real                             width = 0; // the reach they were found within
-		Eigen::Matrix<Real, 3, 3>        rotB;
-		Eigen::Matrix<Real, 3, 1>        posB;
-	};
-	std::vector<KeptPairs> keptPairs;
-	std::size_t            pairCall = 0; // forPairs calls of the current find()
-	long                   pairReuse = 0, pairRefresh = 0; // how many times kept pairs were reused, found anew
-	std::vector<int>                 freeEdgeList, freeVertexList; // of the vertex / edge family
 	// Kept terms (keepTerms): the feature pairs of every family that were closer than R_A + R_B +
 	// termSlack at the pose (termRot, termPos), in the order they were visited. While B has moved,
 	// relative to A, by at most termSlack since, no other pair can touch (a distance changes by at
@@ -216,33 +186,68 @@ template <class Real> struct CandidateCache {
 		int           family() const { return int(familyFirst >> 29); }
 		int           first() const { return FeatureId::index(familyFirst); }
 	};
-	bool                      keepTerms  = false;
-	Real                      termMargin = 0;
+
+	// What every call of a pair reads or writes comes first, in this order, on as few cache lines
+	// as it takes: a pile's pair caches are read mostly from memory, one miss per line.
+	bool                      keepTerms      = false;
+	bool                      termsValid     = false;
+	std::uint8_t              termSet        = 0;
+	bool                      recentIsKept   = true; // the last replay's pose is the kept one (no replay since)
+	bool                      valid          = false; // the candidates
+	bool                      keepCandidates = true;
+	bool                      touching       = false; // the last call found contacts: the axis search is skipped
+	Real                      termMargin     = 0;
+	Real                      termSlack      = 0;
+	Real                      margin         = 0; // the candidates'
+	std::uint64_t             termOwners[2]  = { 0, 0 }; // the polytopes' serials
+	Eigen::Matrix<Real, 3, 3> termRot        = Eigen::Matrix<Real, 3, 3>::Identity();
+	Eigen::Matrix<Real, 3, 1> termPos        = Eigen::Matrix<Real, 3, 1>::Zero();
 	std::vector<KeptTerm>     terms;
-	bool                      termsValid = false;
-	Real                      termSlack  = 0;
-	Eigen::Matrix<Real, 3, 3> termRot    = Eigen::Matrix<Real, 3, 3>::Identity();
-	Eigen::Matrix<Real, 3, 1> termPos    = Eigen::Matrix<Real, 3, 1>::Zero();
-	std::uint64_t             termOwners[2] = { 0, 0 }; // the polytopes' serials
-	std::uint8_t              termSet       = 0;
-	bool                      recentIsKept  = true; // the last replay's pose is the kept one (no replay since)
-	Eigen::Matrix<Real, 3, 3> recentRot     = Eigen::Matrix<Real, 3, 3>::Identity();
-	Eigen::Matrix<Real, 3, 1> recentPos     = Eigen::Matrix<Real, 3, 1>::Zero();
-	long                      termRefresh = 0, termReuse = 0; // how many calls recorded the terms, replayed them
-	long                      termEvaluations = 0; // kept pairs the replays evaluated (the others were left out by their gaps)
+	Eigen::Matrix<Real, 3, 3> recentRot      = Eigen::Matrix<Real, 3, 3>::Identity();
+	Eigen::Matrix<Real, 3, 1> recentPos      = Eigen::Matrix<Real, 3, 1>::Zero();
 	// Unique set's inclusion-exclusion (FeatureContactFinder::exclude). In the pair's cache: the
 	// lattice of the last call's n terms and the keys it was found for (the same keys in the same
 	// order reuse it), in one block (read at every call, mostly from memory): the keys (2n words:
 	// low, high), the terms' order by level (n), where each term's boundary terms start in what
 	// follows (n + 1 offsets, from word 4n + 1), and those terms (indices from the first term).
 	// In the workspace: the terms by key, their excesses and weights.
-	std::vector<std::uint32_t>                 exclusionLattice;
-	std::size_t                                exclusionTerms     = 0; // n
-	std::uint64_t                              exclusionOwners[2] = { 0, 0 }; // and the polytopes' serials
-	std::vector<std::pair<std::uint64_t, int>> exclusionIndex;
+	std::vector<std::uint32_t> exclusionLattice;
+	std::size_t                exclusionTerms     = 0; // n
+	std::uint64_t              exclusionOwners[2] = { 0, 0 }; // and the polytopes' serials
+	// The last best separating axis (A's frame; zero: none yet), tried first at the next call.
+	Eigen::Matrix<Real, 3, 1> axis     = Eigen::Matrix<Real, 3, 1>::Zero();
+	std::size_t               pairCall = 0; // forPairs calls of the current find()
+	long                      termRefresh = 0, termReuse = 0; // how many calls recorded the terms, replayed them
+	long                      termEvaluations = 0; // kept pairs the replays evaluated (the others were left out by their gaps)
+	long                      rejected        = 0; // calls ended by the support-gap test (no contact possible; counted in either mode)
+	long                      refresh         = 0; // how many times the candidates were selected
+	long                      reuse           = 0; // how many times they were reused
+
+	// The candidates (keepCandidates) and the pose of B they were selected at.
+	std::vector<int>          aVertices, aEdges, aFaces, bVertices, bEdges, bFaces;
+	Eigen::Matrix<Real, 3, 3> rotB      = Eigen::Matrix<Real, 3, 3>::Identity();
+	Eigen::Matrix<Real, 3, 1> posB      = Eigen::Matrix<Real, 3, 1>::Zero();
+	std::uint64_t             owners[2] = { 0, 0 }; // serials of the polytopes the candidates are of
+	// Workspace: B's vertices in A's frame, projections on the slab axis.
+	std::vector<Eigen::Matrix<Real, 3, 1>> vB, faceCentresB, faceNormalsB; // faces: of B's candidate faces
+	std::vector<Real>                      projA, projB;
+	std::vector<FeatureBox<Real>>          edgeBoxesA, edgeBoxesB, faceBoxesA, faceBoxesB; // of the candidate edges and faces
+	BoxPairGrid<Real>                pairGrid; // pairing of large candidate sets (FeatureContactFinder::forPairs)
+	// The grid's pairs of each forPairs call of a find() (in call order), with what they hold for:
+	// the candidate selection (refresh count), the list sizes and the pose of B they were found at.
+	struct KeptPairs {
+		std::vector<std::pair<int, int>> pairs;
+		long                             refresh = -1;
+		std::size_t                      nO = 0, nI = 0;
+		Real                             width = 0; // the reach they were found within
+		Eigen::Matrix<Real, 3, 3>        rotB;
+		Eigen::Matrix<Real, 3, 1>        posB;
+	};
+	std::vector<KeptPairs> keptPairs;
+	long                   pairReuse = 0, pairRefresh = 0; // how many times kept pairs were reused, found anew
+	std::vector<int>       freeEdgeList, freeVertexList; // of the vertex / edge family
+	std::vector<std::pair<std::uint64_t, int>> exclusionIndex; // the exclusion's workspace (see above)
 	std::vector<Real>                          exclusionExcess, exclusionByDepth, exclusionByBoundary, exclusionWeight;
-	Eigen::Matrix<Real, 3, 1>              axis     = Eigen::Matrix<Real, 3, 1>::Zero();
-	bool                                   touching = false; // the last call found contacts: the axis search is skipped
 };
 
 // Which body of a pair the finder takes as A, the frame the other is posed in: true for `first`,
