@@ -106,8 +106,8 @@ def grid(n):
     return nx, ny
 
 
-ENGINES = (('ForceResetter', 'forces'), ('InsertionSortCollider', 'collider'), ('InteractionLoop', 'interactions'), ('InteractionBalancer', 'balancer'),
-           ('NewtonIntegrator', 'newton'))
+ENGINES = (('ForceResetter', 'forces'), (('InsertionSortCollider', 'SpheroPolyCollider'), 'collider'), ('InteractionLoop', 'interactions'),
+           ('InteractionBalancer', 'balancer'), ('NewtonIntegrator', 'newton'))  # (class name or names, key)
 
 
 def timedEngines(w0, w1):
@@ -121,7 +121,8 @@ def timedEngines(w0, w1):
     r = timeWindow(w0, w1)
     O.timingEnabled = False
     for name, key in ENGINES:
-        r[key + 'PerStep'] = sum(e.execTime for e in O.engines if e.__class__.__name__ == name) * 1e-9 / r['steps']
+        names = name if isinstance(name, tuple) else (name, )
+        r[key + 'PerStep'] = sum(e.execTime for e in O.engines if e.__class__.__name__ in names) * 1e-9 / r['steps']
     return r
 
 

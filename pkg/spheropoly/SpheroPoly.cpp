@@ -2,6 +2,7 @@
 #include <pkg/spheropoly/PeriodicBounds.hpp>
 
 #include <core/Body.hpp>
+#include <lib/high-precision/Constants.hpp>
 #include <core/Omega.hpp>
 #include <core/Scene.hpp>
 #include <core/State.hpp>
@@ -11,7 +12,7 @@
 
 namespace yade {
 
-YADE_PLUGIN((SpheroPoly)(Bo1_SpheroPoly_Aabb));
+YADE_PLUGIN((SpheroPoly)(SpheroPolyAabb)(Bo1_SpheroPoly_Aabb));
 CREATE_LOGGER(SpheroPoly);
 
 SpheroPoly::~SpheroPoly() { }
@@ -138,31 +139,52 @@ void Bo1_SpheroPoly_Aabb::go(const shared_ptr<Shape>& shape, shared_ptr<Bound>& 
 {
 	const SpheroPoly& s = static_cast<const SpheroPoly&>(*shape);
 	const auto&       p = s.poly();
-	if (!bound) bound = shared_ptr<Bound>(new Aabb);
+	// A bound of another class (none yet, or a plain Aabb of a state saved before) is replaced.
+	SpheroPolyAabb* sb = bound ? dynamic_cast<SpheroPolyAabb*>(bound.get()) : nullptr;
+	if (!sb) bound = shared_ptr<Bound>(sb = new SpheroPolyAabb);
 	// Not this->scene: YADE caches the functor on the Shape (Shape::boundFunctor), and the Python
 	// factories share one Shape between bodies, also across O.reset(); a functor cached in an
 	// earlier scene keeps that scene's pointer, dangling once it is gone.
 	const Scene* sc = Omega::instance().getScene().get();
-	Aabb& box = static_cast<Aabb&>(*bound);
+	Aabb& box = *sb;
+	sb->refOri  = se3.orientation;
+	sb->spinCos = -1; // every rotation, unless a narrower box is made below
 
 	const State* st        = body ? body->state.get() : nullptr;
 	const bool   cannotSpin = st && st->angVel.squaredNorm() == 0
 	        && (!body->isDynamic() || (st->blockedDOFs & State::DOF_RXRYRZ) == State::DOF_RXRYRZ);
-	Vector3r lo, hi;
-	if (cannotSpin) {
+	// The core's extent about the origin in every orientation (the bounding sphere's box).
+	const Real core = p.boundingRadius;
+	Vector3r   lo = Vector3r::Constant(-core), hi = Vector3r::Constant(core);
+	if (cannotSpin || (st && spinGuarded)) {
 		const Matrix3r R = se3.orientation.toRotationMatrix();
-		lo = hi = R * p.vertices[0];
+		Vector3r       vlo, vhi;
+		vlo = vhi = R * p.vertices[0];
 		for (const auto& v : p.vertices) {
 			const Vector3r w = R * v;
-			lo               = lo.cwiseMin(w);
-			hi               = hi.cwiseMax(w);
+			vlo              = vlo.cwiseMin(w);
+			vhi              = vhi.cwiseMax(w);
 		}
-		lo -= Vector3r::Constant(s.radius);
-		hi += Vector3r::Constant(s.radius);
-	} else {
-		hi = Vector3r::Constant(s.boundingRadius());
-		lo = -hi;
+		if (cannotSpin) {
+			lo = vlo;
+			hi = vhi;
+		} else {
+			// Rotating by theta about the origin moves a vertex by at most theta |v| <= theta core:
+			// the vertices' box widened by that holds the core until the body has turned by theta.
+			const Real theta = math::max(spinSteps * st->angVel.norm() * sc->dt, minSpin);
+			if (theta < Mathr::PI / 2) {
+				const Vector3r tlo = (vlo - Vector3r::Constant(theta * core)).cwiseMax(lo);
+				const Vector3r thi = (vhi + Vector3r::Constant(theta * core)).cwiseMin(hi);
+				if (tlo != lo || thi != hi) { // narrower along some axis: worth a rotation check
+					lo          = tlo;
+					hi          = thi;
+					sb->spinCos = math::cos(theta / 2 * (1 - spinTrigger));
+				}
+			}
+		}
 	}
+	lo -= Vector3r::Constant(s.radius);
+	hi += Vector3r::Constant(s.radius);
 	if (aabbEnlargeFactor > 0) {
 		const Vector3r mid = (lo + hi) / 2, half = (hi - lo) / 2 * aabbEnlargeFactor;
 		lo = mid - half;

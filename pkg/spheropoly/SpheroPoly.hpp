@@ -61,15 +61,36 @@ public:
 };
 REGISTER_SERIALIZABLE(SpheroPoly);
 
+// The box of a SpheroPoly body, with the orientation it was made at and the rotation it covers
+// (read by SpheroPolyCollider::isActivated). YADE sees an Aabb (no class index of its own).
+class SpheroPolyAabb : public Aabb {
+public:
+	// clang-format off
+	YADE_CLASS_BASE_DOC_ATTRS(SpheroPolyAabb,Aabb,"The :yref:`Aabb` that :yref:`Bo1_SpheroPoly_Aabb` makes: also the orientation it was made at and the cosine of half the rotation it covers (-1: every rotation), for :yref:`SpheroPolyCollider`.",
+		((Quaternionr,refOri,Quaternionr::Identity(),(Attr::readonly | Attr::noSave),"The body's orientation when the box was made."))
+		((Real,spinCos,-1,(Attr::readonly | Attr::noSave),"$\\cos(\\theta/2)$ of the rotation $\\theta$ from :yref:`refOri<SpheroPolyAabb.refOri>` that the box covers; -1: every rotation (the bounding sphere's box, or a body that cannot rotate)."))
+	);
+	// clang-format on
+};
+REGISTER_SERIALIZABLE(SpheroPolyAabb);
+
 class Bo1_SpheroPoly_Aabb : public BoundFunctor {
 public:
 	void go(const shared_ptr<Shape>& shape, shared_ptr<Bound>& bound, const Se3r& se3, const Body* body) override;
+	// Set by SpheroPolyCollider during its run only: the boxes of bodies that can rotate are then
+	// their rotated vertices' boxes, covering max(spinSteps |omega| dt, minSpin) of rotation.
+	bool spinGuarded = false;
+	Real spinSteps = 0, minSpin = 0;
+	// A box covering a rotation theta asks for a new run once the body has turned by
+	// theta (1 - spinTrigger): a relative margin far above the rounding of the quaternions' product.
+	static constexpr double spinTrigger = 1e-6;
 	FUNCTOR1D(SpheroPoly);
 	// clang-format off
 	YADE_CLASS_BASE_DOC_ATTRS(Bo1_SpheroPoly_Aabb,BoundFunctor,
-		"Axis-aligned bounding box of a :yref:`SpheroPoly`, valid in every orientation the body can reach before the next collision check. "
-		"YADE's collider re-runs on translation only, so the box of a body that can rotate is the cube around its bounding sphere "
-		"(:yref:`SpheroPoly.boundingRadius`); a body that cannot rotate (not dynamic or with all rotations blocked, and no angular velocity) gets the tight box of its rotated vertices, "
+		"Axis-aligned bounding box of a :yref:`SpheroPoly` (a :yref:`SpheroPolyAabb`), valid in every orientation the body can reach before the next collision check. "
+		"YADE's collider re-runs on translation only, so under it the box of a body that can rotate is the cube around its bounding sphere "
+		"(:yref:`SpheroPoly.boundingRadius`); under :yref:`SpheroPolyCollider`, which also re-runs on rotation, it is the box of the rotated vertices widened for the rotation the body may make meanwhile (and never wider than the sphere's). "
+		"A body that cannot rotate (not dynamic or with all rotations blocked, and no angular velocity) gets the tight box of its rotated vertices under either collider, "
 		"which matters for large static bodies (walls, hoppers, rough plates). In periodic cells the box is widened for the cell's shear, as for spheres.",
 		((Real,aabbEnlargeFactor,((void)"deactivated",-1),,"Relative enlargement of the box about its centre; deactivated if negative."))
 	);

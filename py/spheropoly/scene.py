@@ -10,7 +10,7 @@ from yade.wrapper import (Omega, ForceResetter, InsertionSortCollider, Interacti
                           Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom, Ig2_Sphere_SpheroPoly_SpheroPolyGeom,
                           Ig2_Wall_SpheroPoly_SpheroPolyGeom, Ig2_Facet_SpheroPoly_SpheroPolyGeom,
                           Ip2_FrictMat_FrictMat_SpheroPolyPhys, Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack,
-                          InteractionBalancer, SpheroPoly, Sphere, SpheroPolyPhys)
+                          InteractionBalancer, SpheroPolyCollider, SpheroPoly, Sphere, SpheroPolyPhys)
 
 O = Omega()
 
@@ -23,10 +23,10 @@ def _smallestRadius():
 
 
 def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks=None, mu=None, en=None, gammaN=None,
-            resetSprings=True, verletDist=None, withSpheres=True, balancePeriod=200):
+            resetSprings=True, verletDist=None, withSpheres=True, balancePeriod=200, spinSteps=50):
     """The engine list of a spheropolytope scene, to assign to ``O.engines``::
 
-        ForceResetter, InsertionSortCollider (SpheroPoly, Sphere, Wall, Facet bounds),
+        ForceResetter, SpheroPolyCollider (SpheroPoly, Sphere, Wall, Facet bounds),
         InteractionLoop (Ig2 for SpheroPoly against SpheroPoly, Sphere, Wall and Facet;
                          Ip2_FrictMat_FrictMat_SpheroPolyPhys; the multi-contact Law2),
         InteractionBalancer (OpenMP threads only; absent if balancePeriod is 0),
@@ -46,6 +46,10 @@ def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks
         the bodies already in the scene (so add bodies first, or give it).
     :param withSpheres: also dispatch YADE's own spheres against each other (Ig2_Sphere_Sphere_ScGeom
         with the FrictPhys law) when True.
+    :param spinSteps: a spinning body's box covers the rotation of this many steps at its present
+        angular velocity (:yref:`SpheroPolyCollider`, which runs again when a body has turned
+        further); None: YADE's :yref:`InsertionSortCollider`, with the boxes of the bodies'
+        bounding spheres (valid in every orientation: more pairs of boxes overlap).
     :param balancePeriod: steps between two reorders of the interaction container by
         :yref:`InteractionBalancer`, which spreads the pairs' work evenly along it for the OpenMP
         loop (inactive on one thread: the results there stay those of a run without it); 0: no
@@ -84,9 +88,14 @@ def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks
         ig2.append(Ig2_Sphere_Sphere_ScGeom())
         law2.append(Law2_ScGeom_FrictPhys_CundallStrack())
     balancer = [InteractionBalancer(iterPeriod=balancePeriod)] if balancePeriod > 0 else []
+    bo1s = [Bo1_SpheroPoly_Aabb(), Bo1_Sphere_Aabb(), Bo1_Wall_PeriodicAabb(), Bo1_Facet_Aabb()]
+    if spinSteps is None:
+        collider = InsertionSortCollider(bo1s, verletDist=verletDist)
+    else:
+        collider = SpheroPolyCollider(bo1s, verletDist=verletDist, spinSteps=spinSteps)
     return [
         ForceResetter(),
-        InsertionSortCollider([Bo1_SpheroPoly_Aabb(), Bo1_Sphere_Aabb(), Bo1_Wall_PeriodicAabb(), Bo1_Facet_Aabb()], verletDist=verletDist),
+        collider,
         InteractionLoop(ig2, ip2s, law2),
     ] + balancer + [
         NewtonIntegrator(gravity=gravity, damping=damping, exactAsphericalRot=True, label='newton'),

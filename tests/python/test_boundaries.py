@@ -185,7 +185,8 @@ class TestShapeSharedAcrossScenes(unittest.TestCase):
                 O.periodic = True
                 O.cell.hSize = ((6, 2, 0), (0, 6, 0), (0, 0, 6))  # sheared in xy
             O.bodies.append(spheropoly.cube(edge=1.0, radius=0.1, center=(3, 3, 3)))
-            O.engines = spheropoly.engines(gravity=(0, 0, 0), kn=1e3, verletDist=0)
+            # (YADE's collider: the bounding sphere's box, whose width is known in every orientation)
+            O.engines = spheropoly.engines(gravity=(0, 0, 0), kn=1e3, verletDist=0, spinSteps=None)
             O.dt = 1e-4
             O.step()
             b = O.bodies[0].bound

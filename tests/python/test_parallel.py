@@ -140,10 +140,10 @@ def mirror(images):
         img.state.pos, img.state.ori, img.state.vel, img.state.angVel = s.pos + shift, s.ori, s.vel, s.angVel
 
 
-def runFloor(floor, verletDist, steps):
+def runFloor(floor, verletDist, steps, collider):
     """scenes/periodic_floor.py in its own YADE (a hang fails the test by its timeout)."""
     out = tmpfile('.txt')
-    subprocess.run([YADE, '-j1', '-n', '-x', os.path.join(HERE, 'scenes', 'periodic_floor.py'), out, floor, repr(verletDist), str(steps)],
+    subprocess.run([YADE, '-j1', '-n', '-x', os.path.join(HERE, 'scenes', 'periodic_floor.py'), out, floor, repr(verletDist), str(steps), collider],
                    check=True, timeout=120, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     with open(out) as f:
         rows = [line.split() for line in f]
@@ -158,18 +158,22 @@ class TestPeriodicFloor(unittest.TestCase):
     never found later: at verletDist >= 0.24 half the cubes fell through (doc/peers.md)."""
 
     def check(self, floor, verletDist, steps=1800):
-        res = runFloor(floor, verletDist, steps)
-        nCubes = len(res['aperiodic'][2])
-        for case in ('periodic', 'aperiodic'):
-            first, landed, zs = res[case]
-            with self.subTest(case=case):
-                self.assertEqual(landed, nCubes, 'cubes that touched the %s' % floor)
-                self.assertGreater(min(zs), 0.6)  # lowest centre over the run; falling through: below 0.4
-        if verletDist >= 0.2:  # every cube's bound overlaps the floor's from the first step
-            self.assertEqual(res['periodic'][0], nCubes)
-        worst = max(abs(a - b) for a, b in zip(res['periodic'][2], res['aperiodic'][2]))
-        print('\n  %s, verletDist %g: periodic against aperiodic heights: max difference %.3g' % (floor, verletDist, worst))
-        self.assertLess(worst, 1e-9)
+        # YADE's collider (the bounding spheres' boxes: every cube's overlaps the floor's from the
+        # first step at these verletDist, the case of the bug) and SpheroPolyCollider (the cubes'
+        # own boxes: found later, as they fall).
+        for collider in ('isc', 'spin'):
+            res = runFloor(floor, verletDist, steps, collider)
+            nCubes = len(res['aperiodic'][2])
+            for case in ('periodic', 'aperiodic'):
+                first, landed, zs = res[case]
+                with self.subTest(collider=collider, case=case):
+                    self.assertEqual(landed, nCubes, 'cubes that touched the %s' % floor)
+                    self.assertGreater(min(zs), 0.6)  # lowest centre over the run; falling through: below 0.4
+            if collider == 'isc' and verletDist >= 0.2:  # every cube's bound overlaps the floor's from the first step
+                self.assertEqual(res['periodic'][0], nCubes)
+            worst = max(abs(a - b) for a, b in zip(res['periodic'][2], res['aperiodic'][2]))
+            print('\n  %s, verletDist %g, %s: periodic against aperiodic heights: max difference %.3g' % (floor, verletDist, collider, worst))
+            self.assertLess(worst, 1e-9)
 
     def test_plate_bigger_than_the_period(self):
         for vd in (0.3, ):
@@ -212,7 +216,8 @@ def pairsScene(balancePeriod, fresh=True):
         reset(1e-4)
     O.dt = 1e-4
     O.materials.append(FrictMat(density=1.0, frictionAngle=0.3))
-    O.engines = spheropoly.engines(gravity=(0, 0, 0), kn=1e4, verletDist=0.1, balancePeriod=balancePeriod)
+    # (YADE's collider: the bounding spheres' boxes, so that the pairs 0.05 apart have interactions)
+    O.engines = spheropoly.engines(gravity=(0, 0, 0), kn=1e4, verletDist=0.1, balancePeriod=balancePeriod, spinSteps=None)
 
     def row(y, gap):
         for k in range(12):

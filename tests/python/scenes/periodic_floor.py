@@ -1,5 +1,6 @@
 # Rounded cubes falling on a floor in a periodic cell and, as control, in an aperiodic scene:
-#   yade -j1 -n -x periodic_floor.py OUT FLOOR VERLETDIST STEPS      (FLOOR: plate or wall)
+#   yade -j1 -n -x periodic_floor.py OUT FLOOR VERLETDIST STEPS COLLIDER   (FLOOR: plate or wall; COLLIDER:
+#   isc for YADE's InsertionSortCollider, spin for SpheroPolyCollider)
 # The plate is a fixed spheropolygon 5 periods wide (allowBiggerThanPeriod). Writes to OUT one
 # line per case ("periodic" or "aperiodic"): the number of cubes with a (potential) interaction
 # with the floor after the first step, the number that had a real one at some step (sampled every
@@ -9,7 +10,9 @@ from yade import utils, spheropoly
 from yade.wrapper import Omega, FrictMat
 
 O = Omega()
-out, floor, vd, steps = sys.argv[1], sys.argv[2], float(sys.argv[3]), int(sys.argv[4])
+out, floor, vd, steps, collider = sys.argv[1], sys.argv[2], float(sys.argv[3]), int(sys.argv[4]), sys.argv[5]
+if collider not in ('isc', 'spin'):
+    raise SystemExit('periodic_floor.py: COLLIDER must be isc or spin (got %r)' % collider)
 L, n = 4 * 2.3, 4
 with open(out, 'w') as f:
     for periodic in (True, False):
@@ -27,7 +30,8 @@ with open(out, 'w') as f:
             for j in range(n):
                 # the first column straddles the cell's x boundary
                 O.bodies.append(spheropoly.cube(edge=1.0, radius=0.25, center=(i * 2.3, (j + 0.5) * 2.3, 1.5)))
-        O.engines = spheropoly.engines(gravity=(0, 0, -1), kn=1000, mu=0, gammaN=20, verletDist=vd, withSpheres=False)
+        O.engines = spheropoly.engines(gravity=(0, 0, -1), kn=1000, mu=0, gammaN=20, verletDist=vd, withSpheres=False,
+                                       spinSteps=None if collider == 'isc' else 50)
         O.engines[1].allowBiggerThanPeriod = periodic
         O.dt = 1e-3
 
