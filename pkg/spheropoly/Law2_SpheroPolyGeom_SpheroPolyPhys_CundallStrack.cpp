@@ -163,7 +163,7 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 	// add of YADE's parallel container writes a flag and a per-thread maximum that the other threads
 	// share, so that on two threads an add per contact costs a cache-line transfer per contact.
 	Vector3r force = Vector3r::Zero(), torque1 = Vector3r::Zero(), torque2 = Vector3r::Zero();
-	ph.forces.resize(n);
+	if (ph.forces.size() != std::size_t(n)) ph.forces.resize(n); // (inline check: resize is a call)
 	for (int i = 0; i < n; ++i) {
 		const Vector3r& nn   = g.normals[i];
 		const Vector3r& c    = g.points[i];
@@ -361,7 +361,7 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::goSingle(
 		plast = math::max(Real(0), ((trial - fs) / ph.ks).dot(fs));
 	}
 	const Vector3r F = fn * nn + fs - ph.gammaT * vt;
-	ph.forces.resize(1);
+	if (ph.forces.size() != 1) ph.forces.resize(1);
 	ph.forces[0]        = F;
 	ph.normalForce      = fn * nn;
 	ph.shearForce       = fs - ph.gammaT * vt;

@@ -1,4 +1,5 @@
 #include <pkg/spheropoly/SpheroPolyGeom.hpp>
+#include <pkg/spheropoly/SpheroPolyPhys.hpp>
 
 #include <core/Interaction.hpp>
 #include <core/Scene.hpp>
@@ -96,6 +97,46 @@ namespace {
 	}
 }
 
+namespace {
+	// A settled pile's pair data does not fit the cache: each pair's geometry and physics come from
+	// memory, one miss per cache line touched, one after the other as the code reaches them. The
+	// Ig2 asks for them ahead: the objects when the pair's call starts, the Law2's per-contact lists
+	// once the physics object has arrived, so that the loads overlap the narrow phase. (Prefetches
+	// change no result.)
+	void prefetchLines(const void* p, std::size_t bytes)
+	{
+		const char* c = static_cast<const char*>(p);
+		for (std::size_t o = 0; o < bytes; o += 64)
+			__builtin_prefetch(c + o);
+	}
+	template <class V> void prefetchData(const V& v)
+	{
+		if (!v.empty()) prefetchLines(v.data(), std::min<std::size_t>(v.size() * sizeof(v[0]), 128));
+	}
+	// What a call reads of the geometry: its first line, the cache's per-call fields (those before
+	// the candidate lists), the contact lists' headers. (Addresses only: nothing is read here.)
+	void prefetchGeom(const SpheroPolyGeom* g)
+	{
+		const auto* hot = reinterpret_cast<const char*>(&g->cache);
+		__builtin_prefetch(g);
+		prefetchLines(hot, std::size_t(reinterpret_cast<const char*>(&g->cache.aVertices) - hot));
+		prefetchLines(&g->points, std::size_t(reinterpret_cast<const char*>(&g->potential) - reinterpret_cast<const char*>(&g->points)));
+	}
+	void prefetchLawData(const IPhys* ip)
+	{
+		if (!ip || typeid(*ip) != typeid(SpheroPolyPhys)) return;
+		const auto& ph = static_cast<const SpheroPolyPhys&>(*ip);
+		prefetchData(ph.springKeys);
+		prefetchData(ph.springs);
+		prefetchData(ph.springNormals);
+		prefetchData(ph.springPoints);
+		prefetchData(ph.springDepths);
+		prefetchData(ph.depthOffsets);
+		prefetchData(ph.springWeights);
+		prefetchData(ph.forces);
+	}
+}
+
 bool Ig2_SpheroPoly_Base::collide(
         const SpheroPoly::Core& A,
         const SpheroPoly::Core& B,
@@ -105,7 +146,8 @@ bool Ig2_SpheroPoly_Base::collide(
         const Quaternionr&      ori2,
         SpheroPolyGeom&         g,
         bool                    force,
-        bool                    countDeep)
+        bool                    countDeep,
+        const IPhys*            law)
 {
 	if (A.vertices.size() == 1 && B.vertices.size() == 1 && A.edges.empty() && B.edges.empty()) { // two spheres: the fast path
 		vertexContact(A, B, pos1 + vertexOffset(A, ori1), pos2 + vertexOffset(B, ori2), pos2 - pos1, g);
@@ -137,20 +179,26 @@ bool Ig2_SpheroPoly_Base::collide(
 	g.cache.termMargin     = termMargin * reach; // (kept terms stay valid for the slack they were kept with)
 	// The call's buffers in one workspace per thread (hot in the cache from pair to pair), the
 	// kernel's contacts too; the geometry keeps only what the pair carries from step to step.
-	thread_local spheropoly::CandidateCache<Real>                workspace;
-	thread_local std::vector<spheropoly::FeatureContact<Real>> found;
+	struct CallBuffers {
+		spheropoly::CandidateCache<Real>              workspace;
+		std::vector<spheropoly::FeatureContact<Real>> found;
+	};
+	thread_local CallBuffers buffers; // (one thread-local lookup per call, not two)
+	auto&                    found = buffers.found;
 	found.clear();
-	spheropoly::FeatureContactFinder<Real> finder(P, Q, RP.transpose() * RQ, RP.transpose() * (xQ - xP), set(), &g.cache, &workspace);
+	prefetchLawData(law);
+	spheropoly::FeatureContactFinder<Real> finder(P, Q, RP.transpose() * RQ, RP.transpose() * (xQ - xP), set(), &g.cache, &buffers.workspace);
 	finder.blend(handoverBlend).find(found);
 	const Real potential = finder.potential(); // of the contacts, / (kn / 2)
 
 	// Sized once and written in place (each push_back was a call of its own, five per contact).
 	const std::size_t nc = found.size();
-	g.points.resize(nc);
-	g.normals.resize(nc);
-	g.depths.resize(nc);
-	g.keys.resize(nc);
-	g.weights.resize(nc);
+	// (Mostly the size of the last step: checked inline, resize is a call of its own.)
+	if (g.points.size() != nc) g.points.resize(nc);
+	if (g.normals.size() != nc) g.normals.resize(nc);
+	if (g.depths.size() != nc) g.depths.resize(nc);
+	if (g.keys.size() != nc) g.keys.resize(nc);
+	if (g.weights.size() != nc) g.weights.resize(nc);
 	g.potential    = potential;
 	g.deepContacts = 0;
 	// Deep: the depth reached the smaller spheroradius (a zero-thickness Facet does not count).
@@ -205,9 +253,11 @@ bool Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom::go(
 {
 	const auto& A = static_cast<const SpheroPoly&>(*s1).poly();
 	const auto& B = static_cast<const SpheroPoly&>(*s2).poly();
+	if (I->geom) prefetchGeom(static_cast<const SpheroPolyGeom*>(I->geom.get()));
+	if (I->phys) prefetchLines(I->phys.get(), sizeof(SpheroPolyPhys));
 	const Vector3r pos2 = state2.pos + shift2;
 	if (!I->geom && (pos2 - state1.pos).norm() > A.boundingRadius + B.boundingRadius + A.radius + B.radius) return force;
-	return collide(A, B, state1.pos, state1.ori, pos2, state2.ori, geomOf(I), force || I->isReal(), !bothFixed(state1, state2)); // a real interaction is ended by the Law2
+	return collide(A, B, state1.pos, state1.ori, pos2, state2.ori, geomOf(I), force || I->isReal(), !bothFixed(state1, state2), I->phys.get()); // a real interaction is ended by the Law2
 }
 
 bool Ig2_Sphere_SpheroPoly_SpheroPolyGeom::go(

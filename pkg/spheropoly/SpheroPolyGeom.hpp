@@ -108,7 +108,8 @@ protected:
 	        const Quaternionr&      ori2,
 	        SpheroPolyGeom&         g,
 	        bool                    force,
-	        bool                    countDeep);
+	        bool                    countDeep,
+	        const IPhys*            law = nullptr); // the pair's physics, whose Law2 data is prefetched
 	// Count this step's deep contacts of g; warn once per functor.
 	void reportDeep(const SpheroPolyGeom& g);
 
