@@ -35,7 +35,7 @@ void SpheroPolyCollider::postLoad(SpheroPolyCollider&)
 
 bool SpheroPolyCollider::spun() const
 {
-	if (!scene) return false;
+	if (!scene || tightBoxes == 0) return false; // (spinCos changes only when the collider runs)
 	// |q . q0| = cos(phi / 2) for the rotation phi from q0 to q: below the box's spinCos, the body
 	// has turned further than its box covers.
 	for (const auto& b : *scene->bodies) {
