@@ -253,8 +253,10 @@ bool Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom::go(
 {
 	const auto& A = static_cast<const SpheroPoly&>(*s1).poly();
 	const auto& B = static_cast<const SpheroPoly&>(*s2).poly();
-	if (I->geom) prefetchGeom(static_cast<const SpheroPolyGeom*>(I->geom.get()));
-	if (I->phys) prefetchLines(I->phys.get(), sizeof(SpheroPolyPhys));
+	if (A.vertices.size() > 1 || B.vertices.size() > 1) { // (two spheres take collide's fast path: few lines, no cache)
+		if (I->geom) prefetchGeom(static_cast<const SpheroPolyGeom*>(I->geom.get()));
+		if (I->phys) prefetchLines(I->phys.get(), sizeof(SpheroPolyPhys));
+	}
 	const Vector3r pos2 = state2.pos + shift2;
 	if (!I->geom && (pos2 - state1.pos).norm() > A.boundingRadius + B.boundingRadius + A.radius + B.radius) return force;
 	return collide(A, B, state1.pos, state1.ori, pos2, state2.ori, geomOf(I), force || I->isReal(), !bothFixed(state1, state2), I->phys.get()); // a real interaction is ended by the Law2
