@@ -33,17 +33,24 @@ void SpheroPolyCollider::postLoad(SpheroPolyCollider&)
 	lastMinSpin   = minSpin;
 }
 
+namespace {
+	// The body's box if it covers a limited rotation (a SpheroPolyAabb with spinCos >= 0), else null.
+	const SpheroPolyAabb* spinBox(const shared_ptr<Body>& b)
+	{
+		if (!b || !b->bound || typeid(*b->bound) != typeid(SpheroPolyAabb)) return nullptr;
+		const auto* box = static_cast<const SpheroPolyAabb*>(b->bound.get());
+		return box->spinCos >= 0 ? box : nullptr;
+	}
+}
+
 bool SpheroPolyCollider::spun() const
 {
 	if (!scene || tightBoxes == 0) return false; // (spinCos changes only when the collider runs)
 	// |q . q0| = cos(phi / 2) for the rotation phi from q0 to q: below the box's spinCos, the body
 	// has turned further than its box covers.
-	for (const auto& b : *scene->bodies) {
-		if (!b || !b->bound || typeid(*b->bound) != typeid(SpheroPolyAabb)) continue;
-		const auto& box = static_cast<const SpheroPolyAabb&>(*b->bound);
-		if (box.spinCos < 0) continue;
-		if (math::abs(box.refOri.dot(b->state->ori)) < box.spinCos) return true;
-	}
+	for (const auto& b : *scene->bodies)
+		if (const SpheroPolyAabb* box = spinBox(b))
+			if (math::abs(box->refOri.dot(b->state->ori)) < box->spinCos) return true;
 	return false;
 }
 
@@ -88,7 +95,7 @@ void SpheroPolyCollider::action()
 	InsertionSortCollider::action();
 	long tight = 0;
 	for (const auto& b : *scene->bodies)
-		if (b && b->bound && typeid(*b->bound) == typeid(SpheroPolyAabb) && static_cast<const SpheroPolyAabb&>(*b->bound).spinCos >= 0) ++tight;
+		if (spinBox(b)) ++tight;
 	tightBoxes = tight;
 }
 

@@ -95,9 +95,13 @@ namespace {
 		g.potential = (reach - d) * (reach - d);
 		if (reach - d >= math::min(A.radius, B.radius) || core) g.deepContacts = 1;
 	}
-}
+	// Two one-vertex bodies without edges: collide's fast path (vertexContact), which reads no
+	// pair cache and none of the Law2's lists ahead.
+	bool twoSpheres(const SpheroPoly::Core& A, const SpheroPoly::Core& B)
+	{
+		return A.vertices.size() == 1 && B.vertices.size() == 1 && A.edges.empty() && B.edges.empty();
+	}
 
-namespace {
 	// A settled pile's pair data does not fit the cache: each pair's geometry and physics come from
 	// memory, one miss per cache line touched, one after the other as the code reaches them. The
 	// Ig2 asks for them ahead: the objects when the pair's call starts, the Law2's per-contact lists
@@ -149,7 +153,7 @@ bool Ig2_SpheroPoly_Base::collide(
         bool                    countDeep,
         const IPhys*            law)
 {
-	if (A.vertices.size() == 1 && B.vertices.size() == 1 && A.edges.empty() && B.edges.empty()) { // two spheres: the fast path
+	if (twoSpheres(A, B)) { // the fast path
 		vertexContact(A, B, pos1 + vertexOffset(A, ori1), pos2 + vertexOffset(B, ori2), pos2 - pos1, g);
 		if (countDeep) reportDeep(g);
 		return force || !g.depths.empty();
@@ -253,7 +257,7 @@ bool Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom::go(
 {
 	const auto& A = static_cast<const SpheroPoly&>(*s1).poly();
 	const auto& B = static_cast<const SpheroPoly&>(*s2).poly();
-	if (A.vertices.size() > 1 || B.vertices.size() > 1) { // (two spheres take collide's fast path: few lines, no cache)
+	if (!twoSpheres(A, B)) { // (the fast path reads little: nothing to prefetch)
 		if (I->geom) prefetchGeom(static_cast<const SpheroPolyGeom*>(I->geom.get()));
 		if (I->phys) prefetchLines(I->phys.get(), sizeof(SpheroPolyPhys));
 	}
