@@ -9,7 +9,8 @@ add_library(spheropoly SHARED
   SpheroPolyPhys.cpp
   Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.cpp
   InteractionBalancer.cpp
-  SpheroPolyCollider.cpp)
+  SpheroPolyCollider.cpp
+  SpheroPolyInteractionLoop.cpp)
 target_include_directories(spheropoly PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(spheropoly PRIVATE spheropoly_kernel yade_abi)
 set_target_properties(spheropoly PROPERTIES PREFIX "lib" OUTPUT_NAME "spheropoly")

@@ -1,4 +1,9 @@
 #include <pkg/spheropoly/Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.hpp>
+#include <pkg/spheropoly/SpheroPolyInteractionLoop.hpp>
+
+#ifdef YADE_OPENMP
+#include <omp.h>
+#endif
 
 #include <core/Body.hpp>
 #include <core/Interaction.hpp>
@@ -112,6 +117,23 @@ namespace {
 		}
 		w.offsets.assign(n, 0);
 	}
+}
+
+void Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::addForces(
+        Body::id_t id1, Body::id_t id2, const Vector3r& f2, const Vector3r& t1, const Vector3r& t2)
+{
+#ifdef YADE_OPENMP
+	if (threadForces) {
+		const int thread = omp_get_thread_num();
+		threadForces->add(thread, id1, -f2, t1);
+		threadForces->add(thread, id2, f2, t2);
+		return;
+	}
+#endif
+	scene->forces.addForce(id1, -f2);
+	scene->forces.addForce(id2, f2);
+	scene->forces.addTorque(id1, t1);
+	scene->forces.addTorque(id2, t2);
 }
 
 bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig, shared_ptr<IPhys>& ip, Interaction* I)
@@ -244,10 +266,7 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 	}
 	ph.normalForce = sumN;
 	ph.shearForce  = sumS;
-	scene->forces.addForce(b1->id, -force);
-	scene->forces.addForce(b2->id, force);
-	scene->forces.addTorque(b1->id, torque1);
-	scene->forces.addTorque(b2->id, torque2);
+	addForces(b1->id, b2->id, force, torque1, torque2);
 	if (energy) elastic += 0.5 * ph.kn * g.potential;
 
 	// Contacts of last step that vanished with their normal spring still loaded: that potential
@@ -370,10 +389,7 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::goSingle(
 	ph.springPoints[0]  = c;
 	ph.springDepths[0]  = d;
 	ph.depthOffsets[0]  = off;
-	scene->forces.addForce(b1.id, -F);
-	scene->forces.addForce(b2.id, F);
-	scene->forces.addTorque(b1.id, (c - x1).cross(-F));
-	scene->forces.addTorque(b2.id, (c - x2).cross(F));
+	addForces(b1.id, b2.id, F, (c - x1).cross(-F), (c - x2).cross(F));
 	if (scene->trackEnergy) { // no contact vanished, none switched
 		// The pair's potential, as the general loop books it (less what an offset takes off).
 		scene->energy->add(0.5 * ph.kn * (g.potential + de * de - d * d) + (ph.ks > 0 ? 0.5 * fs.squaredNorm() / ph.ks : 0), "elastPotential", elastPotentialIx, /*reset*/ true);

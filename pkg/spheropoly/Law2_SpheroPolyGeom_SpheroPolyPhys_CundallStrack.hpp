@@ -10,6 +10,8 @@
 
 namespace yade {
 
+class ThreadForces;
+
 class Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack : public LawFunctor {
 public:
 	bool go(shared_ptr<IGeom>& geom, shared_ptr<IPhys>& phys, Interaction* I) override;
@@ -17,6 +19,9 @@ public:
 	OpenMPAccumulator<Real> singleCount, inPlaceCount; // (Real: exact counts up to 2^53)
 	long                    getSingle() const { return long(singleCount.get()); }
 	long                    getInPlace() const { return long(inPlaceCount.get()); }
+	// Set by SpheroPolyInteractionLoop while its loop runs: add the pairs' forces to these
+	// per-thread sums instead of O.forces (null: O.forces).
+	ThreadForces* threadForces = nullptr;
 	// clang-format off
 	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack,LawFunctor,
 		"Multi-contact law of [GalindoTorres2009]_ for :yref:`SpheroPolyGeom` + :yref:`SpheroPolyPhys`. For each feature contact (normal $\\vec n$ from body 1 to 2, depth $\\delta$, point $\\vec x_c$), the force on body 2 is\n\n"
@@ -59,6 +64,8 @@ private:
 	// place); the pair's only contact is on last step's only spring's feature pair (goSingle).
 	static bool continuesAll(const SpheroPolyGeom& g, const SpheroPolyPhys& ph);
 	static bool continuesSingle(const SpheroPolyGeom& g, const SpheroPolyPhys& ph);
+	// Force f2 on body 2 and -f2 on body 1, torques t1 and t2, into threadForces or O.forces.
+	void        addForces(Body::id_t id1, Body::id_t id2, const Vector3r& f2, const Vector3r& t1, const Vector3r& t2);
 	bool        goSingle(const SpheroPolyGeom& g, SpheroPolyPhys& ph, const Body& b1, const Body& b2, const Vector3r& x1, const Vector3r& x2, const Vector3r& shiftVel);
 };
 REGISTER_SERIALIZABLE(Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack);

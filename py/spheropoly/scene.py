@@ -10,7 +10,7 @@ from yade.wrapper import (Omega, ForceResetter, InsertionSortCollider, Interacti
                           Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom, Ig2_Sphere_SpheroPoly_SpheroPolyGeom,
                           Ig2_Wall_SpheroPoly_SpheroPolyGeom, Ig2_Facet_SpheroPoly_SpheroPolyGeom,
                           Ip2_FrictMat_FrictMat_SpheroPolyPhys, Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack,
-                          InteractionBalancer, SpheroPolyCollider, SpheroPoly, Sphere, SpheroPolyPhys)
+                          InteractionBalancer, SpheroPolyCollider, SpheroPolyInteractionLoop, SpheroPoly, Sphere, SpheroPolyPhys)
 
 O = Omega()
 
@@ -27,7 +27,8 @@ def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks
     """The engine list of a spheropolytope scene, to assign to ``O.engines``::
 
         ForceResetter, SpheroPolyCollider (SpheroPoly, Sphere, Wall, Facet bounds),
-        InteractionLoop (Ig2 for SpheroPoly against SpheroPoly, Sphere, Wall and Facet;
+        SpheroPolyInteractionLoop (YADE's InteractionLoop, the law's forces summed per thread;
+                         Ig2 for SpheroPoly against SpheroPoly, Sphere, Wall and Facet;
                          Ip2_FrictMat_FrictMat_SpheroPolyPhys; the multi-contact Law2),
         InteractionBalancer (OpenMP threads only; absent if balancePeriod is 0),
         NewtonIntegrator(exactAsphericalRot=True)
@@ -96,7 +97,7 @@ def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks
     return [
         ForceResetter(),
         collider,
-        InteractionLoop(ig2, ip2s, law2),
+        SpheroPolyInteractionLoop(ig2, ip2s, law2),
     ] + balancer + [
         NewtonIntegrator(gravity=gravity, damping=damping, exactAsphericalRot=True, label='newton'),
     ]

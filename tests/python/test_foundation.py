@@ -32,7 +32,7 @@ class TestFoundation(unittest.TestCase):
         # Dispatch by name and Python wrappers exist exactly like built-in YADE classes.
         for name in ('SpheroPoly', 'Bo1_SpheroPoly_Aabb', 'SpheroPolyGeom', 'SpheroPolyPhys', 'Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom',
                      'Ig2_Sphere_SpheroPoly_SpheroPolyGeom', 'Ig2_Wall_SpheroPoly_SpheroPolyGeom', 'Ig2_Facet_SpheroPoly_SpheroPolyGeom',
-                     'Ip2_FrictMat_FrictMat_SpheroPolyPhys', 'Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack', 'SpheroPolyCollider', 'SpheroPolyAabb'):
+                     'Ip2_FrictMat_FrictMat_SpheroPolyPhys', 'Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack', 'SpheroPolyCollider', 'SpheroPolyAabb', 'SpheroPolyInteractionLoop'):
             import yade.wrapper
             self.assertTrue(hasattr(yade.wrapper, name), name)
         self.assertIn('Spheropolytope', SpheroPoly.__doc__)

@@ -3,8 +3,8 @@ import os
 import subprocess
 import unittest
 
-from common import O, reset, tmpfile, spheropoly, Vector3, Quaternion, Matrix3
-from yade.wrapper import FrictMat, InteractionBalancer
+from common import O, reset, tmpfile, spheropoly, utils, Vector3, Quaternion, Matrix3
+from yade.wrapper import FrictMat, InteractionBalancer, InteractionLoop, PyRunner, SpheroPolyInteractionLoop
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 YADE = os.path.join(HERE, '..', '..', 'build', 'bin', 'yade')
@@ -184,10 +184,11 @@ class TestPeriodicFloor(unittest.TestCase):
         self.check('wall', 0.25)
 
 
-def runPile(threads, steps, balancePeriod=200, reorders=False):
-    """scenes/pile.py in a child `yade -jN`: the final poses (and the balancer's reorders)."""
+def runPile(threads, steps, balancePeriod=200, reorders=False, loop='sums'):
+    """scenes/pile.py in a child `yade -jN`: the final poses (and the balancer's reorders); loop:
+    sums, calls or yade (see pile.py)."""
     out = tmpfile('.txt')
-    subprocess.run([YADE, '-j%d' % threads, '-n', '-x', os.path.join(HERE, 'scenes', 'pile.py'), out, str(steps), str(balancePeriod)], check=True,
+    subprocess.run([YADE, '-j%d' % threads, '-n', '-x', os.path.join(HERE, 'scenes', 'pile.py'), out, str(steps), str(balancePeriod), loop], check=True,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     with open(out) as f:
         lines = f.read().splitlines()
@@ -206,6 +207,90 @@ class TestThreads(unittest.TestCase):
         worst = max(abs(x - y) for r1, r2 in zip(one, two) for x, y in zip(r1, r2))
         print('\n  1 vs 2 threads, 600 steps: max difference %.3g' % worst)
         self.assertLess(worst, 1e-8)
+
+
+def mixedScene(threadForces):
+    """A cube on a plate, a YADE sphere on the cube and a second sphere against the first: the
+    first sphere gets forces from the multi-contact law (the cube) and from YADE's sphere law (the
+    other sphere), which adds through O.forces."""
+    reset(1e-4)
+    O.materials.append(FrictMat(density=1.0, frictionAngle=0.4))
+    O.bodies.append(spheropoly.polygon([(-2, -2, 0), (2, -2, 0), (2, 2, 0), (-2, 2, 0)], 0.05, fixed=True))
+    cube = spheropoly.cube(0.5, 0.08, center=(0, 0, 0.37))
+    cube.state.ori = Quaternion(Vector3(1, 2, 0).normalized(), 0.1)
+    O.bodies.append(cube)
+    a = utils.sphere((0.05, 0.02, 0.84), 0.15)
+    b = utils.sphere((0.33, 0.02, 0.86), 0.15)
+    a.state.vel, b.state.vel = Vector3(0.1, 0, -0.2), Vector3(-0.3, 0.05, 0)
+    O.bodies.append([a, b])
+    O.engines = spheropoly.engines(gravity=(0, 0, -10), kn=1e4, verletDist=0.02)
+    O.engines[2].threadForces = threadForces
+    O.dt = 2e-5
+    return [cube.id, a.id, b.id]
+
+
+def forcesRun(threadForces, steps=300):
+    """mixedScene run for `steps`: the forces and torques of its bodies read by a PyRunner between
+    the interaction loop and NewtonIntegrator (O.forces.f without sync), at every step."""
+    ids = mixedScene(threadForces)
+    seen = []
+
+    def read():
+        seen.append([tuple(O.forces.f(i)) + tuple(O.forces.t(i)) for i in ids])
+
+    import __main__
+    __main__.readForces = read
+    e = list(O.engines)
+    O.engines = e[:3] + [PyRunner(iterPeriod=1, command='readForces()')] + e[3:]
+    O.run(steps, True)
+    return seen
+
+
+class TestThreadForces(unittest.TestCase):
+    """SpheroPolyInteractionLoop: the multi-contact law's forces summed per thread, then into O.forces."""
+
+    def test_one_thread_bit_for_bit(self):
+        # One thread: each body's contributions are added in the same order from the same zero, so
+        # the sums, and the whole trajectory, are YADE's InteractionLoop's to the last bit.
+        sums, calls, yade = (runPile(1, 400, loop=k) for k in ('sums', 'calls', 'yade'))
+        self.assertEqual(sums, yade)
+        self.assertEqual(calls, yade)
+
+    def test_two_threads(self):
+        # Two threads: the rows of both threads reach O.forces (a lost row, or a race on one,
+        # would move the pile far more than the 2-thread rounding: test_one_and_two_threads).
+        one, two = runPile(1, 400, loop='yade'), runPile(2, 400, loop='sums')
+        worst = max(abs(x - y) for r1, r2 in zip(one, two) for x, y in zip(r1, r2))
+        print('\n  YADE loop on 1 thread vs the sums on 2 threads, 400 steps: max difference %.3g' % worst)
+        self.assertLess(worst, 1e-8)
+
+    def test_forces_seen_after_the_loop(self):
+        # Between the loop and the integrator, O.forces holds every force (the law's sums and YADE's
+        # sphere law's adds), as with the law adding at every call.
+        sums, calls = forcesRun(True), forcesRun(False)
+        self.assertEqual(O.engines[2].flushes, 0)
+        touched = [k for k in range(3) if any(max(abs(x) for x in step[k][:3]) > 0 for step in calls)]
+        self.assertEqual(touched, [0, 1, 2])  # every body is pushed in this run
+        both = [n for n, step in enumerate(calls) if abs(step[1][0]) > 0 and abs(step[2][0]) > 0]
+        self.assertGreater(len(both), 10)  # the first sphere under both laws at once
+        worst = max(abs(x - y) / (1 + abs(y)) for s1, s2 in zip(sums, calls) for r1, r2 in zip(s1, s2) for x, y in zip(r1, r2))
+        self.assertLess(worst, 1e-12)  # (the same terms summed in another order)
+
+    def test_flushes_and_law_released(self):
+        # The law sums per thread only while this loop runs: the same law object under YADE's
+        # InteractionLoop afterwards must add to O.forces again.
+        mixedScene(True)
+        O.run(50, True)
+        loop = O.engines[2]
+        self.assertIsInstance(loop, SpheroPolyInteractionLoop)
+        self.assertEqual(loop.flushes, 50)
+        fz = O.forces.f(1)[2]
+        self.assertGreater(fz, 0)  # the plate pushes the cube up
+        plain = InteractionLoop(loop.geomDispatcher.functors, loop.physDispatcher.functors, loop.lawDispatcher.functors)
+        O.engines = O.engines[:2] + [plain] + O.engines[3:]
+        O.run(1, True)
+        self.assertGreater(O.forces.f(1)[2], 0.5 * fz)
+        self.assertEqual(loop.flushes, 50)
 
 
 def pairsScene(balancePeriod, fresh=True):

@@ -1,0 +1,116 @@
+#include <pkg/spheropoly/SpheroPolyInteractionLoop.hpp>
+#include <pkg/spheropoly/Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.hpp>
+
+#include <core/BodyContainer.hpp>
+#include <core/ForceContainer.hpp>
+#include <core/Scene.hpp>
+
+#include <algorithm>
+#include <typeinfo>
+
+#ifdef YADE_OPENMP
+#include <omp.h>
+#endif
+
+namespace yade {
+
+YADE_PLUGIN((SpheroPolyInteractionLoop));
+CREATE_LOGGER(SpheroPolyInteractionLoop);
+
+void ThreadForces::prepare(int threads, Body::id_t n)
+{
+	if (rows.size() < std::size_t(threads)) rows.resize(std::size_t(threads));
+	if (n > bodies) bodies = n;
+	for (auto& row : rows)
+		if (row.size() < std::size_t(bodies)) row.resize(std::size_t(bodies)); // (new records are zero)
+}
+
+void ThreadForces::discard()
+{
+	for (auto& row : rows)
+		std::fill(row.begin(), row.end(), Record());
+}
+
+void ThreadForces::flush(ForceContainer& forces)
+{
+	if (bodies == 0) return;
+#ifdef YADE_OPENMP
+	// The container's totals must reach the last id (addForceUnsynced does not grow them), and
+	// hold what was added through the container so far, so that after this O.forces is synced.
+	forces.addMaxId(bodies - 1);
+	if (!forces.synced) forces.sync();
+	else
+		forces.syncSizesOfContainers();
+	const long nRows = long(rows.size());
+	const long n     = long(bodies);
+#pragma omp parallel for schedule(static)
+	for (long id = 0; id < n; ++id) {
+		Record&  first = rows[0][std::size_t(id)];
+		Vector3r f     = first.force;
+		Vector3r t     = first.torque;
+		bool     any   = f != Vector3r::Zero() || t != Vector3r::Zero();
+		if (any) first = Record();
+		for (long k = 1; k < nRows; ++k) {
+			Record& r = rows[std::size_t(k)][std::size_t(id)];
+			if (r.force == Vector3r::Zero() && r.torque == Vector3r::Zero()) continue;
+			f += r.force;
+			t += r.torque;
+			r   = Record();
+			any = true;
+		}
+		if (!any) continue;
+		forces.addForceUnsynced(Body::id_t(id), f);
+		forces.addTorqueUnsynced(Body::id_t(id), t);
+	}
+#else
+	(void)forces; // a serial YADE: the law never sums here (see SpheroPolyInteractionLoop::action)
+#endif
+}
+
+void SpheroPolyInteractionLoop::action()
+{
+#ifdef YADE_OPENMP
+	if (!threadForces) {
+		InteractionLoop::action();
+		return;
+	}
+	using Law2 = Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack;
+	// The laws of this loop's dispatcher (those that interactions cache come from it; a law cached
+	// from another loop keeps calling O.forces, which is just as right).
+	std::vector<Law2*> laws;
+	for (const auto& f : lawDispatcher->functors)
+		if (f && typeid(*f) == typeid(Law2)) {
+			auto* law = static_cast<Law2*>(f.get());
+			if (std::find(laws.begin(), laws.end(), law) == laws.end()) laws.push_back(law);
+		}
+	if (laws.empty()) {
+		InteractionLoop::action();
+		return;
+	}
+	sums.prepare(omp_get_max_threads(), Body::id_t(scene->bodies->size()));
+	// The laws sum into `sums` during YADE's loop only; if it throws, its partial sums are dropped.
+	struct Armed {
+		std::vector<Law2*>& laws;
+		ThreadForces&       sums;
+		bool                done = false;
+		~Armed()
+		{
+			for (Law2* law : laws)
+				law->threadForces = nullptr;
+			if (!done) sums.discard();
+		}
+	} armed { laws, sums };
+	for (Law2* law : laws)
+		law->threadForces = &sums;
+	InteractionLoop::action();
+	for (Law2* law : laws)
+		law->threadForces = nullptr;
+	sums.flush(scene->forces);
+	armed.done = true;
+	++flushes;
+#else
+	InteractionLoop::action(); // a serial container shares no line between threads
+#endif
+}
+
+} // namespace yade

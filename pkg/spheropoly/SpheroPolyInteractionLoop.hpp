@@ -1,0 +1,84 @@
+// SpheroPolyInteractionLoop: YADE's InteractionLoop, with the multi-contact law's forces summed in
+// per-thread arrays of the loop's own and handed to O.forces once per body after the loop.
+//
+// Why: YADE's ForceContainer::addForce and addTorque (core/ForceContainerParallel.cpp) store the
+// container's `synced` flag and the calling thread's `_maxId` entry at every call. Both lie on
+// cache lines that every thread stores, so on two threads nearly every call of every pair moves a
+// line from one core to the other (doc/benchmarks.md, section 4, "Threads": in bench_threads' model
+// those stores cost about 150 ns of CPU per pair, and the speed-up ×1.70 → ×1.48).
+//
+// Here the law (Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack) adds into its thread's row of
+// ThreadForces, one cache line per body and no store shared with another thread. After YADE's loop
+// the rows are summed per body (in parallel: each body's sum is written by one thread) into the
+// container's totals with ForceContainer::addForceUnsynced, the path NewtonIntegrator itself takes
+// for clumps. Whatever else added forces through the container (other laws, engines before the
+// loop) is synced first, so that after the loop O.forces holds every force, synced, as YADE's loop
+// leaves it before NewtonIntegrator.
+//
+// The sums are the same: on one thread bit for bit (each body's contributions are added in the
+// same order, starting from the same zero), on several in another order, as YADE's dynamic
+// schedule already makes it from step to step.
+#pragma once
+
+#include <core/InteractionLoop.hpp>
+
+#include <vector>
+
+namespace yade {
+
+class ForceContainer;
+
+// Per-thread force and torque sums of the bodies, one row per thread.
+class ThreadForces {
+public:
+	struct alignas(64) Record {
+		Vector3r force  = Vector3r::Zero();
+		Vector3r torque = Vector3r::Zero();
+	};
+	// Rows for `threads` threads and the ids [0, bodies); new records are zero.
+	void prepare(int threads, Body::id_t bodies);
+	// Add to body `id`'s record in row `thread` (the calling thread's own row).
+	void add(int thread, Body::id_t id, const Vector3r& f, const Vector3r& t)
+	{
+		Record& r = rows[std::size_t(thread)][std::size_t(id)];
+		r.force += f;
+		r.torque += t;
+	}
+	// Sum every body's records into the container's totals, and zero them.
+	void flush(ForceContainer& forces);
+	// Zero every record (the loop was left by an exception: its partial sums are dropped).
+	void discard();
+	Body::id_t size() const { return bodies; }
+
+private:
+	std::vector<std::vector<Record>> rows;
+	Body::id_t                       bodies = 0;
+};
+
+class SpheroPolyInteractionLoop : public InteractionLoop {
+public:
+	void action() override;
+
+private:
+	ThreadForces sums;
+
+public:
+	// clang-format off
+	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(SpheroPolyInteractionLoop,InteractionLoop,
+		":yref:`InteractionLoop` in which :yref:`Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack` adds its forces and torques into per-thread sums of the loop's own instead of calling ``O.forces.addF``/``addT`` for every pair; "
+		"after the loop each body's sums go into ``O.forces`` (which is synced then, as NewtonIntegrator would sync it). "
+		"YADE's container stores a flag and a per-thread maximum that all threads share at every call, so on several OpenMP threads each pair moved cache lines between the cores; "
+		"the results are those of :yref:`InteractionLoop`, bit for bit on one thread. "
+		"Constructed like InteractionLoop, from the lists of Ig2, Ip2 and Law2 functors; :func:`yade.spheropoly.engines` uses it. Other laws in the loop add through ``O.forces`` as usual. "
+		"See doc/benchmarks.md, section 4, 'Session 10'.",
+		((bool,threadForces,true,,"Sum the multi-contact law's forces per thread (False: the law calls ``O.forces`` at every pair, as under :yref:`InteractionLoop`; for comparisons)."))
+		((long,flushes,0,(Attr::readonly | Attr::noSave),"Steps whose per-thread sums went into ``O.forces``.")),
+		/*ctor*/,
+		/*py*/
+	);
+	// clang-format on
+	DECLARE_LOGGER;
+};
+REGISTER_SERIALIZABLE(SpheroPolyInteractionLoop);
+
+} // namespace yade
