@@ -4,7 +4,7 @@ against two OpenMP threads, in one run.
 
     build/bin/yade -j1 -n -x benchmarks/scaling.py [--bodies=100,300,1000,3000] [--asperities=50,100,200,400]
                    [--feature-steps=60] [--feature-reps=3]
-                   [--threads=1,2] [--thread-reps=1] [--balance-periods=200,0] [--thread-bodies=320] [--sphere-bodies=1000]
+                   [--threads=1,2] [--thread-reps=1] [--balance-periods=200,0] [--thread-bodies=320] [--loop-forces=sums] [--sphere-bodies=1000]
                    [--sphere-window=10000:13000]
                    [--parts=bodies,features,threads,order] [--term-margins=0.1,0.3] [--order-steps=2000,3000,6000,10000]
                    [--out=benchmarks/results]
@@ -23,7 +23,10 @@ against two OpenMP threads, in one run.
   --sphere-window after settling) in child processes `yade -jN` (this script with --parts=pile or
   --parts=spheres), --thread-reps rounds interleaved (1, 2, 1, 2, ...); the pile once for every
   InteractionBalancer period of --balance-periods (0: without the balancer, the container in
-  YADE's own order) and every body count of --thread-bodies, as separate scenes of the same run;
+  YADE's own order), every body count of --thread-bodies and every way of --loop-forces (sums:
+  SpheroPolyInteractionLoop sums the law's forces per thread, the default; calls: its
+  threadForces off, the law calls O.forces at every pair as under YADE's InteractionLoop), as
+  separate scenes of the same run;
   the speed-up is the median
   time(1 thread) / median time(N threads) of each scene (and the same from the fastest round of
   each count), with each engine's time per step (O.timingEnabled). The machine's 2 cores are
@@ -71,6 +74,8 @@ def args():
     ap.add_argument('--balance-periods', default='200,0', help="threads: the pile with each of these InteractionBalancer periods (0: none), as separate scenes")
     ap.add_argument('--thread-bodies', default='320', help='threads: the pile at each of these body counts (rounded to nx x ny x 5, as --bodies)')
     ap.add_argument('--balance-period', type=int, default=200, help='(internal) the period of a --parts=pile child')
+    ap.add_argument('--loop-forces', default='sums', help="threads: the pile with the law's forces summed per thread (sums) and/or added to O.forces at every pair (calls), as separate scenes")
+    ap.add_argument('--loop-force', default='sums', help='(internal) the loop forces of a --parts=pile child')
     ap.add_argument('--sphere-bodies', type=int, default=1000, help="YADE spheres of the threads part's peer (contact_cost.py's 'yade-sphere' scene)")
     ap.add_argument('--sphere-window', default='10000:13000', help='steps of the spheres timed (after settling from step 0)')
     ap.add_argument('--order-steps', default='2000,3000,6000,10000', help='order: the steps where the contacts in the container are counted')
@@ -89,6 +94,9 @@ def args():
     a.s0, a.s1 = window(a.sphere_window)
     a.periods = intList(a.balance_periods, '--balance-periods', minimum=0)
     a.threadBodies = intList(a.thread_bodies, '--thread-bodies', minimum=NZ)
+    a.loopForces = [x.strip() for x in a.loop_forces.split(',') if x.strip()]
+    if not a.loopForces or any(x not in ('sums', 'calls') for x in a.loopForces + [a.loop_force]):
+        raise ValueError("--loop-forces must list sums and/or calls (got %r)" % a.loop_forces)
     if a.balance_period < 0:
         raise ValueError('--balance-period must be >= 0 (got %d)' % a.balance_period)
     if a.thread_reps < 1 or a.sphere_bodies < 1:
@@ -106,7 +114,7 @@ def grid(n):
     return nx, ny
 
 
-ENGINES = (('ForceResetter', 'forces'), (('InsertionSortCollider', 'SpheroPolyCollider'), 'collider'), ('InteractionLoop', 'interactions'),
+ENGINES = (('ForceResetter', 'forces'), (('InsertionSortCollider', 'SpheroPolyCollider'), 'collider'), (('InteractionLoop', 'SpheroPolyInteractionLoop'), 'interactions'),
            ('InteractionBalancer', 'balancer'), ('NewtonIntegrator', 'newton'))  # (class name or names, key)
 
 
@@ -126,15 +134,17 @@ def timedEngines(w0, w1):
     return r
 
 
-def pileName(period, bodies=320):
+def pileName(period, bodies=320, forces='sums'):
     name = 'cube pile' if bodies == 320 else '%d-cube pile' % bodies
-    return name if period == 200 else name + ', no balancer' if period == 0 else name + ', balancer %d' % period
+    name = name if period == 200 else name + ', no balancer' if period == 0 else name + ', balancer %d' % period
+    return name if forces == 'sums' else name + ', forces per call'
 
 
 def pile(a, nx=8, ny=8, engines=False):
     buildPile('cube', 1e-3, nx=nx, ny=ny, balancePeriod=a.balance_period)
+    O.engines[2].threadForces = (a.loop_force == 'sums')
     r = (timedEngines if engines else timeWindow)(a.w0, a.w1)
-    r.update(scene=pileName(a.balance_period, nx * ny * NZ), bodies=nx * ny * NZ, nx=nx, ny=ny, window='%d:%d' % (a.w0, a.w1), threads=O.numThreads,
+    r.update(scene=pileName(a.balance_period, nx * ny * NZ, a.loop_force), loopForces=a.loop_force, bodies=nx * ny * NZ, nx=nx, ny=ny, window='%d:%d' % (a.w0, a.w1), threads=O.numThreads,
              balancePeriod=a.balance_period)
     r['secondsPerBodyStep'] = r['secondsPerStep'] / r['bodies']
     r['secondsPerContactStep'] = r['secondsPerStep'] / max(r['contacts'], 1)
@@ -316,8 +326,9 @@ def partThreads(a):
     children = []
     for n in a.threadBodies:
         nx, ny = grid(n)
-        children += [(pileName(p, nx * ny * NZ), ['--parts=pile', '--window=%d:%d' % (a.w0, a.w1), '--balance-period=%d' % p, '--thread-bodies=%d' % n])
-                     for p in a.periods]
+        children += [(pileName(p, nx * ny * NZ, f),
+                      ['--parts=pile', '--window=%d:%d' % (a.w0, a.w1), '--balance-period=%d' % p, '--thread-bodies=%d' % n, '--loop-force=' + f])
+                     for p in a.periods for f in a.loopForces]
     children.append(('YADE spheres', ['--parts=spheres', '--sphere-bodies=%d' % a.sphere_bodies, '--sphere-window=%d:%d' % (a.s0, a.s1)]))
     rows = []
     for rep in range(a.thread_reps):

@@ -2,7 +2,7 @@
 """The cube scene of cubes.py for profilers: save its state at a step, or load it and run.
 
     build/bin/yade -j1 -n -x benchmarks/peers/cubes_profile.py --save=out/cubes2000.yade.gz [--step=2000]
-    build/bin/yade -j1 -n -x benchmarks/peers/cubes_profile.py --load=out/cubes2000.yade.gz [--steps=100] [--engines] [--collider=isc|spin[:N]]
+    build/bin/yade -j1 -n -x benchmarks/peers/cubes_profile.py --load=out/cubes2000.yade.gz [--steps=100] [--engines] [--collider=isc|spin[:N]] [--loop=yade|sums|calls]
     build/bin/yade -j1 -n -x benchmarks/peers/cubes_profile.py --load=out/cubes2000.yade.gz --steps=1000 --dump=out/cubes2000.poses
     valgrind --tool=callgrind --trace-children=yes build/bin/yade -j1 -n -x benchmarks/peers/cubes_profile.py --load=... --steps=100
 
@@ -18,6 +18,11 @@ SpheroPolyCollider with spinSteps N (default 50), and runs 200 steps before timi
 collider has made its boxes; it then also prints the interactions, the collider's runs and its
 tight boxes. States saved before session 9 hold an InsertionSortCollider; later ones, a
 SpheroPolyCollider.
+
+--loop=yade|sums|calls replaces the loaded state's interaction loop (the same functor objects, so
+the interactions keep theirs) by YADE's InteractionLoop (yade), or by SpheroPolyInteractionLoop
+with the law's forces summed per thread (sums) or added to O.forces at every pair (calls: its
+threadForces off). States saved before session 10 hold an InteractionLoop.
 
 --dump=PATH then loads the state again and runs the same steps (the same trajectory: -j1 is
 deterministic), writing the pose of every body pair whose narrow phase runs at each step (an
@@ -50,6 +55,20 @@ def replaceCollider(spinSteps):
     O.engines = engines
 
 
+def replaceLoop(kind):
+    """The loaded scene's interaction loop replaced (kind: yade, sums or calls; see the docstring)."""
+    from yade.wrapper import InteractionLoop, SpheroPolyInteractionLoop
+    ix = [i for i, e in enumerate(O.engines) if isinstance(e, InteractionLoop)]
+    if len(ix) != 1:
+        raise ValueError('--loop: the loaded state has %d interaction loops, not one' % len(ix))
+    old = O.engines[ix[0]]
+    lists = (list(old.geomDispatcher.functors), list(old.physDispatcher.functors), list(old.lawDispatcher.functors))
+    new = InteractionLoop(*lists) if kind == 'yade' else SpheroPolyInteractionLoop(*lists, threadForces=(kind == 'sums'))
+    engines = list(O.engines)
+    engines[ix[0]] = new
+    O.engines = engines
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument('--save')
@@ -59,6 +78,7 @@ def main():
     ap.add_argument('--dump', help='after timing, run the same steps again and write the narrow-phase poses here')
     ap.add_argument('--engines', action='store_true', help="print each engine's time per step (O.timingEnabled)")
     ap.add_argument('--collider', help='isc, spin or spin:N: replace the loaded state\'s collider (see the docstring)')
+    ap.add_argument('--loop', choices=('yade', 'sums', 'calls'), help="replace the loaded state's interaction loop (see the docstring)")
     a = ap.parse_args([x for x in sys.argv[1:] if x.startswith('--')])
     if bool(a.save) == bool(a.load):
         raise ValueError('give exactly one of --save=PATH and --load=PATH')
@@ -74,6 +94,8 @@ def main():
         if kind not in ('isc', 'spin') or (kind == 'isc' and n):
             raise ValueError('--collider must be isc, spin or spin:N (got %r)' % a.collider)
         spinSteps = float(n) if n else 50.0 if kind == 'spin' else None
+    if a.loop is not None and (not a.load or a.dump):
+        raise ValueError('--loop replaces the interaction loop of a loaded state: give --load=PATH, and no --dump')
     if a.save:
         here = os.path.dirname(os.path.abspath(sys.argv[0]))
         src = open(os.path.join(here, 'cubes.py')).read().replace('\nmain()\n', '\n')  # the scene's functions, without running it
@@ -91,6 +113,8 @@ def main():
     if a.collider is not None:
         replaceCollider(spinSteps)
         O.run(200, True)
+    if a.loop is not None:
+        replaceLoop(a.loop)
     O.run(1, True)
     collider = O.engines[1]
     runs0, spin0 = collider.numAction, getattr(collider, 'spinRuns', 0)
@@ -111,7 +135,7 @@ def main():
               (type(collider).__name__, len(O.interactions.all(False)), collider.numAction - runs0, a.steps, getattr(collider, 'spinRuns', 0) - spin0,
                getattr(collider, 'tightBoxes', 0)))
     if a.dump:
-        timed = dict(state=a.load, steps=a.steps, secondsPerStep=wall, cpuSecondsPerStep=cpu, loopSecondsPerStep=1e-9 * dict(nsPerStep)['InteractionLoop'],
+        timed = dict(state=a.load, steps=a.steps, secondsPerStep=wall, cpuSecondsPerStep=cpu, loopSecondsPerStep=1e-9 * nsPerStep[2][1],
                      threads=O.numThreads)
         O.load(a.load)
         O.run(1, True)
