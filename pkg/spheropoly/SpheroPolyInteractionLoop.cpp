@@ -22,13 +22,7 @@ void ThreadForces::prepare(int threads, Body::id_t n)
 	if (rows.size() < std::size_t(threads)) rows.resize(std::size_t(threads));
 	if (n > bodies) bodies = n;
 	for (auto& row : rows)
-		if (row.size() < std::size_t(bodies)) row.resize(std::size_t(bodies)); // (new records are zero)
-}
-
-void ThreadForces::discard()
-{
-	for (auto& row : rows)
-		std::fill(row.begin(), row.end(), Record());
+		if (row.size() < std::size_t(bodies)) row.resize(std::size_t(bodies)); // (new records are empty)
 }
 
 void ThreadForces::flush(ForceContainer& forces)
@@ -43,20 +37,23 @@ void ThreadForces::flush(ForceContainer& forces)
 		forces.syncSizesOfContainers();
 	const long nRows = long(rows.size());
 	const long n     = long(bodies);
+	const long now   = round;
 #pragma omp parallel for schedule(static)
 	for (long id = 0; id < n; ++id) {
-		Record&  first = rows[0][std::size_t(id)];
-		Vector3r f     = first.force;
-		Vector3r t     = first.torque;
-		bool     any   = f != Vector3r::Zero() || t != Vector3r::Zero();
-		if (any) first = Record();
-		for (long k = 1; k < nRows; ++k) {
-			Record& r = rows[std::size_t(k)][std::size_t(id)];
-			if (r.force == Vector3r::Zero() && r.torque == Vector3r::Zero()) continue;
-			f += r.force;
-			t += r.torque;
-			r   = Record();
-			any = true;
+		Vector3r f   = Vector3r::Zero();
+		Vector3r t   = Vector3r::Zero();
+		bool     any = false;
+		for (long k = 0; k < nRows; ++k) {
+			const Record& r = rows[std::size_t(k)][std::size_t(id)];
+			if (r.round != now) continue;
+			if (any) {
+				f += r.force;
+				t += r.torque;
+			} else { // (the first row's sums as they are: the sums of one thread stay bit for bit)
+				f   = r.force;
+				t   = r.torque;
+				any = true;
+			}
 		}
 		if (!any) continue;
 		forces.addForceUnsynced(Body::id_t(id), f);
@@ -65,6 +62,7 @@ void ThreadForces::flush(ForceContainer& forces)
 #else
 	(void)forces; // a serial YADE: the law never sums here (see SpheroPolyInteractionLoop::action)
 #endif
+	++round;
 }
 
 void SpheroPolyInteractionLoop::action()

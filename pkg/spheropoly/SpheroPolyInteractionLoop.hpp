@@ -31,28 +31,39 @@ class ForceContainer;
 // Per-thread force and torque sums of the bodies, one row per thread.
 class ThreadForces {
 public:
+	// A body's sums in one row; they count only if `round` is the current round (so that the
+	// flush, which reads every row, never writes another thread's: the owner's next add would
+	// have to fetch the line back).
 	struct alignas(64) Record {
 		Vector3r force  = Vector3r::Zero();
 		Vector3r torque = Vector3r::Zero();
+		long     round  = -1;
 	};
-	// Rows for `threads` threads and the ids [0, bodies); new records are zero.
+	// Rows for `threads` threads and the ids [0, bodies); new records are empty.
 	void prepare(int threads, Body::id_t bodies);
 	// Add to body `id`'s record in row `thread` (the calling thread's own row).
 	void add(int thread, Body::id_t id, const Vector3r& f, const Vector3r& t)
 	{
 		Record& r = rows[std::size_t(thread)][std::size_t(id)];
+		if (r.round != round) { // the first add of this round: 0 + f is f, bit for bit
+			r.force  = f;
+			r.torque = t;
+			r.round  = round;
+			return;
+		}
 		r.force += f;
 		r.torque += t;
 	}
-	// Sum every body's records into the container's totals, and zero them.
+	// Sum every body's records of this round into the container's totals; the next round starts.
 	void flush(ForceContainer& forces);
-	// Zero every record (the loop was left by an exception: its partial sums are dropped).
-	void discard();
+	// Drop this round's sums (the loop was left by an exception).
+	void discard() { ++round; }
 	Body::id_t size() const { return bodies; }
 
 private:
 	std::vector<std::vector<Record>> rows;
 	Body::id_t                       bodies = 0;
+	long                             round  = 0;
 };
 
 class SpheroPolyInteractionLoop : public InteractionLoop {
