@@ -2,18 +2,21 @@
 // per-thread arrays of the loop's own and handed to O.forces once per body after the loop.
 //
 // Why: YADE's ForceContainer::addForce and addTorque (core/ForceContainerParallel.cpp) store the
-// container's `synced` flag and the calling thread's `_maxId` entry at every call. Both lie on
-// cache lines that every thread stores, so on two threads nearly every call of every pair moves a
-// line from one core to the other (doc/benchmarks.md, section 4, "Threads": in bench_threads' model
-// those stores cost about 150 ns of CPU per pair, and the speed-up ×1.70 → ×1.48).
-//
+// container's `synced` flag and the calling thread's `_maxId` entry at every call, on cache lines
+// that every thread stores; and NewtonIntegrator then syncs the per-thread arrays of every body.
 // Here the law (Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack) adds into its thread's row of
 // ThreadForces, one cache line per body and no store shared with another thread. After YADE's loop
 // the rows are summed per body (in parallel: each body's sum is written by one thread) into the
 // container's totals with ForceContainer::addForceUnsynced, the path NewtonIntegrator itself takes
 // for clumps. Whatever else added forces through the container (other laws, engines before the
 // loop) is synced first, so that after the loop O.forces holds every force, synced, as YADE's loop
-// leaves it before NewtonIntegrator.
+// leaves it before NewtonIntegrator, whose own sync then has nothing to do.
+//
+// Measured (doc/benchmarks.md, section 4, "Session 10"): on two threads the step was 2-3 % faster
+// in ten interleaved runs of the 320-cube pile and three rounds of 1280 cubes, all of it
+// NewtonIntegrator's sync (another five rounds of 320 cubes had it the other way, within this
+// machine's noise); the loop itself takes the same time within the noise, so the shared stores
+// cost YADE's loop less than bench_threads' model predicts. On one thread the same time.
 //
 // The sums are the same: on one thread bit for bit (each body's contributions are added in the
 // same order, starting from the same zero), on several in another order, as YADE's dynamic
@@ -78,8 +81,8 @@ public:
 	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(SpheroPolyInteractionLoop,InteractionLoop,
 		":yref:`InteractionLoop` in which :yref:`Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack` adds its forces and torques into per-thread sums of the loop's own instead of calling ``O.forces.addF``/``addT`` for every pair; "
 		"after the loop each body's sums go into ``O.forces`` (which is synced then, as NewtonIntegrator would sync it). "
-		"YADE's container stores a flag and a per-thread maximum that all threads share at every call, so on several OpenMP threads each pair moved cache lines between the cores; "
-		"the results are those of :yref:`InteractionLoop`, bit for bit on one thread. "
+		"YADE's container stores a flag and a per-thread maximum that all threads share at every call, and NewtonIntegrator's sync sums every body's per-thread arrays; here NewtonIntegrator finds the container synced (on two threads the step was 2-3 % faster in ten interleaved runs of the 320-cube pile and in three of 1280 cubes, within the noise in another five). "
+		"The results are those of :yref:`InteractionLoop`, bit for bit on one thread. "
 		"Constructed like InteractionLoop, from the lists of Ig2, Ip2 and Law2 functors; :func:`yade.spheropoly.engines` uses it. Other laws in the loop add through ``O.forces`` as usual. "
 		"See doc/benchmarks.md, section 4, 'Session 10'.",
 		((bool,threadForces,true,,"Sum the multi-contact law's forces per thread (False: the law calls ``O.forces`` at every pair, as under :yref:`InteractionLoop`; for comparisons)."))
