@@ -231,17 +231,29 @@ def mixedScene(threadForces):
 
 def forcesRun(threadForces, steps=300):
     """mixedScene run for `steps`: the forces and torques of its bodies read by a PyRunner between
-    the interaction loop and NewtonIntegrator (O.forces.f without sync), at every step."""
+    the interaction loop and NewtonIntegrator (O.forces.f without sync), at every step. Forces also
+    come from outside the loop: a PyRunner before it adds one to the cube at every step, the second
+    sphere has a permanent force, and at step 150 a new cube (a larger id than any before) is put
+    onto the plate, touching it."""
     ids = mixedScene(threadForces)
+    O.forces.setPermF(ids[2], Vector3(0, 0, 0.002))
     seen = []
 
+    def push():
+        O.forces.addF(ids[0], Vector3(0.01, 0, 0))
+        O.forces.addT(ids[0], Vector3(0, 0.001, 0))
+        if O.iter == 150:
+            c = spheropoly.cube(0.4, 0.08, center=(1.2, 0.3, 0.32))  # half-height 0.28: 0.01 into the plate (top at 0.05)
+            ids.append(O.bodies.append(c))
+
     def read():
-        seen.append([tuple(O.forces.f(i)) + tuple(O.forces.t(i)) for i in ids])
+        seen.append([tuple(O.forces.f(i)) + tuple(O.forces.t(i)) for i in ids[:3]] +
+                    [tuple(O.forces.f(ids[3])) + tuple(O.forces.t(ids[3])) if len(ids) > 3 else (0.0, ) * 6])
 
     import __main__
-    __main__.readForces = read
+    __main__.readForces, __main__.pushForces = read, push
     e = list(O.engines)
-    O.engines = e[:3] + [PyRunner(iterPeriod=1, command='readForces()')] + e[3:]
+    O.engines = e[:2] + [PyRunner(iterPeriod=1, command='pushForces()')] + e[2:3] + [PyRunner(iterPeriod=1, command='readForces()')] + e[3:]
     O.run(steps, True)
     return seen
 
@@ -268,9 +280,10 @@ class TestThreadForces(unittest.TestCase):
         # Between the loop and the integrator, O.forces holds every force (the law's sums and YADE's
         # sphere law's adds), as with the law adding at every call.
         sums, calls = forcesRun(True), forcesRun(False)
-        self.assertEqual(O.engines[2].flushes, 0)
-        touched = [k for k in range(3) if any(max(abs(x) for x in step[k][:3]) > 0 for step in calls)]
-        self.assertEqual(touched, [0, 1, 2])  # every body is pushed in this run
+        self.assertEqual(O.engines[3].flushes, 0)
+        touched = [k for k in range(4) if any(max(abs(x) for x in step[k][:3]) > 0 for step in calls)]
+        self.assertEqual(touched, [0, 1, 2, 3])  # every body is pushed in this run, the new cube too
+        self.assertGreater(calls[160][3][2], 0)  # the plate pushes the new cube up
         both = [n for n, step in enumerate(calls) if abs(step[1][0]) > 0 and abs(step[2][0]) > 0]
         self.assertGreater(len(both), 10)  # the first sphere under both laws at once
         worst = max(abs(x - y) / (1 + abs(y)) for s1, s2 in zip(sums, calls) for r1, r2 in zip(s1, s2) for x, y in zip(r1, r2))
