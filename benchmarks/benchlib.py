@@ -187,14 +187,33 @@ def dynamicBodies():
 
 
 def runTimed(n):
-    """Run n steps; returns (wall seconds, CPU seconds of the process). O.run(n, True) is not used for
-    timing: its wait polls every 40 ms, which adds up to 40 ms to any window."""
-    target = O.iter + n
-    t0, p0 = time.perf_counter(), time.process_time()
-    O.run(n)
-    while O.running or O.iter < target:
-        time.sleep(2e-4)
-    return time.perf_counter() - t0, time.process_time() - p0
+    """Run n steps; returns (wall seconds, CPU seconds of the process) from the start of the first
+    step to the end of the last, read inside the simulation thread by two PyRunners (the first
+    engine at the first step, the last engine at the last step), while this thread waits in
+    O.run(n, True), which sleeps in 40 ms ticks and takes no CPU to speak of.
+
+    Before session 10 this thread polled O.running every 0.2 ms instead: that took 10 % of a core,
+    from the OpenMP team itself when it had both cores (doc/benchmarks.md, section 4, "Session 10")."""
+    import __main__
+    from yade.wrapper import PyRunner
+    if n < 1:
+        raise ValueError('runTimed: n must be >= 1 (got %r)' % (n, ))
+    marks = []
+    __main__._runTimedMark = lambda: marks.append((time.perf_counter(), time.process_time()))
+    first, last = O.iter, O.iter + n - 1
+    # A PeriodicEngine runs at firstIterRun only if that is > 0; else at its first call (initRun).
+    start = PyRunner(command='_runTimedMark()', iterPeriod=1, nDo=1, **(dict(firstIterRun=first) if first > 0 else dict(initRun=True)))
+    end = PyRunner(command='_runTimedMark()', iterPeriod=1, nDo=1, **(dict(firstIterRun=last) if last > 0 else dict(initRun=True)))
+    engines = list(O.engines)
+    O.engines = [start] + engines + [end]
+    try:
+        O.run(n, True)
+    finally:
+        O.engines = engines
+        del __main__._runTimedMark
+    if len(marks) != 2:
+        raise RuntimeError('runTimed: the timing marks ran %d times in %d steps, not twice' % (len(marks), n))
+    return marks[1][0] - marks[0][0], marks[1][1] - marks[0][1]
 
 
 def timeWindow(w0, w1, count=contacts):
