@@ -86,7 +86,8 @@ void SpheroPolyInteractionLoop::action()
 		return;
 	}
 	sums.prepare(omp_get_max_threads(), Body::id_t(scene->bodies->size()));
-	// The laws sum into `sums` during YADE's loop only; if it throws, its partial sums are dropped.
+	// The laws sum into `sums` while this action runs only; if YADE's loop throws, its partial sums
+	// are dropped.
 	struct Armed {
 		std::vector<Law2*>& laws;
 		ThreadForces&       sums;
@@ -101,8 +102,6 @@ void SpheroPolyInteractionLoop::action()
 	for (Law2* law : laws)
 		law->threadForces = &sums;
 	InteractionLoop::action();
-	for (Law2* law : laws)
-		law->threadForces = nullptr;
 	sums.flush(scene->forces);
 	armed.done = true;
 	++flushes;

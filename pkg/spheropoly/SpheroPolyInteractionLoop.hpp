@@ -61,7 +61,6 @@ public:
 	void flush(ForceContainer& forces);
 	// Drop this round's sums (the loop was left by an exception).
 	void discard() { ++round; }
-	Body::id_t size() const { return bodies; }
 
 private:
 	std::vector<std::vector<Record>> rows;
