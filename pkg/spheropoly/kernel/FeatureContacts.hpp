@@ -83,6 +83,11 @@ template <class Real> struct FeatureContact {
 	FeatureKey key;
 	bool       coreContact; // the cores touch (distance ~ 0): normal taken from the features, not the points
 	Real       weight = 1;  // coefficient of d(delta^2) in the change of the pair's potential / (k/2): the force is weight k delta n (Unique set: any sign, never 0)
+	// The physical contact this term belongs to: terms linked through the inclusion-exclusion
+	// lattice (a term and the boundary terms its excess is measured over) are one contact, which
+	// carries one normal load, one damper and one Coulomb limit. Numbered 0, 1, ... in the order
+	// of each contact's first term; in the Paper and Voronoi sets every term is its own contact.
+	int        component = 0;
 };
 
 // Named tolerances of the contact set, relative (dimensionless).
@@ -248,6 +253,7 @@ template <class Real> struct CandidateCache {
 	std::vector<int>       freeEdgeList, freeVertexList; // of the vertex / edge family
 	std::vector<std::pair<std::uint64_t, int>> exclusionIndex; // the exclusion's workspace (see above)
 	std::vector<Real>                          exclusionExcess, exclusionByDepth, exclusionByBoundary, exclusionWeight;
+	std::vector<std::uint32_t>                 exclusionRoot; // the union-find of the physical contacts
 };
 
 // Which body of a pair the finder takes as A, the frame the other is posed in: true for `first`,
@@ -529,8 +535,10 @@ private:
 		if (set_ == ContactSet::Unique) exclude(out, start); // adds to potential_
 		else {
 			if (set_ == ContactSet::Voronoi) deduplicate(out, start);
-			for (std::size_t t = start; t < out.size(); ++t)
+			for (std::size_t t = start; t < out.size(); ++t) {
 				potential_ += sqr(out[t].depth);
+				out[t].component = int(t - start);
+			}
 		}
 		cc->touching = out.size() > start;
 		return int(out.size() - start);
@@ -1112,13 +1120,37 @@ private:
 			const Real to = at * dS[t];
 			forSubs(t, [&](std::size_t q) { w[q] += to; });
 		}
-		std::size_t keep = start;
+		// Physical contacts: the kept terms (x > 0, w != 0) joined with the kept terms of their
+		// boundary (union-find over the lattice: root[0, n); then each term's label in root[n, 2n),
+		// in the order of each contact's first term).
+		auto& root = tmp->exclusionRoot;
+		root.resize(2 * n);
 		for (std::size_t t = 0; t < n; ++t)
-			if (x[t] > 0 && w[t] != 0) {
-				if (keep != start + t) out[keep] = out[start + t]; // (a contact is 120 bytes: not onto itself)
-				out[keep].weight = w[t];
-				++keep;
-			}
+			root[t] = std::uint32_t(t);
+		const auto kept = [&](std::size_t t) { return x[t] > 0 && w[t] != 0; };
+		const auto find = [&](std::uint32_t t) {
+			while (root[t] != t)
+				t = root[t] = root[root[t]];
+			return t;
+		};
+		for (std::size_t t = 0; t < n; ++t)
+			if (kept(t))
+				forSubs(t, [&](std::size_t q) {
+					if (!kept(q)) return;
+					const std::uint32_t r1 = find(std::uint32_t(t)), r2 = find(std::uint32_t(q));
+					if (r1 != r2) root[std::max(r1, r2)] = std::min(r1, r2);
+				});
+		std::size_t   keep       = start;
+		std::uint32_t components = 0;
+		for (std::size_t t = 0; t < n; ++t) {
+			if (!kept(t)) continue;
+			const std::uint32_t r = find(std::uint32_t(t)); // the lowest index of t's set: labelled first
+			root[n + t]           = r == t ? components++ : root[n + r];
+			if (keep != start + t) out[keep] = out[start + t]; // (a contact is 120 bytes: not onto itself)
+			out[keep].weight    = w[t];
+			out[keep].component = int(root[n + t]);
+			++keep;
+		}
 		out.resize(keep);
 	}
 
