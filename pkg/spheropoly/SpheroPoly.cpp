@@ -118,7 +118,7 @@ boost::python::dict SpheroPoly::pyTopology() const
 {
 	const Core&            p = poly();
 	boost::python::list    kinds, edgeFaces, normals;
-	static const char*     names[] = { "free", "boundary", "convex", "reflex" };
+	static const char*     names[] = { "free", "boundary", "convex", "reflex", "flat" }; // by EdgeKind value
 	for (std::size_t e = 0; e < p.edges.size(); ++e) {
 		kinds.append(names[int(p.edgeKinds[e])]);
 		edgeFaces.append(Vector2i(p.edgeFaces[e][0], p.edgeFaces[e][1]));

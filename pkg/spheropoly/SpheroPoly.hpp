@@ -51,7 +51,7 @@ public:
 			"Mass properties of $P\\oplus B_R$ at the given density: a dict with ``volume``, ``mass``, ``centroid``, ``inertia`` (tensor about the centroid, body axes), "
 			"``principalMoments`` (ascending), ``principalAxes`` (columns, right-handed), ``relError`` (estimated relative error; 0 for closed forms), ``exact`` and ``evaluations``. "
 			"Convex cores use the closed-form decomposition (core, face prisms, edge wedges, vertex sectors); non-convex cores an adaptive integration held below ``relTol``.")
-		.def("topology",&SpheroPoly::pyTopology,"Derived topology as a dict: ``edgeKinds`` (free, boundary, convex, reflex), ``edgeFaces``, ``faceNormals``, ``boundingRadius``, ``lengthScale``, ``closed``.")
+		.def("topology",&SpheroPoly::pyTopology,"Derived topology as a dict: ``edgeKinds`` (free, boundary, convex, reflex, flat: between coplanar faces, makes no edge-edge contacts), ``edgeFaces``, ``faceNormals``, ``boundingRadius``, ``lengthScale``, ``closed``.")
 		.def("convexHull",&SpheroPoly::pyConvexHull,(boost::python::arg("points")),"Convex hull of ``points`` (CGAL): ``(vertices, faces)``, with coplanar hull triangles merged into convex polygon faces (counter-clockwise seen from outside). A static method.").staticmethod("convexHull")
 		.add_property("boundingRadius",&SpheroPoly::boundingRadius,"Radius of the sphere about the body origin containing the whole body (core + spheroradius) [m].")
 	);

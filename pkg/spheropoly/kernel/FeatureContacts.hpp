@@ -845,9 +845,12 @@ private:
 			visit(outer[p.first], inner[p.second]);
 	}
 
-	// Edge ea of A against edge eb of B.
+	// Edge ea of A against edge eb of B. None for a flat edge (between coplanar faces): it is
+	// inside a planar face given in pieces, and the contact across it is the face's (its
+	// vertex-face terms), as if the face were one; a pair of it is never evaluated nor kept.
 	void edgePair(int ea, int eb, std::vector<FeatureContact<Real>>& out) const
 	{
+		if (a.edgeKinds[ea] == EdgeKind::Flat || b.edgeKinds[eb] == EdgeKind::Flat) return;
 		const Vec3& b0 = vB[b.edges[eb][0]];
 		const Vec3& b1 = vB[b.edges[eb][1]];
 		if (!replay_) {

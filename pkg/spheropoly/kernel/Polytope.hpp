@@ -4,7 +4,7 @@
 // ball of radius R (the spheroradius). This header turns user input (vertex list, edge index
 // pairs, face index loops, radius) into a validated, immutable `Polytope` that the contact code
 // reads: face normals, which faces border each edge, which edges meet at each vertex, whether an
-// edge is convex or reflex, and bounding spheres of every feature for culling.
+// edge is convex, reflex or flat (see EdgeKind), and bounding spheres of every feature for culling.
 //
 // Contract of `Polytope<Real>::build` (throws std::invalid_argument naming the problem):
 //   * at least one vertex; every coordinate finite; radius finite and > 0;
@@ -19,6 +19,8 @@
 // Tolerances are relative and scaled by the polytope's length scale L (the diagonal of its
 // bounding box, or R for a single vertex), so the same shape validates identically in any unit.
 #pragma once
+
+#include "Tolerances.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -47,12 +49,22 @@ struct PolytopeTolerances {
 	static constexpr double convexity = 1e-9;
 	// A face whose area is below zeroArea * (face diameter)^2 is degenerate.
 	static constexpr double zeroArea = 1e-12;
-	// Two faces at an edge are coplanar ("flat" edge) when the dihedral bend is below this
-	// (radians); a flat edge is treated as convex.
+	// Two faces at an edge that are not coplanar (Tolerances::coplanarRel, EdgeKind::Flat) make a
+	// reflex edge when face 1 bends towards face 0's outer side by more than this (the sine of
+	// the bend); below it, the faces lie back to back (a knife edge, normals opposite), convex.
 	static constexpr double flatDihedral = 1e-9;
 };
 
-enum class EdgeKind : std::uint8_t { Free = 0, Boundary = 1, Convex = 2, Reflex = 3 };
+// What the faces at an edge make of it:
+//  * Free: no face (a rice, a yermis arm); Boundary: one face (the rim of a plate or open mesh);
+//  * Convex / Reflex: two faces meeting at an angle, bending away from / towards the outside;
+//  * Flat: two coplanar faces (normals within Tolerances::coplanarRel): the edge is internal to
+//    one planar face that was given in pieces (a triangulated quad, a fan). It is no feature of
+//    the shape: no edge-edge terms (FeatureContacts.hpp), neither convex nor reflex for a
+//    vertex's convexity. Its vertex-edge terms stay: in the Unique set they are the boundary
+//    terms through which the terms of a vertex against the two faces count one contact.
+// (The values are those of SpheroPoly.topology()'s names; Flat was added last.)
+enum class EdgeKind : std::uint8_t { Free = 0, Boundary = 1, Convex = 2, Reflex = 3, Flat = 4 };
 
 template <class Real> struct Polytope {
 	using Vec3 = Eigen::Matrix<Real, 3, 1>;
@@ -68,7 +80,7 @@ template <class Real> struct Polytope {
 	std::vector<std::vector<int>>   faceEdges;      // faceEdges[f][k]: edge of loop side k -> k+1
 	std::vector<std::vector<Vec3>>  faceInward;     // faceInward[f][k]: unit, in plane, perpendicular to side k, into the face
 	std::vector<std::array<int, 2>> edgeFaces;      // up to two faces bordering each edge (-1: none)
-	std::vector<EdgeKind>           edgeKinds;      // free (no face), boundary (one), convex or reflex (two)
+	std::vector<EdgeKind>           edgeKinds;      // free (no face), boundary (one), convex, reflex or flat (two)
 	std::vector<std::vector<int>>   vertexEdges;    // edges meeting at each vertex
 	std::vector<std::vector<int>>   vertexFaces;    // faces containing each vertex
 	std::vector<Vec3>               featureCentre;  // bounding sphere of each edge, then each face (see below)
@@ -85,6 +97,7 @@ template <class Real> struct Polytope {
 	int  edgeSphere(int e) const { return e; }
 	int  faceSphere(int f) const { return int(edges.size()) + f; }
 	int  featureCount() const { return int(vertices.size() + edges.size() + faces.size()); }
+	// No reflex edge at v (flat edges do not count: they are inside a planar face).
 	bool vertexIsConvex(int v) const
 	{
 		for (int e : vertexEdges[v])
@@ -238,6 +251,9 @@ Polytope<Real> Polytope<Real>::build(std::vector<Vec3> vertices, std::vector<std
 		} else if (ef[1] < 0) {
 			p.edgeKinds[e] = EdgeKind::Boundary;
 			p.closed       = false;
+		} else if ((p.faceNormals[ef[0]] - p.faceNormals[ef[1]]).norm() <= Tolerances<Real>::coplanarRel()) {
+			// Coplanar faces (consistently oriented, so on either side of the edge): one plane.
+			p.edgeKinds[e] = EdgeKind::Flat;
 		} else {
 			// Reflex when face 1 bends towards the outer side of face 0: the inward direction of
 			// face 1 at this edge has a positive component along face 0's normal.

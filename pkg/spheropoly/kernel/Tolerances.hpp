@@ -45,6 +45,19 @@ struct Tolerances {
     /// distance by at most the drift, i.e. by <= 16 eps * L. Scales with the query's L.
     static constexpr Real parallelRel() { return Real(16) * epsilon(); }
 
+    /// "Coplanar faces" (a flat edge, Polytope's EdgeKind::Flat): two faces sharing an edge whose
+    /// unit outward normals differ by |n0 - n1| = 2 sin(angle / 2) <= coplanarRel(). Such faces are
+    /// pieces of one planar face (a triangulated quad, a fan), so the edge between them is no
+    /// feature of the shape: it makes no edge-edge terms. Dimensionless: a vertex at distance h
+    /// from the edge is off the other face's plane by <= coplanarRel() * h, in any unit.
+    /// Value 1e-5: above the normal difference of the pieces of a face that passes the planarity
+    /// test (vertices within 1e-6 of its diameter D off its plane, PolytopeTolerances::planarity)
+    /// when no piece is thinner than D / 5 (<= 2 * 2e-6 D / h), and above float's rounding of a
+    /// mesh's coordinates (6e-8 of L) on pieces thicker than L / 100. What it costs: an edge-edge
+    /// term of a crease bent by <= 1e-5 rad is dropped; it was deeper than the faces' vertex terms
+    /// by at most l * 1e-5 / 4 (l: the crossing edge's length), far below any overlap that matters.
+    static constexpr Real coplanarRel() { return Real(1e-5); }
+
     /// featureRel()^2 * L^2, for comparisons of squared lengths.
     static constexpr Real featureSq(Real scaleSq) { return featureRel() * featureRel() * scaleSq; }
     /// degenerateRel()^2 * L^2.
