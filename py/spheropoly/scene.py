@@ -112,18 +112,55 @@ def _ip2():
     return None
 
 
+def _stiffnessAndDamping(ip2, b):
+    """(k, gamma) of one feature contact of body b: k = max(k_n, k_s) (a contact's stiffness
+    matrix k_n n n^T + k_s (1 - n n^T) has that largest eigenvalue), gamma_n per contact (from en
+    with the body's own mass as the pair's reduced mass, its upper bound)."""
+    R = b.shape.radius
+    E, nu = getattr(b.mat, 'young', math.nan), getattr(b.mat, 'poisson', math.nan)
+    kn = ip2.kn if not math.isnan(ip2.kn) else E * R  # a contact with an equal body: harmonic mean = own stiffness
+    if not math.isnan(ip2.ks):
+        ks = ip2.ks
+    elif not math.isnan(ip2.kn):
+        ks = kn * nu if not math.isnan(nu) else 0.0
+    else:
+        ks = E * nu * R if not (math.isnan(E) or math.isnan(nu)) else 0.0
+    m = b.state.mass
+    if not math.isnan(ip2.gammaN):
+        gamma = ip2.gammaN
+    elif not math.isnan(ip2.en) and ip2.en < 1:
+        le = math.log(ip2.en)
+        gamma = 2 * (-le / math.sqrt(math.pi**2 + le * le)) * math.sqrt(kn * m)
+    else:
+        gamma = 0.0
+    return max(kn, ks), max(gamma, ip2.gammaT)
+
+
+def _leapFrogFactor(zeta):
+    """The damped leap-frog's stable step relative to the undamped one: (sqrt(1 + zeta^2) - zeta)."""
+    return math.sqrt(1 + zeta * zeta) - zeta
+
+
 def timeStep(safety=0.1, contacts=None):
     """A stable time step for the spheropolytope bodies in ``O.bodies``::
 
-        dt = safety * min over dynamic bodies of min( sqrt(m / (N k_n)), min_i sqrt(I_i / (N k_n r_i^2)) )
+        dt = safety * min over dynamic bodies and modes of (sqrt(1 + zeta^2) - zeta) / omega
 
-    with m the mass, I_i the principal moments, r_i the largest lever arm about principal axis i
-    (farthest surface point from the axis), k_n the normal stiffness per feature contact and N the
-    number of simultaneous feature contacts the body can carry. The paper's rule, dt = 0.1 sqrt(m/k_n), ignores N: with N
-    contacts the contact frequency is sqrt(N k_n / m), and the rotational one sqrt(N k_n r^2 / I).
+    over the body's modes: translation, omega^2 = N k / m, and rotation about each principal axis
+    i, omega^2 = N k r_i^2 / I_i, each with its damping ratio zeta = N gamma / (2 sqrt(N k M))
+    (M = m, or I_i / r_i^2). m is the mass, I_i the principal moments, r_i the largest lever arm
+    about axis i (farthest surface point from the axis), N the number of simultaneous feature
+    contacts the body can carry, k = max(k_n, k_s) per contact (the tangential springs stiffen
+    rotation as much as the normal ones, and more when k_s > k_n) and gamma the larger of the
+    contact's normal and tangential dashpots (from ``en`` with the body's mass as the pair's
+    reduced mass, its upper bound). The paper's rule, dt = 0.1 sqrt(m/k_n), ignores N, rotation,
+    k_s and damping.
 
-    :param safety: fraction of the critical step (the leap-frog bound is 2/omega; 0.1 keeps the
-        energy error of a collision well below 1 %).
+    (sqrt(1 + zeta^2) - zeta) 2 / omega is the leap-frog's stability bound with a viscous dashpot
+    (velocity at the half step); safety = 1 gives half of it, the critical step this module
+    compares against (:func:`checkTimeStep`).
+
+    :param safety: fraction of that step (0.1 keeps the energy error of a collision well below 1 %).
     :param contacts: N; default: the largest current feature-contact count of the body, and at
         least the number of its core vertices (capped at 8), so that a cube about to land flat is
         counted with its 4 vertices.
@@ -143,23 +180,21 @@ def timeStep(safety=0.1, contacts=None):
         if b is None or not b.dynamic or not isinstance(b.shape, (SpheroPoly, Sphere)):
             continue
         R = b.shape.radius
-        if not math.isnan(ip2.kn):
-            kn = ip2.kn
-        else:
-            kn = b.mat.young * R  # a contact with an equal body: harmonic mean = own stiffness
+        k, gamma = _stiffnessAndDamping(ip2, b)
         verts = list(b.shape.vertices) if isinstance(b.shape, SpheroPoly) else [Vector3(0, 0, 0)]
         N = contacts if contacts is not None else max(counts.get(b.id, 0), min(len(verts), 8), 1)
-        m = b.state.mass
-        w2 = N * kn / m
+        modes = [b.state.mass]  # the inertia of each mode, per unit lever arm squared
         for axis in range(3):
             # Lever arm about principal axis `axis`: the farthest surface point from that axis
             # (vertices are stored in the principal frame).
-            j, k = (axis + 1) % 3, (axis + 2) % 3
-            r = max(math.hypot(v[j], v[k]) for v in verts) + R
-            I = b.state.inertia[axis]
-            if I > 0:
-                w2 = max(w2, N * kn * r * r / I)
-        best = min(best, 1 / math.sqrt(w2))
+            j, l = (axis + 1) % 3, (axis + 2) % 3
+            r = max(math.hypot(v[j], v[l]) for v in verts) + R
+            if b.state.inertia[axis] > 0:
+                modes.append(b.state.inertia[axis] / (r * r))
+        for M in modes:
+            omega = math.sqrt(N * k / M)
+            zeta = N * gamma / (2 * math.sqrt(N * k * M))
+            best = min(best, _leapFrogFactor(zeta) / omega)
     if best == math.inf:
         raise RuntimeError('timeStep: no dynamic SpheroPoly or Sphere body in the scene')
     return safety * best
