@@ -14,6 +14,9 @@ pkgs=(
   python3-xlib python3-sphinx python3-tk python3-pil
   # the project's own tests and benchmarks
   libgtest-dev googletest libbenchmark-dev
+  # ParaView export and pictures (spheropoly.VTKRecorder, scripts/render.py): VTK, and an X server
+  # for off-screen rendering on machines without a display
+  python3-vtk9 xvfb xauth
 )
 if [ "${1:-}" = "--benchmarks" ]; then
   pkgs+=(lammps)
