@@ -203,7 +203,7 @@ def dilatedSurface(vertices, edges=(), faces=(), radius=0.0, segments=DEFAULT_SE
     mesh = _Mesh()
     # faces, offset along their normals
     for f, nf in zip(faces, normals):
-        for side in ((1.0, ) if closed else (1.0, -1.0)):
+        for side in ((1.0, ) if closed or R == 0 else (1.0, -1.0)):  # a sharp open face: one side (renderers light both)
             pts = P[f] + side * R * nf
             mesh.add(pts, np.repeat([side * nf], len(f), axis=0), [(0, i, i + 1) for i in range(1, len(f) - 1)])
     if R == 0:
