@@ -3,8 +3,8 @@
 step of a ``.pvd`` series) to PNG, off-screen with VTK. Needs only ``vtk`` (no YADE), so that YADE
 runs it as a separate process::
 
-    python3 picture.py bodies.vtp -o scene.png [--contacts contacts.vtp] [--color body|shape|velocity]
-                       [--view iso|front|side|top|x|-x|y|-y|z|-z] [--size 800x600] [--title TEXT]
+    python3 rendering.py bodies.vtp -o scene.png [--contacts contacts.vtp] [--color body|shape|velocity]
+                         [--view iso|front|side|top|x|-x|y|-y|z|-z] [--size 800x600] [--title TEXT]
 
 Without a display (no ``DISPLAY``) it runs itself again under ``xvfb-run -a`` (Debian: xvfb,
 xauth). Bodies are coloured by their YADE colour (``--color body``, the default), by shared shape
@@ -261,6 +261,30 @@ def render(bodies, out, contacts=None, size=(800, 600), color='body', view='iso'
     return out
 
 
+def montage(paths, out):
+    """Put the PNG pictures ``paths`` (of one height) side by side into the PNG ``out``."""
+    from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
+    from vtkmodules.vtkFiltersCore import vtkImageAppend
+    if not paths:
+        raise ValueError('montage: no pictures')
+    app = vtkImageAppend()
+    app.SetAppendAxis(0)
+    heights = set()
+    for p in paths:
+        r = vtkPNGReader()
+        r.SetFileName(p)
+        r.Update()
+        heights.add(r.GetOutput().GetDimensions()[1])
+        app.AddInputData(r.GetOutput())
+    if len(heights) != 1:
+        raise ValueError('montage: the pictures have different heights %s' % sorted(heights))
+    w = vtkPNGWriter()
+    w.SetFileName(out)
+    w.SetInputConnection(app.GetOutputPort())
+    w.Write()
+    return out
+
+
 def _size(text):
     try:
         w, h = (int(x) for x in text.lower().split('x'))
@@ -303,7 +327,7 @@ def underDisplay(argv, script):
         return None
     xvfb = shutil.which('xvfb-run')
     if xvfb is None:
-        sys.stderr.write('picture: no DISPLAY and no xvfb-run (apt-get install xvfb xauth); trying off-screen anyway\n')
+        sys.stderr.write('rendering: no DISPLAY and no xvfb-run (apt-get install xvfb xauth); trying off-screen anyway\n')
         return None
     env = dict(os.environ, SPHEROPOLY_UNDER_XVFB='1')
     return subprocess.call([xvfb, '-a', '-s', '-screen 0 1920x1200x24', sys.executable, script] + list(argv), env=env)
@@ -319,9 +343,9 @@ def main(argv=None):
         render(a.bodies, a.out, contacts=a.contacts, size=a.size, color=a.color, view=a.view, opacity=a.opacity, fixedOpacity=a.fixed_opacity,
                title=a.title, zoom=a.zoom)
     except ValueError as e:
-        sys.stderr.write('picture: %s\n' % e)
+        sys.stderr.write('rendering: %s\n' % e)
         return 2
-    print('picture: %s' % a.out)
+    print('rendering: %s' % a.out)
     return 0
 
 
