@@ -17,8 +17,8 @@ The mesh is the rounded hull built from the core's features, each piece on the e
 
 Arcs are great-circle arcs cut into :math:`k=\\lceil\\varphi/\\Delta\\rceil` equal parts, with
 :math:`\\Delta=2\\pi/` ``segments``; an edge's cylinder and its end vertices' patches share their
-arcs' points, so the mesh of a convex core is closed (no cracks, only duplicate points at the
-seams). The sphere patches are fans of rings about their centre direction, :math:`m` rings with
+arcs' points, so the mesh of a convex core is closed (no cracks; the seams' points are merged).
+The sphere patches are fans of rings about their centre direction, :math:`m` rings with
 :math:`m=\\lceil\\alpha_{\\max}/\\Delta\\rceil` (:math:`\\alpha_{\\max}` the largest angle from the
 centre to the boundary). Every mesh point lies on the exact surface, so the mesh is inscribed and
 its area is below the exact one. Normals are the exact surface normals at the points.
@@ -103,6 +103,11 @@ class _Mesh(object):
         if not self.points:
             return np.zeros((0, 3)), np.zeros((0, 3)), np.zeros((0, 3), np.int64)
         P, N, T = np.vstack(self.points), np.vstack(self.normals), np.vstack(self.triangles)
+        # the pieces' shared seam points once (same place and same normal: a sharp edge keeps two)
+        scale = max(float(np.max(np.abs(P))), 1e-300)
+        keys = np.hstack([np.round(P / (1e-9 * scale)), np.round(N * 1e6)]).astype(np.int64)
+        _, first, inverse = np.unique(keys, axis=0, return_index=True, return_inverse=True)
+        P, N, T = P[first], N[first], inverse.reshape(-1)[T]
         if len(T):
             g = np.cross(P[T[:, 1]] - P[T[:, 0]], P[T[:, 2]] - P[T[:, 0]])
             flip = np.einsum('ij,ij->i', g, N[T].sum(axis=1)) < 0

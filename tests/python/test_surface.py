@@ -76,6 +76,19 @@ class TestMesh(unittest.TestCase):
         d = np.linalg.norm(np.maximum(np.abs(P) - 0.5, 0), axis=1)
         np.testing.assert_allclose(d, 0.2, atol=1e-12)
 
+    def test_convex_mesh_is_closed(self):
+        """Every edge of the mesh of a convex core is shared by exactly two triangles, in opposite
+        directions (a closed, consistently oriented surface: Euler characteristic 2)."""
+        for V, F in (surface.cube(1.0), TETRA):
+            for n in (8, 13, 32):
+                P, N, T = surface.dilatedSurface(V, (), F, 0.15, n)
+                directed = {}
+                for t in T:
+                    for a, b in ((t[0], t[1]), (t[1], t[2]), (t[2], t[0])):
+                        directed[(a, b)] = directed.get((a, b), 0) + 1
+                self.assertTrue(all(c == 1 and directed.get((b, a)) == 1 for (a, b), c in directed.items()), n)
+                self.assertEqual(len(P) - len(directed) // 2 + len(T), 2)
+
     def test_yermis_pieces(self):
         """A yermis: six whole cylinders and six end hemispheres; the centre's cone is empty."""
         yv = [(0, 0, 0)] + [tuple(x) for x in np.vstack([np.eye(3), -np.eye(3)])]
