@@ -244,7 +244,11 @@ def render(bodies, out, contacts=None, size=(800, 600), color='body', view='iso'
     win.SetOffScreenRendering(1)
     win.SetSize(w, h)
     win.SetMultiSamples(0)
+    win.SetAlphaBitPlanes(1)
     ren.UseFXAAOn()
+    ren.SetUseDepthPeeling(1)  # translucent plates and grains drawn in depth order
+    ren.SetMaximumNumberOfPeels(6)
+    ren.SetOcclusionRatio(0.05)
     win.AddRenderer(ren)
     win.Render()
     grab = vtkWindowToImageFilter()
