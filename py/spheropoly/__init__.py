@@ -15,7 +15,9 @@ The C++ classes (:yref:`SpheroPoly`, :yref:`Bo1_SpheroPoly_Aabb`, :yref:`SpheroP
 * :func:`engines`, the engine list of a spheropolytope scene;
 * :func:`timeStep`, a stable time step that counts simultaneous contacts, and
   :func:`checkTimeStep`, which warns when ``O.dt`` exceeds the stable estimate;
-* :func:`load`, ``O.load`` that keeps the scene when the file does not load.
+* :func:`load`, ``O.load`` that keeps the scene when the file does not load;
+* :func:`VTKRecorder`, the engine that writes the bodies' surfaces and the contacts for ParaView
+  (:mod:`spheropoly.vtkexport`), and :func:`picture`, a PNG of the scene (off-screen).
 
 Example::
 
@@ -55,3 +57,9 @@ def experimentsFromTree(root):
         for m in [m for m in sys.modules if m.startswith(__name__ + '.experiments')]:
             del sys.modules[m]
     return importlib.import_module(__name__ + '.experiments')
+
+
+# ParaView export and pictures (issue 22): the recorder engine, the one-off writers, PNG pictures.
+from . import surface, vtkexport  # noqa: E402
+from .vtkexport import VTKRecorder, picture  # noqa: E402
+__all__ += ['surface', 'vtkexport', 'VTKRecorder', 'picture']
