@@ -11,7 +11,8 @@ Python; SPHEROPOLY_YADE names another yade), exported with spheropoly.vtkexport 
 py/spheropoly/rendering.py, off-screen, under xvfb-run when there is no DISPLAY. ``--contacts``
 draws the feature contacts as red spheres: for a .vtp/.pvd input, the file of the same name with
 "bodies" replaced by "contacts" unless one is given (--contacts=FILE). The other options
-(--color body|shape|velocity, --view, --size WxH, --opacity, --fixed-opacity, --zoom, --title)
+(--color body|shape|velocity, --view, --size WxH, --opacity, --fixed-opacity, --zoom, --title,
+--fit all|moving, --bounds)
 are those of rendering.py: python3 py/spheropoly/rendering.py --help.
 """
 import os
@@ -27,7 +28,7 @@ def _pictureModule():
     return picture
 
 
-VALUED = ('-o', '--out', '--color', '--view', '--size', '--opacity', '--fixed-opacity', '--zoom', '--title')
+VALUED = ('-o', '--out', '--color', '--view', '--size', '--opacity', '--fixed-opacity', '--zoom', '--title', '--fit', '--bounds')
 
 
 def _split(argv):
@@ -81,7 +82,7 @@ def fromYade(inp, contacts, rest):
     a = pic.parser().parse_args([inp] + rest)
     spheropoly.load(inp)
     vtkexport.picture(a.out, contacts=bool(contacts), color=a.color, view=a.view, size=a.size, opacity=a.opacity, fixedOpacity=a.fixed_opacity,
-                      title=a.title, zoom=a.zoom)
+                      title=a.title, zoom=a.zoom, fit=a.fit, bounds=a.bounds)
     print('render: %s' % a.out)
     return 0
 
@@ -97,6 +98,12 @@ def main():
     if not os.path.exists(inp):
         _usage('no such file: %s' % inp)
     if inp.endswith(VTK_INPUTS):
+        try:
+            import vtkmodules  # noqa: F401
+        except ImportError:  # another python3 first on PATH (pyenv, a venv): Debian's has python3-vtk9
+            if os.path.exists('/usr/bin/python3') and os.path.realpath(sys.executable) != os.path.realpath('/usr/bin/python3'):
+                os.execv('/usr/bin/python3', ['/usr/bin/python3', os.path.abspath(sys.argv[0])] + argv)
+            _usage('the vtk Python module is missing (apt-get install python3-vtk9)')
         return fromVtk(inp, contacts, rest)
     if 'yade' in sys.modules:
         return fromYade(inp, contacts, rest)

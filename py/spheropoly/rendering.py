@@ -149,8 +149,11 @@ def _fit(cam, bounds, direction, aspect, zoom):
     cam.SetParallelScale(1.04 * max(half, 1e-9) / float(zoom))
 
 
+FITS = ('all', 'moving')
+
+
 def render(bodies, out, contacts=None, size=(800, 600), color='body', view='iso', opacity=None, fixedOpacity=0.25, title='', zoom=1.0,
-           contactRadius=None, background=(1.0, 1.0, 1.0)):
+           contactRadius=None, background=(1.0, 1.0, 1.0), fit='all', bounds=None):
     """Render the bodies file ``bodies`` (``.vtp`` or ``.pvd``: its last step), and the contacts file
     ``contacts`` if given, to the PNG ``out``. Returns ``out``.
 
@@ -160,6 +163,9 @@ def render(bodies, out, contacts=None, size=(800, 600), color='body', view='iso'
     :param opacity: of the moving bodies (default 1, or 0.35 when contacts are drawn).
     :param fixedOpacity: of the fixed bodies (field ``fixed`` = 1).
     :param contactRadius: of the contact spheres (default 0.6 % of the scene's diagonal).
+    :param fit: the camera frames 'all' bodies, or the 'moving' ones (not the walls; all when none
+        moves).
+    :param bounds: the box (xmin, xmax, ymin, ymax, zmin, zmax) to frame instead.
     """
     from vtkmodules.vtkRenderingCore import (vtkRenderer, vtkRenderWindow, vtkWindowToImageFilter, vtkActor, vtkPolyDataMapper, vtkTextActor)
     from vtkmodules.vtkIOImage import vtkPNGWriter
@@ -196,7 +202,16 @@ def render(bodies, out, contacts=None, size=(800, 600), color='body', view='iso'
         ren.AddActor(actor)
         if part is moving:
             mapperForBar = mapper
-    bounds = pd.GetBounds()
+    if fit not in FITS:
+        raise ValueError('fit must be one of %s (got %r)' % (', '.join(FITS), fit))
+    if bounds is not None:
+        bounds = tuple(float(x) for x in bounds)
+        if len(bounds) != 6 or not all(math.isfinite(x) for x in bounds) or any(bounds[2 * k] > bounds[2 * k + 1] for k in range(3)):
+            raise ValueError('bounds must be 6 finite numbers xmin, xmax, ymin, ymax, zmin, zmax (got %r)' % (bounds, ))
+    elif fit == 'moving' and moving is not None and moving.GetNumberOfCells():
+        bounds = moving.GetBounds()
+    else:
+        bounds = pd.GetBounds()
     diag = math.sqrt(sum((bounds[2 * k + 1] - bounds[2 * k])**2 for k in range(3))) or 1.0
     if cpd is not None and cpd.GetNumberOfPoints():
         s = vtkSphereSource()
@@ -297,6 +312,16 @@ def _size(text):
     return w, h
 
 
+def _bounds(text):
+    try:
+        b = tuple(float(x) for x in text.split(','))
+    except ValueError:
+        b = ()
+    if len(b) != 6:
+        raise argparse.ArgumentTypeError('bounds must be 6 numbers xmin,xmax,ymin,ymax,zmin,zmax (got %r)' % text)
+    return b
+
+
 def _view(text):
     if text in VIEWS:
         return text
@@ -320,6 +345,8 @@ def parser():
     ap.add_argument('--opacity', type=float, default=None, help='of the moving bodies (default 1, 0.35 with contacts)')
     ap.add_argument('--fixed-opacity', type=float, default=0.25, help='of the fixed bodies (default 0.25)')
     ap.add_argument('--zoom', type=float, default=1.0, help='camera zoom after fitting the scene (default 1)')
+    ap.add_argument('--fit', choices=FITS, default='all', help='frame all bodies or the moving ones (default all)')
+    ap.add_argument('--bounds', type=_bounds, default=None, help='frame this box instead: xmin,xmax,ymin,ymax,zmin,zmax')
     ap.add_argument('--title', default='', help='a line of text in the corner')
     return ap
 
@@ -345,7 +372,7 @@ def main(argv=None):
         return rc
     try:
         render(a.bodies, a.out, contacts=a.contacts, size=a.size, color=a.color, view=a.view, opacity=a.opacity, fixedOpacity=a.fixed_opacity,
-               title=a.title, zoom=a.zoom)
+               title=a.title, zoom=a.zoom, fit=a.fit, bounds=a.bounds)
     except ValueError as e:
         sys.stderr.write('rendering: %s\n' % e)
         return 2

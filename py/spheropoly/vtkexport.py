@@ -463,14 +463,16 @@ def _python():
 
 
 def picture(path, contacts=False, segments=DEFAULT_SEGMENTS, bodies=None, color='body', view='iso', size=(800, 600), opacity=None,
-            fixedOpacity=0.25, title='', zoom=1.0):
+            fixedOpacity=0.25, title='', zoom=1.0, fit='all', bounds=None):
     """Render the current scene to the PNG ``path`` (off-screen, under Xvfb when there is no
     display): the bodies' surfaces, and the feature contacts as red spheres with ``contacts``.
     The scene is exported with :func:`writeBodies` / :func:`writeContacts` into a temporary folder
     and drawn by :mod:`spheropoly.rendering` in a separate process (the options are its
     :func:`render`'s: ``color`` 'body', 'shape' or 'velocity'; ``view`` 'iso', 'front', 'side',
     'top', an axis such as '-y', or 3 numbers; ``size`` in pixels; ``opacity`` of the moving
-    bodies; ``fixedOpacity`` of the fixed ones; ``title``; ``zoom``). Returns ``path``."""
+    bodies; ``fixedOpacity`` of the fixed ones; ``title``; ``zoom``; ``fit`` 'all' or 'moving': what
+    the camera frames; ``bounds``: a box (xmin, xmax, ymin, ymax, zmin, zmax) to frame instead).
+    Returns ``path``."""
     import shutil
     import subprocess
     import tempfile
@@ -495,6 +497,14 @@ def picture(path, contacts=False, segments=DEFAULT_SEGMENTS, bodies=None, color=
             args += ['--contacts', writeContacts(os.path.join(tmp, 'contacts.vtp'))]
         if opacity is not None:
             args += ['--opacity', '%g' % opacity]
+        if fit not in _picture.FITS:
+            raise ValueError('picture: fit must be one of %s (got %r)' % (', '.join(_picture.FITS), fit))
+        args += ['--fit', fit]
+        if bounds is not None:
+            b = [float(x) for x in bounds]
+            if len(b) != 6:
+                raise ValueError('picture: bounds must be 6 numbers (got %r)' % (bounds, ))
+            args += ['--bounds=' + ','.join('%.9g' % x for x in b)]
         if title:
             args += ['--title', title]
         out = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
