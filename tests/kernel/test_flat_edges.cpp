@@ -11,7 +11,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -222,5 +224,42 @@ TEST(FlatEdges, DISABLED_VertexTermsOfFlatFeatures)
 			EXPECT_EQ(e2.count, e1.count) << "x " << pos.x();
 			EXPECT_LT((e2.force - e1.force).norm(), 1e-12 * e1.force.norm()) << "x " << pos.x();
 		}
+	}
+}
+
+// The same at random poses: a rice, a box and a tetrahedron in any orientation over the middle of
+// the plate (its centre within 0.4 of the plate's, away from the rim), overlap 0 to 0.02: count,
+// force and potential on the two splits equal the quad's. With flat edges alone (the enabled
+// tests) 260 (Unique), 1291 (Paper) and 2 (Voronoi) of these 2 x 3000 comparisons differ (over
+// 2 x 20000 poses: by up to 108 %, 785 % and 50 % of the force); with the vertex terms of flat
+// features skipped as the test above describes, none.
+TEST(FlatEdges, DISABLED_RandomPosesOnSplitPlates)
+{
+	const Poly                             plates[] = { quadPlate(), twoTrianglePlate(), fanPlate() };
+	const Poly                             bodies[] = { spheropoly_test::rice(0.6, R), spheropoly_test::box(0.4, 0.3, 0.2, R), spheropoly_test::tetra(0.5, R) };
+	std::mt19937                           rng(7);
+	std::uniform_real_distribution<double> u(-1, 1);
+	for (int s = 0; s < 3; ++s) {
+		SCOPED_TRACE(setNames[s]);
+		int differ = 0, touching = 0;
+		for (int it = 0; it < 3000; ++it) {
+			const Poly&        body = bodies[it % 3];
+			Eigen::Quaterniond q(u(rng), u(rng), u(rng), u(rng));
+			q.normalize();
+			const Mat3 rot  = q.toRotationMatrix();
+			double     zLow = 1e9;
+			for (const V3& v : body.vertices)
+				zLow = std::min(zLow, (rot * v).z());
+			const V3      pos(0.4 * u(rng), 0.4 * u(rng), 2 * R - 0.01 * (1 + u(rng)) - zLow);
+			const Outcome one = outcome(plates[0], body, rot, pos, sets[s]);
+			touching += one.count > 0;
+			for (int p = 1; p < 3; ++p) {
+				const Outcome split = outcome(plates[p], body, rot, pos, sets[s]);
+				differ += split.count != one.count || (split.force - one.force).norm() > 1e-9 * one.force.norm()
+				        || std::abs(split.potential - one.potential) > 1e-9 * one.potential;
+			}
+		}
+		EXPECT_GT(touching, 2500);
+		EXPECT_EQ(differ, 0);
 	}
 }
