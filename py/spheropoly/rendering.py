@@ -9,8 +9,8 @@ runs it as a separate process::
 Without a display (no ``DISPLAY``) it runs itself again under ``xvfb-run -a`` (Debian: xvfb,
 xauth). Bodies are coloured by their YADE colour (``--color body``, the default), by shared shape
 (``shape``: one colour per shape), or by speed (``velocity``, with a colour bar); fixed bodies
-(walls, plates, the hopper) are drawn translucent (``--fixed-opacity``) so that the grains inside
-show; contacts are small red spheres (then the grains are translucent too, ``--opacity``).
+(walls, plates, the hopper) keep their own colour and are drawn translucent (``--fixed-opacity``)
+so that the grains inside show; contacts are small red spheres (then the grains are translucent too, ``--opacity``).
 """
 import argparse
 import math
@@ -117,6 +117,8 @@ def _bodyActor(pd, color, opacity, speedRange=None):
     a.SetMapper(m)
     p = a.GetProperty()
     p.SetOpacity(opacity)
+    p.SetAmbient(0.15)
+    p.SetDiffuse(0.85)
     p.SetInterpolationToPhong()
     p.SetSpecular(0.25)
     p.SetSpecularPower(30)
@@ -193,12 +195,15 @@ def render(bodies, out, contacts=None, size=(800, 600), color='body', view='iso'
         opacity = 0.35 if cpd is not None and cpd.GetNumberOfPoints() else 1.0
     ren = vtkRenderer()
     ren.SetBackground(*background)
+    from vtkmodules.vtkRenderingCore import vtkLightKit
+    vtkLightKit().AddLightsToRenderer(ren)  # key, fill and back lights: shapes read on any side
     moving, fixed = _split(pd, 0), _split(pd, 1)
     mapperForBar = None
     for part, op in ((moving, opacity), (fixed, fixedOpacity)):
         if part is None or part.GetNumberOfCells() == 0 or op <= 0:
             continue
-        actor, mapper = _bodyActor(part, color, op, speedRange)
+        # fixed bodies (walls, plates) keep their own colour: the shape and speed colours are the grains'
+        actor, mapper = _bodyActor(part, color if part is moving else 'body', op, speedRange)
         ren.AddActor(actor)
         if part is moving:
             mapperForBar = mapper
@@ -249,9 +254,11 @@ def render(bodies, out, contacts=None, size=(800, 600), color='body', view='iso'
         t = vtkTextActor()
         t.SetInput(text)
         tp = t.GetTextProperty()
-        tp.SetFontSize(max(12, h // 32))
+        tp.SetFontSize(max(13, h // 28))
         tp.SetColor(0.1, 0.1, 0.1)
-        t.SetDisplayPosition(10, 10)
+        tp.SetVerticalJustificationToTop()
+        t.GetPositionCoordinate().SetCoordinateSystemToNormalizedViewport()
+        t.SetPosition(0.012, 0.985)
         ren.AddActor2D(t)
     _fit(ren.GetActiveCamera(), bounds, direction, w / float(h), zoom)
     ren.ResetCameraClippingRange()

@@ -76,6 +76,25 @@ def _shapeKey(shape):
     return None
 
 
+_keys = {}  # id(shape) -> (shape, key): bodies share their shape object, whose key is made once
+
+
+def _sharedShapeKey(shape):
+    k = _keys.get(id(shape))
+    if k is not None and k[0] is shape:
+        return k[1]
+    key = _shapeKey(shape)
+    _keys[id(shape)] = (shape, key)
+    return key
+
+
+def clearCache():
+    """Forget the shapes' meshes: needed only after changing a shape's vertices, edges, faces or
+    radius in place (a new shape object is seen anyway)."""
+    _keys.clear()
+    _caches.clear()
+
+
 def _shapeMesh(key, segments):
     kind = key[0]
     if kind == 'SpheroPoly':
@@ -157,7 +176,7 @@ def sceneSurfaces(segments=DEFAULT_SEGMENTS, bodies=None):
         if kind == 'Wall':
             walls.append(b)
             continue
-        key = _shapeKey(shape)
+        key = _sharedShapeKey(shape)
         if key is None:
             skipped += 1
             continue
@@ -184,6 +203,10 @@ def sceneSurfaces(segments=DEFAULT_SEGMENTS, bodies=None):
     return out
 
 
+def _cat(arrays, stack=np.concatenate):
+    return arrays[0] if len(arrays) == 1 else stack(arrays)
+
+
 def _assemble(parts, contacts, neighbours):
     pts, nrm, tri = [], [], []
     fields = dict(id=[], velocity=[], angularVelocity=[], contacts=[], neighbours=[], fixed=[], shape=[], color=[])
@@ -205,11 +228,11 @@ def _assemble(parts, contacts, neighbours):
         fields['fixed'].append(np.repeat([r[6] for r in rows], nT))
         fields['shape'].append(np.full(m * nT, p['shape']))
         fields['color'].append(np.repeat(np.array([r[5] for r in rows], float), nT, axis=0))
-    out = dict(points=np.vstack(pts) if pts else np.zeros((0, 3)), normals=np.vstack(nrm) if nrm else np.zeros((0, 3)),
-               triangles=np.vstack(tri) if tri else np.zeros((0, 3), np.int64))
+    out = dict(points=_cat(pts, np.vstack) if pts else np.zeros((0, 3)), normals=_cat(nrm, np.vstack) if nrm else np.zeros((0, 3)),
+               triangles=_cat(tri, np.vstack) if tri else np.zeros((0, 3), np.int64))
     for k, v in fields.items():
         width = 3 if k in ('velocity', 'angularVelocity', 'color') else 1
-        out[k] = np.concatenate(v) if v else np.zeros((0, width) if width == 3 else 0)
+        out[k] = _cat(v) if v else np.zeros((0, width) if width == 3 else 0)
     return out
 
 
