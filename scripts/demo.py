@@ -7,7 +7,8 @@ dropped on a rough-free plate, settling under gravity with damped multi-feature 
     yade -n -x scripts/demo.py --time=3 --kn=2e5 --out=out/mydemo
 
 Parameters also come from a yade-batch table (readParamsFromTable): time, kn, en, mu, out.
-Writes <out>/demo.csv (time, kinetic energy, heights, contacts) and <out>/demo.png.
+Writes <out>/demo.csv (time, kinetic energy, heights, contacts), <out>/demo.png (the plots) and
+<out>/demo-bodies.png (a picture of the bodies at the end, off-screen with VTK: spheropoly.picture).
 """
 import argparse
 import math
@@ -109,6 +110,12 @@ def main():
     print('demo: %d steps of dt=%.3g s in %.1f s wall; final kinetic energy %.3g J; feature contacts %d' %
           (steps, O.dt, wall, rows[-1][1], rows[-1][-1]))
     print('demo: data %s, figure %s' % (os.path.join(a.out, 'demo.csv'), os.path.join(a.out, 'demo.png')))
+    try:
+        png = spheropoly.picture(os.path.join(a.out, 'demo-bodies.png'), size=(720, 400), view=(1, -1.2, 0.7), color='shape', fixedOpacity=1.0,
+                                 fit='moving', zoom=0.8, title='rice, tetra, yermis, cube and sphere on a plate')
+        print('demo: picture %s' % png)
+    except (ImportError, RuntimeError) as e:  # no vtk or no X server: the run itself is complete
+        print('demo: no picture (%s)' % e)
 
 
 main()
