@@ -11,7 +11,7 @@ Python; SPHEROPOLY_YADE names another yade), exported with spheropoly.vtkexport 
 py/spheropoly/rendering.py, off-screen, under xvfb-run when there is no DISPLAY. ``--contacts``
 draws the feature contacts as red spheres: for a .vtp/.pvd input, the file of the same name with
 "bodies" replaced by "contacts" unless one is given (--contacts=FILE). The other options
-(--color body|shape|velocity, --view, --size WxH, --opacity, --fixed-opacity, --zoom, --title,
+(--color body|shape|id|velocity, --view, --size WxH, --opacity, --fixed-opacity, --zoom, --title,
 --fit all|moving, --bounds)
 are those of rendering.py: python3 py/spheropoly/rendering.py --help.
 """

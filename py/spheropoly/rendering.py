@@ -8,7 +8,7 @@ runs it as a separate process::
 
 Without a display (no ``DISPLAY``) it runs itself again under ``xvfb-run -a`` (Debian: xvfb,
 xauth). Bodies are coloured by their YADE colour (``--color body``, the default), by shared shape
-(``shape``: one colour per shape), or by speed (``velocity``, with a colour bar); fixed bodies
+(``shape``: one colour per shape), by body id (``id``: neighbours differ), or by speed (``velocity``, with a colour bar); fixed bodies
 (walls, plates, the hopper) keep their own colour and are drawn translucent (``--fixed-opacity``)
 so that the grains inside show; contacts are small red spheres (then the grains are translucent too, ``--opacity``).
 """
@@ -22,7 +22,7 @@ import xml.etree.ElementTree as ET
 
 VIEWS = {'iso': (1.0, -1.6, 0.9), 'front': (0.0, -1.0, 0.0), 'side': (1.0, 0.0, 0.0), 'top': (0.0, 0.0, 1.0),
          'x': (1.0, 0.0, 0.0), '-x': (-1.0, 0.0, 0.0), 'y': (0.0, 1.0, 0.0), '-y': (0.0, -1.0, 0.0), 'z': (0.0, 0.0, 1.0), '-z': (0.0, 0.0, -1.0)}
-COLORS = ('body', 'shape', 'velocity')
+COLORS = ('body', 'shape', 'id', 'velocity')
 # distinct colours for --color shape (Paul Tol's bright scheme)
 PALETTE = [(0.27, 0.47, 0.67), (0.93, 0.40, 0.47), (0.13, 0.53, 0.20), (0.80, 0.73, 0.27), (0.40, 0.80, 0.93), (0.67, 0.20, 0.47),
            (0.73, 0.73, 0.73)]
@@ -80,14 +80,32 @@ def _speed(pd):
     return a.GetRange()
 
 
+def _idColors(pd):
+    """A colour per body from its id: golden-ratio steps in hue, so that neighbours differ."""
+    import colorsys
+    import numpy as np
+    from vtkmodules.util import numpy_support as ns
+    ids = ns.vtk_to_numpy(pd.GetCellData().GetArray('id'))
+    table = {}
+    for i in np.unique(ids):
+        h = (0.13 + 0.618034 * int(i)) % 1.0
+        table[int(i)] = [int(255 * c) for c in colorsys.hsv_to_rgb(h, 0.6, 0.92)]
+    rgb = np.array([table[int(i)] for i in ids], np.uint8).reshape(-1, 3)
+    a = ns.numpy_to_vtk(rgb, deep=1)
+    a.SetName('idColor')
+    pd.GetCellData().AddArray(a)
+
+
 def _bodyActor(pd, color, opacity, speedRange=None):
     from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper
     from vtkmodules.vtkCommonCore import vtkLookupTable
     m = vtkPolyDataMapper()
     m.SetInputData(pd)
-    if color == 'body' and pd.GetCellData().GetArray('color') is not None:
+    if color in ('body', 'id') and pd.GetCellData().GetArray('color' if color == 'body' else 'id') is not None:
+        if color == 'id':
+            _idColors(pd)
         m.SetScalarModeToUseCellFieldData()
-        m.SelectColorArray('color')
+        m.SelectColorArray('color' if color == 'body' else 'idColor')
         m.SetColorModeToDirectScalars()
         m.ScalarVisibilityOn()
     elif color == 'shape' and pd.GetCellData().GetArray('shape') is not None:
@@ -159,8 +177,8 @@ def render(bodies, out, contacts=None, size=(800, 600), color='body', view='iso'
     """Render the bodies file ``bodies`` (``.vtp`` or ``.pvd``: its last step), and the contacts file
     ``contacts`` if given, to the PNG ``out``. Returns ``out``.
 
-    :param color: 'body' (the bodies' own colours), 'shape' (one colour per shared shape) or
-        'velocity' (speed, with a colour bar).
+    :param color: 'body' (the bodies' own colours), 'shape' (one colour per shared shape), 'id'
+        (a colour per body, neighbours differ) or 'velocity' (speed, with a colour bar).
     :param view: a direction from the scene to the camera: one of VIEWS, or a sequence of 3 numbers.
     :param opacity: of the moving bodies (default 1, or 0.35 when contacts are drawn).
     :param fixedOpacity: of the fixed bodies (field ``fixed`` = 1).
@@ -346,7 +364,7 @@ def parser():
     ap.add_argument('bodies', help='bodies .vtp (spheropoly.vtkexport) or .pvd series (its last step)')
     ap.add_argument('-o', '--out', required=True, help='PNG to write')
     ap.add_argument('--contacts', help='contacts .vtp or .pvd to draw as red spheres')
-    ap.add_argument('--color', choices=COLORS, default='body', help='body colours, one colour per shape, or speed (default body)')
+    ap.add_argument('--color', choices=COLORS, default='body', help='body colours, one colour per shape or per body id, or speed (default body)')
     ap.add_argument('--view', type=_view, default='iso', help='camera direction: %s or x,y,z (default iso)' % ', '.join(VIEWS))
     ap.add_argument('--size', type=_size, default=(800, 600), help='WIDTHxHEIGHT in pixels (default 800x600)')
     ap.add_argument('--opacity', type=float, default=None, help='of the moving bodies (default 1, 0.35 with contacts)')

@@ -491,7 +491,7 @@ def picture(path, contacts=False, segments=DEFAULT_SEGMENTS, bodies=None, color=
     display): the bodies' surfaces, and the feature contacts as red spheres with ``contacts``.
     The scene is exported with :func:`writeBodies` / :func:`writeContacts` into a temporary folder
     and drawn by :mod:`spheropoly.rendering` in a separate process (the options are its
-    :func:`render`'s: ``color`` 'body', 'shape' or 'velocity'; ``view`` 'iso', 'front', 'side',
+    :func:`render`'s: ``color`` 'body', 'shape', 'id' or 'velocity'; ``view`` 'iso', 'front', 'side',
     'top', an axis such as '-y', or 3 numbers; ``size`` in pixels; ``opacity`` of the moving
     bodies; ``fixedOpacity`` of the fixed ones; ``title``; ``zoom``; ``fit`` 'all' or 'moving': what
     the camera frames; ``bounds``: a box (xmin, xmax, ymin, ymax, zmin, zmax) to frame instead).
