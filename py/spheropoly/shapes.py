@@ -304,20 +304,304 @@ def _splitFaces(P, faces):
     return out
 
 
+# Two faces sharing an edge are coplanar when their unit normals differ by at most this: the
+# kernel's Tolerances::coplanarRel (its EdgeKind::Flat), so that what is merged here is what the
+# kernel would class flat.
+COPLANAR_REL = 1e-5
+
+
+def _unitNormal(P, loop):
+    n = _newell(P, loop)
+    return n / n.norm() if n.norm() > 0 else n
+
+
+def _dropCollinear(P, faces, tol):
+    """Drop the vertices that are straight (turn below ``tol``, forward) in every face holding
+    them: a point on a face's side that no other face turns at (a rim midpoint, a fan's centre
+    once its pieces are merged into two halves). The faces stay convex and planar."""
+    faces = [list(f) for f in faces]
+    straight = {}
+    for f in faces:
+        m = len(f)
+        for k in range(m):
+            a, v, b = P[f[k - 1]], P[f[k]], P[f[(k + 1) % m]]
+            u, w = v - a, b - v
+            ok = u.cross(w).norm() <= tol * u.norm() * w.norm() and u.dot(w) > 0
+            straight[f[k]] = straight.get(f[k], True) and ok
+    drop = set(v for v, ok in straight.items() if ok)
+    if not drop:
+        return faces, False
+    out = [[v for v in f if v not in drop] for f in faces]
+    return [f for f in out if len(f) >= 3], True
+
+
+def _mergePairs(P, faces):
+    """Greedy: merge two faces sharing an edge where their union is one planar convex loop, each
+    face at most once per pass, until no pair merges."""
+    faces = [tuple(f) for f in faces]
+    while True:
+        side = {}  # directed edge -> face
+        for i, f in enumerate(faces):
+            for k in range(len(f)):
+                side[(f[k], f[(k + 1) % len(f)])] = i
+        used, out = set(), []
+        for i, f in enumerate(faces):
+            if i in used:
+                continue
+            for k in range(len(f)):
+                a, b = f[k], f[(k + 1) % len(f)]
+                j = side.get((b, a))
+                if j is None or j == i or j in used:
+                    continue
+                g = faces[j]
+                fb = f[f.index(b):] + f[:f.index(b)]  # b ... a
+                ga = g[g.index(a):] + g[:g.index(a)]  # a ... b
+                union = fb + ga[1:-1]
+                if len(set(union)) == len(union) and _isPlanarConvex(P, union):
+                    used.update((i, j))
+                    out.append(union)
+                    break
+        if not used:
+            return faces
+        faces = out + [f for i, f in enumerate(faces) if i not in used]
+
+
+def _isPlanarRegion(P, loop, verts):
+    """Every vertex of ``verts`` within 1e-6 of the bounding-box diagonal of the plane of the
+    boundary ``loop`` (Newell): pieces joined by nearly coplanar edges may still bend as a whole."""
+    n = _newell(P, loop)
+    if n.norm() == 0:
+        return False
+    n = n / n.norm()
+    lo = [min(P[v][c] for v in verts) for c in range(3)]
+    hi = [max(P[v][c] for v in verts) for c in range(3)]
+    diag = math.sqrt(sum((hi[c] - lo[c])**2 for c in range(3)))
+    c = P[loop[0]]
+    return all(abs((P[v] - c).dot(n)) <= 1e-6 * diag for v in verts)
+
+
+def _boundaryLoop(faces):
+    """The boundary of a set of consistently oriented faces as one loop, or None (holes, pinches)."""
+    inner = set((f[k], f[(k + 1) % len(f)]) for f in faces for k in range(len(f)))
+    nxt = {}
+    for a, b in inner:
+        if (b, a) not in inner:
+            if a in nxt:
+                return None
+            nxt[a] = b
+    if not nxt:
+        return None
+    start = next(iter(nxt))
+    loop, v = [start], nxt[start]
+    while v != start:
+        if v not in nxt or len(loop) > len(nxt):
+            return None
+        loop.append(v)
+        v = nxt[v]
+    return loop if len(loop) == len(nxt) else None
+
+
+def _mergeCoplanar(P, faces):
+    """Rebuild each planar region (faces joined by edges across which the unit normals differ by
+    at most ``COPLANAR_REL``, all within the planarity tolerance of one plane) from its boundary:
+    one face if the region is convex; else its boundary split into triangles and those merged
+    greedily into convex pieces (Hertel-Mehlhorn: at most four times the fewest). So a quad given
+    as two triangles, a fan, or an STL's triangulated planar face is one face again, and no
+    vertex is left inside a planar region (it would touch as a vertex). A region with a hole, or
+    not planar as a whole, keeps its faces, merged greedily. Then the vertices left on a straight
+    side of every face holding them are dropped. Returns the new loops."""
+    faces = [tuple(f) for f in faces]
+    normals = [_unitNormal(P, f) for f in faces]
+    side = {}
+    for i, f in enumerate(faces):
+        for k in range(len(f)):
+            side[(f[k], f[(k + 1) % len(f)])] = i
+    root = list(range(len(faces)))
+
+    def find(i):
+        while root[i] != i:
+            root[i] = root[root[i]]
+            i = root[i]
+        return i
+
+    for (a, b), i in side.items():
+        j = side.get((b, a))
+        if j is not None and (normals[i] - normals[j]).norm() <= COPLANAR_REL:
+            root[find(i)] = find(j)
+    regions = {}
+    for i in range(len(faces)):
+        regions.setdefault(find(i), []).append(faces[i])
+    out = []
+    for region in regions.values():
+        if len(region) == 1:
+            out += region
+            continue
+        loop = _boundaryLoop(region)
+        pieces = None
+        if loop is not None and _isPlanarRegion(P, loop, set(v for f in region for v in f)):
+            if _isPlanarConvex(P, loop):
+                pieces = [tuple(loop)]
+            else:
+                try:
+                    tris = _earClip(P, loop)
+                except ValueError:  # e.g. a side of straight vertices left as the last ear
+                    tris = None
+                if tris and all(_isPlanarConvex(P, t) for t in tris):
+                    pieces = _mergePairs(P, tris)
+        out += pieces if pieces is not None else _mergePairs(P, region)
+    while True:
+        out, dropped = _dropCollinear(P, out, WELD_REL)
+        if not dropped:
+            return [tuple(f) for f in out]
+
+
+def _compact(P, faces, keep=()):
+    """Remove the vertices on no face (but those in ``keep``) and renumber: (vertices, faces, old
+    index of each kept vertex)."""
+    used = set(v for f in faces for v in f) | set(keep)
+    old = [v for v in range(len(P)) if v in used]
+    new = {v: k for k, v in enumerate(old)}
+    return [P[v] for v in old], [tuple(new[v] for v in f) for f in faces], old
+
+
 def polygon(points, radius, **kw):
-    """A plate: the polygon through ``points`` (one face; split into convex pieces if it is not
-    convex), swept by ``radius``."""
+    """A plate: the polygon through ``points``, swept by ``radius``: one face if it is convex;
+    else split into triangles, merged back into convex pieces (the edges between the pieces are
+    flat, ``topology()['edgeKinds']``, and make no edge-edge contacts, so that a body across them
+    touches the plate as one face). Points on a straight side are dropped."""
     P = [_vector(p, 'point %d' % i) for i, p in enumerate(points)]
     if len(P) < 3:
         raise ValueError('a polygon needs at least 3 points (got %d)' % len(P))
-    return fromCore(P, faces=_splitFaces(P, [range(len(P))]), radius=radius, **kw)
+    P, faces, _ = _compact(P, _mergeCoplanar(P, _splitFaces(P, [range(len(P))])))
+    return fromCore(P, faces=faces, radius=radius, **kw)
 
 
-def polyhedron(vertices, faces, radius, **kw):
-    """Any closed mesh, convex or not: ``vertices`` and ``faces`` (index loops, counter-clockwise
-    seen from outside); non-planar or non-convex faces are split into triangles."""
+# Coincident vertices are welded when closer than WELD_REL times the diagonal of the mesh's
+# bounding box: above float32's rounding of coordinates (6e-8 relative), so that copies of a vertex
+# computed separately in single precision weld, and above the kernel's zero edge length
+# (PolytopeTolerances::zeroLength, 1e-9 of the diagonal), so that a welded mesh has no degenerate
+# edge; far below any feature of a grain (a vertex pair this close is one vertex at any overlap).
+WELD_REL = 1e-7
+
+
+def _weld(P, faces, tol):
+    """Weld the vertices of ``P`` closer than ``tol`` (each joins the first earlier vertex within
+    ``tol``; a grid of cells of size ``tol`` finds it) and remap ``faces``: a loop's repeated
+    consecutive vertices are dropped, and a loop left with fewer than 3 (it had no area at the weld
+    scale) is dropped. Returns the welded vertices, the faces, and for each welded vertex the input
+    index it comes from (its first copy)."""
+    cells, rep = {}, []
+    for i, p in enumerate(P):
+        key = tuple(int(math.floor(p[c] / tol)) for c in range(3)) if tol > 0 else (0, 0, 0)
+        found = None
+        for dx in (-1, 0, 1):
+            for dy in (-1, 0, 1):
+                for dz in (-1, 0, 1):
+                    for j in cells.get((key[0] + dx, key[1] + dy, key[2] + dz), ()):
+                        if (P[j] - p).norm() <= tol and (found is None or j < found):
+                            found = j
+        if found is None:
+            cells.setdefault(key, []).append(i)
+            rep.append(i)
+        else:
+            rep.append(rep[found])
+    origin = sorted(set(rep))
+    index = {o: k for k, o in enumerate(origin)}
+    welded = []
+    for f in faces:
+        loop = [index[rep[i]] for i in f]
+        loop = [v for k, v in enumerate(loop) if v != loop[k - 1]] if len(set(loop)) > 1 else loop[:1]
+        if len(loop) >= 3:
+            welded.append(tuple(loop))
+    return [P[o] for o in origin], welded, origin
+
+
+def _openEdges(faces):
+    """The undirected edges of ``faces`` not used by exactly two loops: {(a, b): uses}, a < b."""
+    uses = {}
+    for f in faces:
+        for k in range(len(f)):
+            e = (min(f[k], f[k - 1]), max(f[k], f[k - 1]))
+            uses[e] = uses.get(e, 0) + 1
+    return {e: n for e, n in uses.items() if n != 2}
+
+
+def polyhedron(vertices, faces, radius, closed=True, **kw):
+    """A body from a polygon mesh, convex or not: ``vertices`` and ``faces`` (index loops,
+    counter-clockwise seen from outside), swept by ``radius``.
+
+    The mesh is cleaned up as mesh files need:
+
+    * coincident vertices are welded: those closer than ``WELD_REL`` (1e-7) times the diagonal of
+      the mesh's bounding box become one, and the faces are remapped onto them (an STL file, whose
+      every triangle has its own three vertices, gives the same body as the indexed mesh);
+    * non-planar or non-convex faces are split into triangles;
+    * adjacent coplanar faces (unit normals within ``COPLANAR_REL``, 1e-5) are merged where their
+      union is convex, and the vertices then left on a straight side of every face holding them
+      are dropped: a quad given as two triangles, a fan or an STL's triangulated planar face
+      becomes one face again (or a few convex pieces, for a non-convex face). The edges between
+      coplanar pieces that remain are flat, ``topology()['edgeKinds']``, and make no edge-edge
+      contacts; a vertex inside such a face still touches as a vertex (doc/kernel.md, "Edge
+      kinds"), which the merge avoids where the face is convex.
+
+    :param closed: True (default): the mesh must be a closed surface, every edge used by exactly
+        two faces and every vertex on a face; otherwise ValueError names the open (one face) or
+        over-used (more than two faces) edges by vertex index (of ``vertices``, the first copy of a
+        welded vertex) and coordinates. The body is then the solid the surface encloses, dilated
+        by ``radius``. False: an open surface (a hopper wall, a plate), welded all the same, is
+        accepted; the body is then a shell of thickness 2 ``radius`` (its mass and inertia are
+        the shell's), and vertices on no face are kept as spheres.
+    :param kw: as for :func:`fromCore` (``center``, ``orientation``, ``material``, ``fixed``, ...).
+
+    Example: the unit cube as an STL file gives it, six faces of four vertices each, rounded by 0.1::
+
+        corners = [(x, y, z) for x in (0, 1) for y in (0, 1) for z in (0, 1)]
+        quads = [(0, 2, 6, 4), (1, 5, 7, 3), (0, 4, 5, 1), (2, 3, 7, 6), (0, 1, 3, 2), (4, 6, 7, 5)]
+        b = spheropoly.polyhedron([corners[i] for q in quads for i in q],
+                                  [range(4 * k, 4 * k + 4) for k in range(6)], 0.1)
+        # b.state.mass: 1 + 6 * 0.1 + 3 pi 0.01 + 4/3 pi 0.001 at density 1
+    """
     P = [_vector(p, 'vertex %d' % i) for i, p in enumerate(vertices)]
-    return fromCore(P, faces=_splitFaces(P, faces), radius=radius, **kw)
+    faces = [[int(i) for i in f] for f in faces]
+    for f in faces:
+        if len(f) < 3:
+            raise ValueError('face %r has fewer than 3 vertices' % (f, ))
+        if any(i < 0 or i >= len(P) for i in f):
+            raise ValueError('face %r refers to a vertex out of range 0..%d' % (f, len(P) - 1))
+    diagonal = 0.0
+    if P:
+        lo = [min(p[c] for p in P) for c in range(3)]
+        hi = [max(p[c] for p in P) for c in range(3)]
+        diagonal = math.sqrt(sum((hi[c] - lo[c])**2 for c in range(3)))
+    P, faces, origin = _weld(P, faces, WELD_REL * diagonal)
+    if closed:
+        bad = _openEdges(faces)
+        if bad or not faces:
+            name = lambda v: '%d %s' % (origin[v], tuple(P[v]))
+
+            def listed(edges):
+                shown = ['(%s)-(%s)' % (name(a), name(b)) for a, b in sorted(edges)[:12]]
+                return ', '.join(shown) + (', and %d more' % (len(edges) - 12) if len(edges) > 12 else '')
+
+            openEdges = [e for e, n in bad.items() if n == 1]
+            overUsed = [e for e, n in bad.items() if n > 2]
+            what = []
+            if not faces:
+                what.append('it has no face')
+            if openEdges:
+                what.append('%d open edge%s (used by one face): %s' % (len(openEdges), 's' if len(openEdges) > 1 else '', listed(openEdges)))
+            if overUsed:
+                what.append('%d edge%s used by more than two faces: %s' % (len(overUsed), 's' if len(overUsed) > 1 else '', listed(overUsed)))
+            raise ValueError('polyhedron: the mesh is not closed: %s; pass closed=False for an open surface (a wall, a plate)' %
+                             '; '.join(what))
+        used = set(v for f in faces for v in f)
+        loose = [v for v in range(len(P)) if v not in used]
+        if loose:
+            raise ValueError('polyhedron: vertices on no face (a closed mesh has none): %s; pass closed=False to keep them as spheres' %
+                             ', '.join('%d %s' % (origin[v], tuple(P[v])) for v in loose[:12]))
+    loose = set(range(len(P))) - set(v for f in faces for v in f)  # none if closed
+    P, faces, _ = _compact(P, _mergeCoplanar(P, _splitFaces(P, faces)), keep=loose)
+    return fromCore(P, faces=faces, radius=radius, **kw)
 
 
 def convexHull(points, radius, **kw):

@@ -146,5 +146,195 @@ class TestMass(unittest.TestCase):
         print('\n  factory times [s]: ' + ', '.join('%s %.4f' % kv for kv in times.items()) + ' (hull: %d faces)' % faces)
 
 
+
+# ---------------------------------------------------------------- meshes: welding, closure
+CORNERS = [(x, y, z) for x in (0, 1) for y in (0, 1) for z in (0, 1)]
+QUADS = [(0, 2, 6, 4), (1, 5, 7, 3), (0, 4, 5, 1), (2, 3, 7, 6), (0, 1, 3, 2), (4, 6, 7, 5)]  # outward
+
+
+def unweldedCube(a, quads=QUADS):
+    """The cube [0, a]^3 as an STL file gives it: each face with its own four vertices."""
+    return [tuple(a * c for c in CORNERS[i]) for q in quads for i in q], [list(range(4 * k, 4 * k + 4)) for k in range(len(quads))]
+
+
+def roundedCube(a, r):
+    """Volume and moment about an axis through the centre of the cube of edge a dilated by r
+    (density 1): the cube, 6 slabs on its faces, 12 quarter cylinders on its edges, 8 ball octants
+    on its corners, with h = a/2 and, over a quarter disc of radius r at (h, h), the integral
+    J = int (h + u)^2 dA = h^2 pi r^2 / 4 + 2 h r^3 / 3 + pi r^4 / 16."""
+    h = a / 2
+    J = h * h * PI * r * r / 4 + 2 * h * r**3 / 3 + PI * r**4 / 16
+    V = a**3 + 6 * a * a * r + 3 * PI * a * r * r + 4.0 / 3.0 * PI * r**3
+    I = (a**5 / 6  # the core
+         + 2 * r * a**4 / 6  # the slabs on the two faces normal to the axis
+         + 4 * (a * a * ((h + r)**3 - h**3) / 3 + r * a**4 / 12)  # the four slabs parallel to it
+         + 4 * 2 * a * J  # the edges parallel to the axis
+         + 8 * (a**3 / 12 * PI * r * r / 4 + a * J)  # the edges across it
+         + 8 * 2 * (h * h * PI * r**3 / 6 + 2 * h * PI * r**4 / 16 + PI * r**5 / 30))  # the corners
+    return V, I
+
+
+class TestMeshes(unittest.TestCase):
+    """polyhedron() welds coincident vertices and takes a closed mesh only, unless closed=False."""
+
+    def setUp(self):
+        reset()
+        O.materials.append(FrictMat(density=1.0))
+
+    def assertRel(self, a, b, tol=1e-6):
+        self.assertLess(abs(a - b), tol * abs(b), '%r vs %r' % (a, b))
+
+    def test_unwelded_cube_is_the_cube(self):
+        a, r = 1.0, 0.05
+        V, I = roundedCube(a, r)
+        welded = spheropoly.polyhedron([Vector3(*c) for c in CORNERS], QUADS, r)
+        v, f = unweldedCube(a)
+        loose = spheropoly.polyhedron(v, f, r)
+        # ... also with each copy of a vertex off by rounding (1e-9 of the size, below WELD_REL).
+        jittered = spheropoly.polyhedron([(x + 1e-9 * (k % 3), y, z - 1e-9 * (k % 2)) for k, (x, y, z) in enumerate(v)], f, r)
+        for b in (welded, loose, jittered):
+            self.assertEqual(len(b.shape.vertices), 8)
+            self.assertTrue(b.shape.topology()['closed'])
+            self.assertRel(b.state.mass, V, 1e-6)
+            for k in range(3):
+                self.assertRel(b.state.inertia[k], I, 1e-6)
+        self.assertRel(V, 1.324086, 1e-6)  # issue 20: 0.595 when it was taken as an open shell
+        # The closed form above is the factory's.
+        c = spheropoly.cube(a, r)
+        self.assertRel(c.state.mass, V, 1e-12)
+        self.assertRel(c.state.inertia[0], I, 1e-12)
+
+    def test_open_mesh_is_an_error_naming_the_open_edges(self):
+        v, f = unweldedCube(2.0, QUADS[:5])  # no x = 1 face (4, 6, 7, 5)
+        with self.assertRaises(ValueError) as e:
+            spheropoly.polyhedron(v, f, 0.1)
+        msg = str(e.exception)
+        self.assertIn('not closed', msg)
+        self.assertIn('4 open edges', msg)
+        self.assertIn('closed=False', msg)
+        # Each open edge by input vertex index (the first copy) and coordinates: the rim of the
+        # missing face, corners 4 (2,0,0), 5 (2,0,2), 6 (2,2,0), 7 (2,2,2).
+        first = {}
+        for k, p in enumerate(v):
+            first.setdefault(p, k)
+        for a, b in ((4, 6), (6, 7), (5, 7), (4, 5)):
+            pa, pb = tuple(2.0 * c for c in CORNERS[a]), tuple(2.0 * c for c in CORNERS[b])
+            ia, ib = sorted((first[pa], first[pb]))
+            qa, qb = (pa, pb) if first[pa] < first[pb] else (pb, pa)
+            self.assertIn('(%d %s)-(%d %s)' % (ia, qa, ib, qb), msg)
+        # An edge of three faces (a fin on the cube) is named too.
+        fin = [Vector3(*c) for c in CORNERS] + [Vector3(0.5, 0.5, 2)]
+        with self.assertRaises(ValueError) as e:
+            spheropoly.polyhedron(fin, QUADS + [(1, 3, 8)], 0.1)
+        self.assertIn('more than two faces', str(e.exception))
+        # A vertex on no face.
+        with self.assertRaises(ValueError) as e:
+            spheropoly.polyhedron([Vector3(*c) for c in CORNERS] + [Vector3(3, 3, 3)], QUADS, 0.1)
+        self.assertIn('on no face', str(e.exception))
+
+    def test_open_surface_with_closed_false(self):
+        v, f = unweldedCube(2.0, QUADS[:5])
+        b = spheropoly.polyhedron(v, f, 0.1, closed=False, fixed=True)
+        t = b.shape.topology()
+        self.assertFalse(t['closed'])
+        self.assertEqual(len(b.shape.vertices), 8)  # welded all the same
+        self.assertEqual(t['edgeKinds'].count('boundary'), 4)
+        self.assertEqual(t['edgeKinds'].count('convex'), 8)
+
+
+# ---------------------------------------------------------------- a face is a face
+SQUARE = [(-1, -1, 0), (1, -1, 0), (1, 1, 0), (-1, 1, 0)]
+FAN = SQUARE[:2] + [(1, 0, 0)] + SQUARE[2:] + [(-1, 0, 0), (0, 0, 0)]
+SPLITS = {'two': (SQUARE, [(0, 1, 2), (0, 2, 3)]), 'fan': (FAN, [(0, 1, 6), (1, 2, 6), (2, 3, 6), (3, 4, 6), (4, 5, 6), (5, 0, 6)])}
+
+
+def squarePlate(kind, R):
+    """The square [-1, 1]^2 at z = 0, fixed, its vertices exactly where given: 'quad' (polygon),
+    'two' triangles or a 'fan' of six around the centre (polyhedron(closed=False), which merges
+    them back into the quad), or 'twoCore' / 'fanCore' (fromCore: the pieces as given, their
+    shared edges flat)."""
+    if kind == 'quad':
+        b = spheropoly.polygon(SQUARE, R, fixed=True)
+    elif kind in SPLITS:
+        b = spheropoly.polyhedron(*SPLITS[kind], R, closed=False, fixed=True)
+    else:
+        v, f = SPLITS[kind[:-4]]
+        b = spheropoly.fromCore(v, faces=f, radius=R, fixed=True)
+    b.state.pos = Vector3(-1, -1, 0) - b.shape.vertices[0]  # the centroid is integrated: put the core back on z = 0
+    return b
+
+
+def yaw(angle):
+    return Quaternion(Vector3(0, 0, 1), angle)
+
+
+def restingBody(name, R, overlap):
+    """A body resting on the plate with the given overlap (the poses of tests/kernel/test_flat_edges.cpp):
+    a rice across the two triangles' diagonal and the fan's spokes, a box whose bottom edges
+    cross the diagonal, a tetrahedron edge-down across it; none over the fan's centre vertex."""
+    if name == 'rice':
+        b, xy, q = spheropoly.rice(1.0, R), (0.2, 0.2), Quaternion.Identity
+    elif name == 'box':
+        b, xy, q = spheropoly.box((0.6, 0.5, 0.4), R), (0.5, 0.45), yaw(0.35)
+    else:
+        b = spheropoly.tetra(0.8, R)
+        v = list(b.shape.vertices)
+        low, high = (v[0] + v[1]) / 2, (v[2] + v[3]) / 2
+        q = Quaternion()
+        q.setFromTwoVectors(high - low, Vector3(0, 0, 1))  # edge (0, 1) lowest, horizontal
+        d = q * (v[1] - v[0])
+        q = yaw(math.atan2(1, -1) + 0.17 - math.atan2(d[1], d[0])) * q  # along (-1, 1), turned by 0.17
+        xy = (0.1 - (q * low)[0], 0.3 - (q * low)[1])
+    b.state.ori = q
+    zLow = min((q * p)[2] for p in b.shape.vertices)
+    b.state.pos = Vector3(xy[0], xy[1], 2 * R - overlap - zLow)
+    return b
+
+
+class TestFaceIsAFace(unittest.TestCase):
+    """A body on a square plate has the same contacts and force whether the square is one quad
+    (polygon), two triangles or a fan of six (issue 20, item 4): polyhedron() merges the pieces
+    back into one face, and pieces kept as given (fromCore) share flat edges, which make no
+    edge-edge contacts."""
+
+    def setUp(self):
+        reset()
+        O.materials.append(FrictMat(density=1.0, frictionAngle=0.5))
+
+    def test_pieces_merge_or_are_flat(self):
+        for kind in ('two', 'fan'):
+            shape = squarePlate(kind, 0.05).shape
+            self.assertEqual([len(f) for f in shape.faces], [4], kind)  # merged: the fan's centre and rim midpoints dropped
+            self.assertEqual(len(shape.vertices), 4, kind)
+        kinds = squarePlate('twoCore', 0.05).shape.topology()['edgeKinds']
+        self.assertEqual(sorted(kinds), ['boundary'] * 4 + ['flat'])
+        kinds = squarePlate('fanCore', 0.05).shape.topology()['edgeKinds']
+        self.assertEqual(kinds.count('flat'), 6)
+        self.assertEqual(kinds.count('boundary'), 6)
+
+    def test_same_contacts_on_quad_two_triangles_and_fan(self):
+        R, overlap = 0.05, 0.01
+        for contactSet in ('unique', 'paper', 'voronoi'):
+            for name in ('rice', 'box', 'tetra'):
+                seen = {}
+                for kind in ('quad', 'two', 'fan', 'twoCore', 'fanCore'):
+                    reset()
+                    O.materials.append(FrictMat(density=1.0, frictionAngle=0.5))
+                    O.bodies.append(squarePlate(kind, R))
+                    O.bodies.append(restingBody(name, R, overlap))
+                    O.engines = spheropoly.engines(gravity=(0, 0, 0), contactSet=contactSet, kn=1e4)
+                    O.dt = 1e-5
+                    O.step()
+                    i = O.interactions[0, 1]
+                    seen[kind] = (i.geom.nContacts, Vector3(O.forces.f(0)))
+                with self.subTest(contactSet=contactSet, body=name):
+                    n, f = seen['quad']
+                    self.assertEqual(n, 4 if name == 'box' else 2)
+                    self.assertLess(f[2], 0)  # pushed down
+                    for kind in ('two', 'fan', 'twoCore', 'fanCore'):
+                        self.assertEqual(seen[kind][0], n, (kind, seen))
+                        self.assertLess((seen[kind][1] - f).norm(), 1e-9 * f.norm(), (kind, seen))
+
+
 if __name__ == '__main__':
     unittest.main()
