@@ -536,13 +536,14 @@ def polyhedron(vertices, faces, radius, closed=True, **kw):
       the mesh's bounding box become one, and the faces are remapped onto them (an STL file, whose
       every triangle has its own three vertices, gives the same body as the indexed mesh);
     * non-planar or non-convex faces are split into triangles;
-    * adjacent coplanar faces (unit normals within ``COPLANAR_REL``, 1e-5) are merged where their
-      union is convex, and the vertices then left on a straight side of every face holding them
-      are dropped: a quad given as two triangles, a fan or an STL's triangulated planar face
-      becomes one face again (or a few convex pieces, for a non-convex face). The edges between
-      coplanar pieces that remain are flat, ``topology()['edgeKinds']``, and make no edge-edge
-      contacts; a vertex inside such a face still touches as a vertex (doc/kernel.md, "Edge
-      kinds"), which the merge avoids where the face is convex.
+    * each planar region (adjacent faces whose unit normals differ by at most ``COPLANAR_REL``,
+      1e-5) is rebuilt from its boundary: one face if it is convex, else a few convex pieces;
+      the vertices then left on a straight side of every face holding them are dropped. So a
+      quad given as two triangles, a fan or an STL's triangulated planar face is one face
+      again, and no vertex is left inside a planar face (where the contact code would still
+      count it as a vertex: doc/kernel.md, "Edge kinds"); a region with a hole keeps its pieces.
+      The edges between coplanar pieces are flat, ``topology()['edgeKinds']``, and make no
+      edge-edge contacts.
 
     :param closed: True (default): the mesh must be a closed surface, every edge used by exactly
         two faces and every vertex on a face; otherwise ValueError names the open (one face) or
