@@ -28,7 +28,7 @@ def _pictureModule():
     return picture
 
 
-VALUED = ('-o', '--out', '--color', '--view', '--size', '--opacity', '--fixed-opacity', '--zoom', '--title', '--fit', '--bounds')
+VALUED = ('-o', '--out', '--color', '--view', '--size', '--opacity', '--fixed-opacity', '--zoom', '--title', '--fit', '--bounds', '--contact-radius')
 
 
 def _split(argv):
@@ -82,7 +82,7 @@ def fromYade(inp, contacts, rest):
     a = pic.parser().parse_args([inp] + rest)
     spheropoly.load(inp)
     vtkexport.picture(a.out, contacts=bool(contacts), color=a.color, view=a.view, size=a.size, opacity=a.opacity, fixedOpacity=a.fixed_opacity,
-                      title=a.title, zoom=a.zoom, fit=a.fit, bounds=a.bounds)
+                      title=a.title, zoom=a.zoom, fit=a.fit, bounds=a.bounds, contactRadius=a.contact_radius)
     print('render: %s' % a.out)
     return 0
 

@@ -370,6 +370,7 @@ def parser():
     ap.add_argument('--opacity', type=float, default=None, help='of the moving bodies (default 1, 0.35 with contacts)')
     ap.add_argument('--fixed-opacity', type=float, default=0.25, help='of the fixed bodies (default 0.25)')
     ap.add_argument('--zoom', type=float, default=1.0, help='camera zoom after fitting the scene (default 1)')
+    ap.add_argument('--contact-radius', type=float, default=None, help='radius of the contact spheres (default 0.6 %% of the scene diagonal)')
     ap.add_argument('--fit', choices=FITS, default='all', help='frame all bodies or the moving ones (default all)')
     ap.add_argument('--bounds', type=_bounds, default=None, help='frame this box instead: xmin,xmax,ymin,ymax,zmin,zmax')
     ap.add_argument('--title', default='', help='a line of text in the corner')
@@ -397,7 +398,7 @@ def main(argv=None):
         return rc
     try:
         render(a.bodies, a.out, contacts=a.contacts, size=a.size, color=a.color, view=a.view, opacity=a.opacity, fixedOpacity=a.fixed_opacity,
-               title=a.title, zoom=a.zoom, fit=a.fit, bounds=a.bounds)
+               title=a.title, zoom=a.zoom, fit=a.fit, bounds=a.bounds, contactRadius=a.contact_radius)
     except ValueError as e:
         sys.stderr.write('rendering: %s\n' % e)
         return 2

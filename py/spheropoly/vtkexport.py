@@ -449,8 +449,10 @@ def VTKRecorder(fileName='vtk/', iterPeriod=0, virtPeriod=0.0, realPeriod=0.0, s
     ``<fileName>contacts.pvd`` (see the module description for the fields). ``fileName`` is a
     prefix, as in YADE's VTKRecorder (``'out/run-'`` or a folder ``'out/vtk/'``).
 
-    :param segments: arcs per full circle of the rounded surfaces (>= 3; error in
-        :mod:`spheropoly.surface`: 0.3 % of a cube's area at the default 12, relative to its radius 0.1).
+    :param segments: arcs per full circle of the rounded surfaces (>= 3). The surface area is
+        below the exact one by at most :math:`\\Delta^2/24` of the edges' cylinders plus
+        :math:`\\Delta^2/4` of the vertices' spheres, :math:`\\Delta=2\\pi/` segments
+        (:mod:`spheropoly.surface`): for a cube of edge 1 and radius 0.1, 0.31 % at the default 12.
     :param contacts: also write the contacts.
     :param compression: of the files: 'lz4' (default), 'zlib' or 'none' (see :func:`writeBodies`).
     :param initRun: also write at the first step the engine runs.
@@ -486,7 +488,7 @@ def _python():
 
 
 def picture(path, contacts=False, segments=DEFAULT_SEGMENTS, bodies=None, color='body', view='iso', size=(800, 600), opacity=None,
-            fixedOpacity=0.25, title='', zoom=1.0, fit='all', bounds=None):
+            fixedOpacity=0.25, title='', zoom=1.0, fit='all', bounds=None, contactRadius=None):
     """Render the current scene to the PNG ``path`` (off-screen, under Xvfb when there is no
     display): the bodies' surfaces, and the feature contacts as red spheres with ``contacts``.
     The scene is exported with :func:`writeBodies` / :func:`writeContacts` into a temporary folder
@@ -494,7 +496,8 @@ def picture(path, contacts=False, segments=DEFAULT_SEGMENTS, bodies=None, color=
     :func:`render`'s: ``color`` 'body', 'shape', 'id' or 'velocity'; ``view`` 'iso', 'front', 'side',
     'top', an axis such as '-y', or 3 numbers; ``size`` in pixels; ``opacity`` of the moving
     bodies; ``fixedOpacity`` of the fixed ones; ``title``; ``zoom``; ``fit`` 'all' or 'moving': what
-    the camera frames; ``bounds``: a box (xmin, xmax, ymin, ymax, zmin, zmax) to frame instead).
+    the camera frames; ``bounds``: a box (xmin, xmax, ymin, ymax, zmin, zmax) to frame instead;
+    ``contactRadius``: of the contact spheres, default 0.6 % of the scene's diagonal).
     Returns ``path``."""
     import shutil
     import subprocess
@@ -520,6 +523,10 @@ def picture(path, contacts=False, segments=DEFAULT_SEGMENTS, bodies=None, color=
             args += ['--contacts', writeContacts(os.path.join(tmp, 'contacts.vtp'))]
         if opacity is not None:
             args += ['--opacity', '%g' % opacity]
+        if contactRadius is not None:
+            if not (isinstance(contactRadius, (int, float)) and math.isfinite(contactRadius) and contactRadius > 0):
+                raise ValueError('picture: contactRadius must be a finite number > 0 (got %r)' % (contactRadius, ))
+            args += ['--contact-radius', '%.9g' % contactRadius]
         if fit not in _picture.FITS:
             raise ValueError('picture: fit must be one of %s (got %r)' % (', '.join(_picture.FITS), fit))
         args += ['--fit', fit]
