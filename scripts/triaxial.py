@@ -7,6 +7,7 @@ lateral walls at constant strain rate, the top wall servo-controlled so that p s
     yade scripts/triaxial.py                      (interactive)
     yade -n -x scripts/triaxial.py                (batch; small default: 27 grains, about 4 minutes)
     yade -n -x scripts/triaxial.py --paper        (288 grains, 5 aspect ratios x 3 pressures)
+    yade -n -x scripts/triaxial.py --picture      (also a picture of each sample at the end)
     yade -n -x scripts/triaxial.py --aspects=0.3,0.5 --pressures=50,100,200 --paths=compression
 
 Parameters: command line (--name=value; lists comma-separated) or a yade-batch table column;
@@ -25,13 +26,14 @@ from yade import spheropoly
 ex = spheropoly.experimentsFromTree(os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..'))
 SMALL = dict(aspects=(0.3, ), pressures=(100.0, ), paths=('compression', 'extension'), n=27, volume=0.3, strainRate=0.1, maxStrain=0.1, kn=1e4,
              ks=8e3, kappa=1000.0, mu=0.25, consolidationMu=0.0, en=0.3, density=1.0, damping=0.2, gain=0.5, integralGain=0.05, wallSpeed=0.5, consolidationTime=4.0, safety=0.15, dt=0.0, seed=1,
-             contactSet='unique')
+             contactSet='unique', picture=False)
 PAPER = dict(aspects=(0.2, 0.3, 0.4, 0.5, 0.6), pressures=(50.0, 100.0, 200.0), n=288, strainRate=0.01, maxStrain=0.2, consolidationTime=10.0)
 HELP = dict(aspects='yermis aspect ratios', pressures='confining pressures', paths='compression and/or extension', n='grains per test',
             volume='grain volume', strainRate='axial strain rate [1/s] (authors: 1e-3)', maxStrain='axial (compression) or deviatoric (extension) strain at the end', kn='normal stiffness',
             ks='tangential stiffness', kappa='stiffness number kn/(p d), d the grain bounding diameter (0: kn, ks as given)', mu='Cundall friction coefficient of the shear', consolidationMu='friction during the consolidation', en='restitution', density='grain density', damping='numerical damping',
             gain='servo gain', integralGain='servo integral action during the shear (0: proportional only)', wallSpeed='largest servo wall speed', consolidationTime='longest consolidation', safety='time-step safety factor',
             dt='time step (0: from safety)', seed='random seed', contactSet='unique or paper', paper='paper-sized preset',
+            picture='also a PNG of each sample at the end of its shear (triaxial_<path>_a<aspect>_p<pressure>_bodies.png)',
             out='output folder (default out/triaxial-<date>)')
 
 
@@ -43,7 +45,7 @@ def main():
     print('triaxial: aspects %s, pressures %s, paths %s; %d grains, strain rate %g, mu %g, %s%s' %
           (a.aspects, a.pressures, a.paths, a.n, a.strainRate, a.mu, 'kn = %g p d' % a.kappa if a.kappa > 0 else 'kn %g' % a.kn,
            ' (paper-sized)' if a.paper else ''))
-    summary = ex.triaxial.run(out=a.out, aspects=a.aspects, pressures=a.pressures, paths=a.paths, **kw)
+    summary = ex.triaxial.run(out=a.out, aspects=a.aspects, pressures=a.pressures, paths=a.paths, picture=a.picture, **kw)
     for path in ('compression', 'extension'):
         rows = [r for r in summary if r['path'] == path]
         for al in sorted(set(r['aspect'] for r in rows)):

@@ -291,11 +291,14 @@ def plotDischarge(runs, path, title=None):
     plt.close(fig)
 
 
-def run(out='', shapes=SHAPES, aspect=None, riceAspect=None, **kw):
+def run(out='', shapes=SHAPES, aspect=None, riceAspect=None, picture=False, **kw):
     """Fill and discharge one hopper per shape in ``shapes`` with the parameters ``kw`` of
     :class:`Hopper` (``aspect``: of the yermis, ``riceAspect``: of the rice; None: the class
     defaults); write each run's CSV and figure plus hopper_all.png and hopper_summary.csv into
-    ``out`` (default out/hopper-<date>). Returns the list of :func:`Hopper.results` dicts."""
+    ``out`` (default out/hopper-<date>); with ``picture``, also hopper_<tag>_bodies.png, the grains
+    left at the end in the translucent hopper (:func:`spheropoly.picture`), and hopper_bodies.png,
+    those of every shape side by side. Returns the list of
+    :func:`Hopper.results` dicts."""
     if isinstance(shapes, str):
         shapes = tuple(s for s in shapes.split(',') if s)
     for s in shapes:
@@ -303,7 +306,7 @@ def run(out='', shapes=SHAPES, aspect=None, riceAspect=None, **kw):
     if not shapes:
         raise ValueError('shapes must name at least one of %s' % ', '.join(SHAPES))
     folder = common.outputDir('hopper', out)
-    runs, results = [], []
+    runs, results, pictures = [], [], []
     for s in shapes:
         a = {'yermis': aspect, 'rice': riceAspect}.get(s)
         h = Hopper(shape=s, aspect=a, **kw)
@@ -313,6 +316,13 @@ def run(out='', shapes=SHAPES, aspect=None, riceAspect=None, **kw):
         h.fill()
         h.discharge()
         h.write(folder)
+        if picture:
+            import os
+            a = h.top / 2  # framed: the funnel and the container's lower part, where the grains stay
+            pictures.append(spheropoly.picture(os.path.join(folder, 'hopper_%s_bodies.png' % h.tag()), size=(400, 520), view=(1, -2, 0.6),
+                                               color='id', fixedOpacity=0.12, bounds=(-a, a, -a, a, h.gateZ, h.hopperHeight + 0.5 * h.top),
+                                               title='%s, end of the discharge' % h.tag()))
+            print('hopper: picture %s' % pictures[-1])
         res = h.results()
         results.append(res)
         runs.append((h.tag(), list(h.history), res))
@@ -321,6 +331,9 @@ def run(out='', shapes=SHAPES, aspect=None, riceAspect=None, **kw):
                res['massBalance']))
     import os
     plotDischarge(runs, os.path.join(folder, 'hopper_all.png'))
+    if len(pictures) > 1:
+        from .. import rendering as _picture
+        print('hopper: pictures side by side in %s' % _picture.montage(pictures, os.path.join(folder, 'hopper_bodies.png')))
     keys = sorted(results[0])
     common.writeCSV(os.path.join(folder, 'hopper_summary.csv'), keys, [[r[k] for k in keys] for r in results])
     print('hopper: data and figures in %s' % folder)

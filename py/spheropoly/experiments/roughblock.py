@@ -264,10 +264,12 @@ def plotForces(runs, path):
     plt.close(fig)
 
 
-def run(out='', speeds=(1e-2, 1.0), **kw):
+def run(out='', speeds=(1e-2, 1.0), picture=False, **kw):
     """One block per tip speed in ``speeds`` (same surfaces: same seed), parameters ``kw`` of
     :class:`RoughBlock`; writes each run's CSV, roughblock_summary.csv and roughblock.png (spring
-    force against tip displacement) into ``out`` (default out/roughblock-<date>). Returns the list of
+    force against tip displacement) into ``out`` (default out/roughblock-<date>); with ``picture``, also
+    roughblock_v<speed>_bodies.png, the two plates at the end of the pull with their feature
+    contacts as red spheres (:func:`spheropoly.picture`). Returns the list of
     :meth:`RoughBlock.analysis` dicts."""
     speeds = common.numbers(speeds, 'speeds')
     folder = common.outputDir('roughblock', out)
@@ -278,6 +280,10 @@ def run(out='', speeds=(1e-2, 1.0), **kw):
         rb.settle()
         rb.pull()
         rb.write(folder)
+        if picture:
+            png = os.path.join(folder, 'roughblock_v%g_bodies.png' % v)
+            print('roughblock: picture %s' % spheropoly.picture(png, contacts=True, size=(800, 400), view=(0.2, -1, 0.18), opacity=0.3, fixedOpacity=0.3,
+                                                              contactRadius=1.5 * rb.radius, title='spring speed %g: end of the pull, contacts in red' % v))
         res = rb.analysis()
         runs.append((rb, res))
         print('roughblock: v=%g: mean force %.1f (apparent friction %.3f), stuck %.1f %% of the time, %d force drops of mean %.1f (%.0f %% of the mean force)' %

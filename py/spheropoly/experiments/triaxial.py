@@ -473,10 +473,12 @@ def plotFigure4(runs, summary, path, aspect=None):
     plt.close(fig)
 
 
-def run(out='', aspects=(0.3, ), pressures=(100.0, ), paths=PATHS, **kw):
+def run(out='', aspects=(0.3, ), pressures=(100.0, ), paths=PATHS, picture=False, **kw):
     """One test per (aspect, pressure, path) with the parameters ``kw`` of :class:`Triaxial`; writes
     each run's CSV, triaxial_summary.csv (one line per run: :meth:`Triaxial.analysis`) and
-    triaxial.png (like Fig. 4) into ``out`` (default out/triaxial-<date>). Returns the summary."""
+    triaxial.png (like Fig. 4) into ``out`` (default out/triaxial-<date>); with ``picture``, also
+    triaxial_<path>_a<aspect>_p<pressure>_bodies.png, the sample at the end of the shear between its
+    translucent walls (:func:`spheropoly.picture`). Returns the summary."""
     aspects = common.numbers(aspects, 'aspects', check=lambda v, n: common.inRange(v, n, 0, 1, loOpen=True))
     pressures = common.numbers(pressures, 'pressures')
     if isinstance(paths, str):
@@ -493,6 +495,10 @@ def run(out='', aspects=(0.3, ), pressures=(100.0, ), paths=PATHS, **kw):
                 t.consolidate()
                 t.shear()
                 t.write(folder)
+                if picture:
+                    png = os.path.join(folder, 'triaxial_%s_a%.2f_p%g_bodies.png' % (path, a, p))
+                    print('triaxial: picture %s' % spheropoly.picture(png, size=(480, 480), color='id', fixedOpacity=0.1, fit='moving', zoom=0.9,
+                                                                    title='%s, aspect %.2f, p = %g: end of the shear' % (path, a, p)))
                 res = t.analysis()
                 summary.append(res)
                 runs.append((res, t.curves()))
