@@ -27,6 +27,10 @@ bodies) are exported too; clumps are represented by their members; other shapes 
 number is the field ``skippedBodies``). Contacts are those of :yref:`SpheroPolyGeom`; other
 interactions count as one contact in ``contacts``, with no point in the contacts file.
 
+Each shape object's mesh is made once (bodies made by the factories share their shape); after
+changing a shape's vertices or radius in place, call :func:`clearCache`. Files are compressed with
+LZ4 (ParaView 5.5 and later read it; ``compression='zlib'`` for older readers).
+
 The recorder is a PyRunner whose command calls :func:`record`, so it survives ``O.save`` /
 ``O.load``; after a load, :func:`record` reads the ``.pvd`` back and continues it (steps at or after
 the loaded time are replaced).
