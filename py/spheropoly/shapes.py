@@ -401,15 +401,15 @@ def _boundaryLoop(faces):
     return loop if len(loop) == len(nxt) else None
 
 
-def _mergeCoplanar(P, faces):
+def _mergeCoplanar(P, faces, dropStraight=True):
     """Rebuild each planar region (faces joined by edges across which the unit normals differ by
     at most ``COPLANAR_REL``, all within the planarity tolerance of one plane) from its boundary:
     one face if the region is convex; else its boundary split into triangles and those merged
     greedily into convex pieces (Hertel-Mehlhorn: at most four times the fewest). So a quad given
     as two triangles, a fan, or an STL's triangulated planar face is one face again, and no
     vertex is left inside a planar region (it would touch as a vertex). A region with a hole, or
-    not planar as a whole, keeps its faces, merged greedily. Then the vertices left on a straight
-    side of every face holding them are dropped. Returns the new loops."""
+    not planar as a whole, keeps its faces, merged greedily. Then (``dropStraight``) the vertices
+    left on a straight side of every face holding them are dropped. Returns the new loops."""
     faces = [tuple(f) for f in faces]
     normals = [_unitNormal(P, f) for f in faces]
     side = {}
@@ -449,10 +449,11 @@ def _mergeCoplanar(P, faces):
                 if tris and all(_isPlanarConvex(P, t) for t in tris):
                     pieces = _mergePairs(P, tris)
         out += pieces if pieces is not None else _mergePairs(P, region)
-    while True:
+    while dropStraight:
         out, dropped = _dropCollinear(P, out, WELD_REL)
         if not dropped:
-            return [tuple(f) for f in out]
+            break
+    return [tuple(f) for f in out]
 
 
 def _compact(P, faces, keep=()):
@@ -468,12 +469,12 @@ def polygon(points, radius, **kw):
     """A plate: the polygon through ``points``, swept by ``radius``: one face if it is convex;
     else split into triangles, merged back into convex pieces (the edges between the pieces are
     flat, ``topology()['edgeKinds']``, and make no edge-edge contacts, so that a body across them
-    touches the plate as one face). Points on a straight side are dropped."""
+    touches the plate as one face). The shape's vertices are the points, in order."""
     P = [_vector(p, 'point %d' % i) for i, p in enumerate(points)]
     if len(P) < 3:
         raise ValueError('a polygon needs at least 3 points (got %d)' % len(P))
-    P, faces, _ = _compact(P, _mergeCoplanar(P, _splitFaces(P, [range(len(P))])))
-    return fromCore(P, faces=faces, radius=radius, **kw)
+    # Every point stays, in order (a caller places the plate by its point 0, experiments.common.atDesign).
+    return fromCore(P, faces=_mergeCoplanar(P, _splitFaces(P, [range(len(P))]), dropStraight=False), radius=radius, **kw)
 
 
 # Coincident vertices are welded when closer than WELD_REL times the diagonal of the mesh's
