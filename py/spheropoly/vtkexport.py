@@ -29,7 +29,9 @@ interactions count as one contact in ``contacts``, with no point in the contacts
 
 Each shape object's mesh is made once (bodies made by the factories share their shape); after
 changing a shape's vertices or radius in place, call :func:`clearCache`. Files are compressed with
-LZ4 (ParaView 5.5 and later read it; ``compression='zlib'`` for older readers).
+LZ4 (ParaView 5.5 and later read it; ``compression='zlib'`` for older readers). Cost, measured on
+10 000 cubes (3e6 triangles, 12 segments): 0.9-2.4 s per bodies file (0.4 s of it the arrays),
+94 MB; a picture of them (:func:`picture`, 640 x 480 under Xvfb) 4.4 s.
 
 The recorder is a PyRunner whose command calls :func:`record`, so it survives ``O.save`` /
 ``O.load``; after a load, :func:`record` reads the ``.pvd`` back and continues it (steps at or after
