@@ -10,6 +10,8 @@
 #include <core/Scene.hpp>
 #include <core/State.hpp>
 
+#include <spheropoly/kernel/ContactForce.hpp>
+
 namespace yade {
 
 YADE_PLUGIN((Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack));
@@ -24,12 +26,18 @@ namespace {
 	}
 	// Buffers of one call, per thread (the functor is shared by the threads of the interaction
 	// loop): reused from call to call, so that a step allocates nothing once they have grown.
+	// Per physical contact c: its terms' elastic force, the weighted normals and points of its
+	// terms of positive weight, its share of the potential, its weight, its representative term
+	// (the one of largest w delta: its key names the contact's spring), its spring and where the
+	// spring came from.
 	struct Scratch {
-		std::vector<Vector3r> xi, nOld, staleS, staleN, staleP;
+		std::vector<Vector3r> elastic, push, point, spring, nOld;
+		std::vector<Real>     pointWeight, phi, weight, repForce, offsets;
+		std::vector<int>      rep, count, from;
+		std::vector<char>     fresh, used;
+		std::vector<Vector3r> staleS, staleN, staleP;
 		std::vector<Vector2i> staleK;
-		std::vector<Real>     offsets, staleZero, staleOne, weightsNow;
-		std::vector<char>     inherited, used;
-		std::vector<int>      from;
+		std::vector<Real>     staleZero, staleOne;
 	};
 	Scratch& scratch()
 	{
@@ -41,8 +49,8 @@ namespace {
 	Real lastDepth(const SpheroPolyPhys& ph, std::size_t j) { return j < ph.springDepths.size() ? ph.springDepths[j] : Real(0); }
 	Real lastOffset(const SpheroPolyPhys& ph, std::size_t j) { return j < ph.depthOffsets.size() ? ph.depthOffsets[j] : Real(0); }
 	Real lastWeight(const SpheroPolyPhys& ph, std::size_t j) { return j < ph.springWeights.size() ? ph.springWeights[j] : Real(1); }
-	// Potential of last step's normal springs that vanished loaded (all of them, or those not used),
-	// each with its weight.
+	// Potential of last step's contacts that vanished loaded (all of them, or those not used):
+	// each contact's share w kn (delta - offset)^2 / 2 (see springDepths).
 	Real vanishedPotential(const SpheroPolyPhys& ph, const std::vector<char>* used)
 	{
 		Real e = 0;
@@ -50,72 +58,16 @@ namespace {
 			if ((!used || !(*used)[j]) && lastDepth(ph, j) > lastOffset(ph, j)) e += 0.5 * lastWeight(ph, j) * ph.kn * math::pow(lastDepth(ph, j) - lastOffset(ph, j), 2);
 		return e;
 	}
-	// Match this step's contacts to last step's springs (into w: from, inherited, xi, nOld, used).
-	void matchSprings(const SpheroPolyGeom& g, const SpheroPolyPhys& ph, const Shape* s1, const Shape* s2, Real followRadius, Scratch& w)
+	spheropoly::ContactLaw<Real> lawOf(const SpheroPolyPhys& ph, bool allowAttraction)
 	{
-		const int              n         = g.size();
-		std::vector<Vector3r>& xi        = w.xi;
-		std::vector<Vector3r>& nOld      = w.nOld;
-		std::vector<char>&     inherited = w.inherited;
-		std::vector<char>&     used      = w.used;
-		std::vector<int>&      from      = w.from;
-		xi.assign(n, Vector3r::Zero());
-		nOld.assign(g.normals.begin(), g.normals.end());
-		inherited.assign(n, 0);
-		used.assign(ph.springKeys.size(), 0);
-		from.assign(n, -1);
-		for (int i = 0; i < n; ++i)
-			for (std::size_t j = 0; j < ph.springKeys.size(); ++j)
-				if (!used[j] && ph.springKeys[j] == g.keys[i]) {
-					from[i] = int(j);
-					used[j] = 1;
-					break;
-				}
-		// The spring j nearest to contact i, within followRadius x the smaller spheroradius and with
-		// a normal within 60 degrees, among those `eligible(j)` accepts; -1 if none.
-		Real       follow  = -1; // computed when a contact is left without a spring by key
-		const auto nearest = [&](int i, auto eligible) {
-			if (follow < 0) follow = followRadius * math::min(spheroRadius(s1), spheroRadius(s2));
-			Real best  = follow;
-			int  found = -1;
-			for (std::size_t j = 0; j < ph.springKeys.size(); ++j) {
-				if (!eligible(j) || ph.springNormals[j].dot(g.normals[i]) < 0.5) continue;
-				const Real d = (ph.springPoints[j] - g.points[i]).norm();
-				if (d <= best) {
-					best  = d;
-					found = int(j);
-				}
-			}
-			return found;
-		};
-		for (int i = 0; i < n; ++i) {
-			if (from[i] >= 0) continue;
-			// A spring no key matched: its contact vanished this step (or earlier, when stale springs
-			// are kept). The nearest one is this contact's.
-			from[i] = nearest(i, [&](std::size_t j) { return !used[j]; });
-			if (from[i] >= 0) {
-				used[from[i]] = 1;
-				inherited[i]  = 1;
-			}
-		}
-		for (int i = 0; i < n; ++i)
-			if (from[i] >= 0) {
-				xi[i]   = ph.springs[from[i]];
-				nOld[i] = ph.springNormals[from[i]];
-			}
-		// A contact that starts to push (new, or of weight <= 0 until now, so with no spring) next to
-		// one that pushed last step starts from a copy of that one's spring: the default set hands a
-		// contact over gradually, both terms sharing it for a while, and the friction they carry
-		// together must not restart from zero.
-		for (int i = 0; i < n; ++i) {
-			if (!(g.weight(i) > 0) || (from[i] >= 0 && lastWeight(ph, from[i]) > 0)) continue; // has its own, or a vanished neighbour's
-			const int src = nearest(i, [&](std::size_t j) { return int(j) != from[i] && lastWeight(ph, j) > 0; });
-			if (src >= 0) {
-				xi[i]        = ph.springs[src];
-				inherited[i] = 1;
-			}
-		}
-		w.offsets.assign(n, 0);
+		spheropoly::ContactLaw<Real> law;
+		law.kn              = ph.kn;
+		law.ks              = ph.ks;
+		law.mu              = ph.tangensOfFrictionAngle;
+		law.gammaN          = ph.gammaN;
+		law.gammaT          = ph.gammaT;
+		law.allowAttraction = allowAttraction;
+		return law;
 	}
 }
 
@@ -156,67 +108,120 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 		}
 		return false;
 	}
-
 	if (fastPaths && continuesSingle(g, ph)) {
 		singleCount += 1;
 		return goSingle(g, ph, *b1, *b2, x1, x2, shiftVel);
 	}
-	// Every contact on last step's feature pair, in last step's order, none starting to push: the
-	// matching below would pair contact i with spring i and keep no stale spring, so the springs
-	// are updated where they are (the same operations on the same numbers, without the buffers).
-	const bool inPlace = fastPaths && continuesAll(g, ph);
-	if (inPlace) inPlaceCount += 1;
 
-	// ---- match this step's contacts to last step's springs ----
-	Scratch&               w         = scratch();
-	std::vector<Vector3r>& xi        = w.xi;
-	std::vector<Vector3r>& nOld      = w.nOld;
-	std::vector<char>&     inherited = w.inherited;
-	std::vector<char>&     used      = w.used;
-	std::vector<int>&      from      = w.from;
-	if (!inPlace) matchSprings(g, ph, b1->shape.get(), b2->shape.get(), followRadius, w);
-	std::vector<Real>& offsets = inPlace ? ph.depthOffsets : w.offsets; // in place: read, then written, at contact i only
+	// ---- the physical contacts: their terms, and the term whose key names each one's spring ----
+	Scratch&   w  = scratch();
+	const int  nc = g.contactCount();
+	const auto zero3 = Vector3r::Zero();
+	w.elastic.assign(nc, zero3);
+	w.push.assign(nc, zero3);
+	w.point.assign(nc, zero3);
+	w.pointWeight.assign(nc, 0);
+	w.phi.assign(nc, 0);
+	w.weight.assign(nc, 0);
+	w.repForce.assign(nc, -1);
+	w.rep.assign(nc, -1);
+	w.count.assign(nc, 0);
+	for (int i = 0; i < n; ++i) {
+		const int  c = g.component(i);
+		const Real f = math::abs(g.weight(i)) * g.depths[i];
+		++w.count[c];
+		if (f > w.repForce[c]) {
+			w.repForce[c] = f;
+			w.rep[c]      = i;
+		}
+	}
 
-	// ---- forces ----
-	const bool energy = scene->trackEnergy;
+	// ---- each contact's spring: last step's by key (several merged: their sum), else a vanished
+	// contact's nearby (a contact moving across feature pairs), else a new one ----
+	w.spring.assign(nc, zero3);
+	w.nOld.resize(nc);
+	w.fresh.assign(nc, 0);
+	w.from.assign(nc, -1);
+	w.used.assign(ph.springKeys.size(), 0);
+	// Every contact on last step's spring of the same index, and no other spring: in place.
+	bool inPlace = fastPaths && ph.springKeys.size() == std::size_t(nc) && ph.springs.size() == std::size_t(nc) && ph.springNormals.size() == std::size_t(nc);
+	for (int c = 0; c < nc && inPlace; ++c)
+		inPlace = ph.springKeys[c] == g.keys[w.rep[c]] && lastDepth(ph, c) > 0;
+	if (inPlace) {
+		inPlaceCount += 1;
+		for (int c = 0; c < nc; ++c) {
+			w.spring[c] = ph.springs[c];
+			w.nOld[c]   = ph.springNormals[c];
+			w.from[c]   = c;
+			w.used[c]   = 1;
+		}
+	} else {
+		for (std::size_t j = 0; j < ph.springKeys.size(); ++j)
+			for (int i = 0; i < n; ++i)
+				if (ph.springKeys[j] == g.keys[i]) {
+					const int c = g.component(i);
+					w.used[j]   = 1;
+					if (w.from[c] < 0) {
+						w.from[c]   = int(j);
+						w.spring[c] = ph.springs[j];
+						w.nOld[c]   = ph.springNormals[j];
+					} else { // contacts that merged: their springs add up (then put into the new plane)
+						w.spring[c] += ph.springs[j];
+						w.fresh[c] = 1;
+					}
+					break;
+				}
+		Real follow = -1; // computed when a contact is left without a spring by key
+		for (int c = 0; c < nc; ++c) {
+			if (w.from[c] >= 0) continue;
+			if (follow < 0) follow = followRadius * math::min(spheroRadius(b1->shape.get()), spheroRadius(b2->shape.get()));
+			const int i     = w.rep[c];
+			Real      best  = follow;
+			int       found = -1;
+			for (std::size_t j = 0; j < ph.springKeys.size(); ++j) {
+				if (w.used[j] || ph.springNormals[j].dot(g.normals[i]) < 0.5) continue;
+				const Real d = (ph.springPoints[j] - g.points[i]).norm();
+				if (d <= best) {
+					best  = d;
+					found = int(j);
+				}
+			}
+			if (found >= 0) {
+				w.used[found] = 1;
+				w.from[c]     = found;
+				w.spring[c]   = ph.springs[found];
+				w.nOld[c]     = ph.springNormals[found];
+				w.fresh[c]    = 1;
+			} else
+				w.nOld[c] = g.normals[i];
+		}
+	}
+
+	// ---- the terms' elastic forces: w kn (delta - offset) n, the gradient of the pair's potential ----
+	const bool energy  = scene->trackEnergy;
 	Real       elastic = 0, visc = 0, plast = 0, switched = 0;
-	Vector3r   sumN = Vector3r::Zero(), sumS = Vector3r::Zero();
 	// The pair's total force on body 2 and torques on both, added to the ForceContainer once: each
 	// add of YADE's parallel container writes a flag and a per-thread maximum that the other threads
 	// share, so that on two threads an add per contact costs a cache-line transfer per contact.
-	Vector3r force = Vector3r::Zero(), torque1 = Vector3r::Zero(), torque2 = Vector3r::Zero();
+	Vector3r force = zero3, torque1 = zero3, torque2 = zero3;
 	if (ph.forces.size() != std::size_t(n)) ph.forces.resize(n); // (inline check: resize is a call)
+	w.offsets.assign(nc, 0);
 	for (int i = 0; i < n; ++i) {
-		const Vector3r& nn   = g.normals[i];
-		const Vector3r& c    = g.points[i];
-		const Real      d    = g.depths[i];
-		Vector3r&       s    = inPlace ? ph.springs[i] : xi[i];
-		const Vector3r& nO   = inPlace ? ph.springNormals[i] : nOld[i];
-		const bool      inh  = !inPlace && inherited[i];
-		const int       src  = inPlace ? i : from[i];
-		if (inh) {
-			// A spring handed over from a neighbouring feature pair: put it in the new tangent plane.
-			const Real     len = s.norm();
-			const Vector3r t   = s - s.dot(nn) * nn;
-			s                  = t.norm() > 0 ? Vector3r(t * (len / t.norm())) : Vector3r::Zero();
-		} else {
-			// Rotate with the contact frame: normal change and twist (as ScGeom::rotate).
-			s -= s.cross(nO.cross(nn));
-			s -= s.cross((dt * 0.5 * nO.dot(s1.angVel + s2.angVel)) * nO);
-		}
-		const Vector3r vRel = (s2.vel + s2.angVel.cross(c - x2)) - (s1.vel + s1.angVel.cross(c - x1)) + shiftVel;
-		const Real     vn   = nn.dot(vRel);
-		const Vector3r vt   = vRel - vn * nn;
-		s += vt * dt;
-		// Normal spring on the effective depth d - offset (see offsetDeepBirths).
+		const Vector3r& nn = g.normals[i];
+		const Vector3r& x  = g.points[i];
+		const Real      d  = g.depths[i];
+		const Real      wt = g.weight(i);
+		const int       c  = g.component(i);
+		// Normal spring on the effective depth d - offset (see offsetDeepBirths; a contact of one
+		// term only). A pair's first contacts (a new interaction: bodies that met, or were created
+		// overlapping) are not switches: they push from their first depth, as in YADE's own laws.
 		Real off = 0;
-		// A pair's first contacts (a new interaction: bodies that met, or were created overlapping)
-		// are not switches: they push from their first depth, as in YADE's own laws.
-		if (offsetDeepBirths && !ph.springKeys.empty()) {
-			// How much deeper than last step the approach speed explains.
-			const Real approach  = birthTolerance * math::max(Real(0), -vn) * dt;
-			const bool continued = src >= 0 && lastDepth(ph, src) > 0;
-			if (continued && !inh) off = lastOffset(ph, src); // the same contact
+		if (offsetDeepBirths && w.count[c] == 1 && !ph.springKeys.empty()) {
+			const int      src      = w.from[c];
+			const Vector3r vRel     = (s2.vel + s2.angVel.cross(x - x2)) - (s1.vel + s1.angVel.cross(x - x1)) + shiftVel;
+			const Real     approach = birthTolerance * math::max(Real(0), -nn.dot(vRel)) * dt; // deeper than last step by the approach speed
+			const bool     continued = src >= 0 && lastDepth(ph, src) > 0;
+			if (continued && !w.fresh[c]) off = lastOffset(ph, src); // the same contact
 			else if (continued) {
 				// Handed over from a vanished neighbour: keep its force, not more.
 				const Real before = lastDepth(ph, src) - lastOffset(ph, src);
@@ -224,95 +229,109 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 				if (d < before) switched += 0.5 * ph.kn * (before * before - d * d);
 			} else // born: as deep as the approach explains at most
 				off = math::max(Real(0), d - approach);
-			off = math::min(off, d);
+			off          = math::min(off, d);
+			w.offsets[c] = off;
 		}
-		offsets[i]    = off;
-		const Real de = d - off;
-		// Weight w of the contact in the pair's potential (see SpheroPolyGeom): the elastic force
-		// is w kn delta. A contact of w > 0 is damped and carries friction as w contacts; one of
-		// w < 0 is a correction of the elastic potential only (no damping: it would feed energy
-		// in; no spring: friction acts at the contacts that push).
-		const Real wt = g.weight(i);
-		Real       fn = wt * ph.kn * de;
-		if (wt > 0) {
-			fn -= wt * ph.gammaN * vn;
-			if (!allowAttraction && fn < 0) fn = 0;
-		} else
-			s = Vector3r::Zero();
-		// Coulomb: |ks xi| <= mu w kn delta.
-		const Real fsMax = wt > 0 ? ph.tangensOfFrictionAngle * wt * ph.kn * de : Real(0);
-		Vector3r   fs    = -wt * ph.ks * s;
-		if (fs.squaredNorm() > fsMax * fsMax) {
-			const Real     ratio = fsMax / fs.norm();
-			const Vector3r trial = fs;
-			fs *= ratio;
-			s *= ratio;
-			if (energy) plast += math::max(Real(0), ((trial - fs) / (wt * ph.ks)).dot(fs));
-		}
-		const Real     gt = wt > 0 ? wt * ph.gammaT : Real(0);
-		const Vector3r F  = fn * nn + fs - gt * vt;
+		const Real     de = d - off;
+		const Vector3r F  = (wt * ph.kn * de) * nn;
 		ph.forces[i]      = F;
-		sumN += fn * nn;
-		sumS += fs - gt * vt;
 		force += F;
-		torque1 += (c - x1).cross(-F);
-		torque2 += (c - x2).cross(F);
+		torque1 += (x - x1).cross(-F);
+		torque2 += (x - x2).cross(F);
+		w.elastic[c] += F;
+		w.phi[c] += wt * de * de;
+		w.weight[c] += wt;
+		if (wt > 0) {
+			w.push[c] += (wt * d) * nn;
+			w.point[c] += (wt * d) * x;
+			w.pointWeight[c] += wt * d;
+		}
+		if (energy) elastic += 0.5 * wt * ph.kn * (de * de - d * d); // what an offset takes off the pair's potential
+	}
+	if (energy) elastic += 0.5 * ph.kn * g.potential;
+
+	// ---- each physical contact's dashpots and friction (one Coulomb limit per contact) ----
+	const spheropoly::ContactLaw<Real> law = lawOf(ph, allowAttraction);
+	if (ph.loads.size() != std::size_t(nc)) ph.loads.resize(nc);
+	if (ph.shears.size() != std::size_t(nc)) ph.shears.resize(nc);
+	Vector3r sumN = zero3, sumS = zero3;
+	for (int c = 0; c < nc; ++c) {
+		const int r = w.rep[c];
+		// The contact's point: its terms' of positive weight, weighted by w delta (a term's own).
+		const Vector3r xc   = w.count[c] > 1 && w.pointWeight[c] > 0 ? Vector3r(w.point[c] / w.pointWeight[c]) : Vector3r(g.points[r]);
+		const Vector3r vRel = (s2.vel + s2.angVel.cross(xc - x2)) - (s1.vel + s1.angVel.cross(xc - x1)) + shiftVel;
+		const Vector3r push = w.pointWeight[c] > 0 ? w.push[c] : Vector3r(g.depths[r] * g.normals[r]);
+		const auto     resp = spheropoly::contactResponse(law, w.elastic[c], push, vRel, w.spring[c], w.nOld[c], w.nOld[c].dot(s1.angVel + s2.angVel), bool(w.fresh[c]), dt);
+		const Vector3r F    = resp.damper + resp.shear;
+		force += F;
+		torque1 += (xc - x1).cross(-F);
+		torque2 += (xc - x2).cross(F);
+		sumN += resp.load * resp.normal;
+		sumS += resp.shear;
+		ph.loads[c]  = resp.load;
+		ph.shears[c] = resp.shear;
+		w.nOld[c]    = resp.normal; // (kept as the spring's normal below)
+		w.point[c]   = xc;
 		if (energy) {
-			// The normal springs' potential is the pair's (kn/2 potential, added below), less what
-			// an offset takes off this contact's spring.
-			elastic += 0.5 * wt * ph.kn * (de * de - d * d) + (ph.ks > 0 && wt > 0 ? 0.5 * fs.squaredNorm() / (wt * ph.ks) : 0);
-			if (wt > 0) visc += wt * (ph.gammaN * vn * vn + ph.gammaT * vt.squaredNorm()) * dt;
+			elastic += resp.shearEnergy;
+			visc += resp.viscous;
+			plast += resp.slip;
 		}
 	}
 	ph.normalForce = sumN;
 	ph.shearForce  = sumS;
 	addForces(b1->id, b2->id, force, torque1, torque2);
-	if (energy) elastic += 0.5 * ph.kn * g.potential;
 
 	// Contacts of last step that vanished with their normal spring still loaded: that potential
-	// leaves the system (a switch of the count-once set, or the last step of a separation).
-	if (energy && !inPlace) switched += vanishedPotential(ph, &used); // (in place, none vanished)
-	// ---- keep this step's springs (and, for the paper's behaviour, the stale ones after them) ----
-	if (inPlace) { // springs and offsets are already in place; the rest is this step's
-		ph.springNormals.assign(g.normals.begin(), g.normals.end());
-		ph.springPoints.assign(g.points.begin(), g.points.end());
-		ph.springDepths.assign(g.depths.begin(), g.depths.end());
-		if (g.weights.empty()) ph.springWeights.assign(n, 1);
-		else
-			ph.springWeights.assign(g.weights.begin(), g.weights.end());
-	} else {
-		// Assigned in place: the vectors keep their capacity from step to step.
-		w.staleS.clear();
-		w.staleN.clear();
-		w.staleP.clear();
-		w.staleK.clear();
-		if (!resetSprings)
-			for (std::size_t j = 0; j < ph.springKeys.size(); ++j)
-				if (!used[j]) {
-					w.staleS.push_back(ph.springs[j]);
-					w.staleN.push_back(ph.springNormals[j]);
-					w.staleP.push_back(ph.springPoints[j]);
-					w.staleK.push_back(ph.springKeys[j]);
-				}
-		const auto keep = [](auto& dst, const auto& now, const auto& stale) {
-			dst.assign(now.begin(), now.end());
-			dst.insert(dst.end(), stale.begin(), stale.end());
-		};
-		keep(ph.springs, xi, w.staleS);
-		keep(ph.springNormals, g.normals, w.staleN);
-		keep(ph.springPoints, g.points, w.staleP);
-		keep(ph.springKeys, g.keys, w.staleK);
-		w.staleZero.assign(w.staleK.size(), 0); // stale springs touch again as new contacts
-		keep(ph.springDepths, g.depths, w.staleZero);
-		keep(ph.depthOffsets, offsets, w.staleZero);
-		w.staleOne.assign(w.staleK.size(), 1);
-		if (g.weights.empty()) w.weightsNow.assign(n, 1);
-		keep(ph.springWeights, g.weights.empty() ? w.weightsNow : g.weights, w.staleOne);
+	// leaves the system (a switch of the Voronoi set, or the last step of a separation).
+	if (energy) switched += vanishedPotential(ph, &w.used);
+
+	// ---- keep this step's springs, one per contact (and, for the paper's behaviour, the stale
+	// ones after them) ----
+	w.staleS.clear();
+	w.staleN.clear();
+	w.staleP.clear();
+	w.staleK.clear();
+	if (!resetSprings)
+		for (std::size_t j = 0; j < ph.springKeys.size(); ++j)
+			if (!w.used[j]) {
+				w.staleS.push_back(ph.springs[j]);
+				w.staleN.push_back(ph.springNormals[j]);
+				w.staleP.push_back(ph.springPoints[j]);
+				w.staleK.push_back(ph.springKeys[j]);
+			}
+	const std::size_t ns = std::size_t(nc) + w.staleK.size();
+	ph.springs.resize(ns);
+	ph.springNormals.resize(ns);
+	ph.springPoints.resize(ns);
+	ph.springKeys.resize(ns);
+	ph.springDepths.resize(ns);
+	ph.depthOffsets.resize(ns);
+	ph.springWeights.resize(ns);
+	for (int c = 0; c < nc; ++c) {
+		ph.springs[c]       = w.spring[c];
+		ph.springNormals[c] = w.nOld[c];
+		ph.springPoints[c]  = w.point[c];
+		ph.springKeys[c]    = g.keys[w.rep[c]];
+		// The depth of one term of the contact's weight and share of the potential.
+		ph.springWeights[c] = w.weight[c];
+		ph.springDepths[c]  = w.weight[c] > 0 && w.phi[c] > 0 ? math::sqrt(w.phi[c] / w.weight[c]) + w.offsets[c] : Real(0);
+		ph.depthOffsets[c]  = w.offsets[c];
+	}
+	for (std::size_t k = 0; k < w.staleK.size(); ++k) { // stale springs touch again as new contacts
+		const std::size_t j = std::size_t(nc) + k;
+		ph.springs[j]       = w.staleS[k];
+		ph.springNormals[j] = w.staleN[k];
+		ph.springPoints[j]  = w.staleP[k];
+		ph.springKeys[j]    = w.staleK[k];
+		ph.springDepths[j]  = 0;
+		ph.depthOffsets[j]  = 0;
+		ph.springWeights[j] = 1;
 	}
 
 	if (energy) {
 		scene->energy->add(elastic, "elastPotential", elastPotentialIx, /*reset*/ true);
-		if (visc > 0) scene->energy->add(visc, "viscDamp", viscDampIx, /*reset*/ false);
+		if (visc != 0) scene->energy->add(visc, "viscDamp", viscDampIx, /*reset*/ false);
 		if (plast > 0) scene->energy->add(plast, "plastDissip", plastDissipIx, /*reset*/ false);
 		if (switched > 0) scene->energy->add(switched, "contactSwitch", contactSwitchIx, /*reset*/ false);
 	}
@@ -323,20 +342,6 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 // (a sphere on a sphere or a wall, a vertex resting on a face): what the general loop above does
 // for a contact that kept its key, without the matching, the scratch buffers and the stale
 // springs; the same operations in the same order, so the same numbers.
-
-bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::continuesAll(const SpheroPolyGeom& g, const SpheroPolyPhys& ph)
-{
-	// (What the general loop's matching would give: contact i takes spring i by key, none is left
-	// without one, none starts to push (weight > 0 now, <= 0 last step: it would look for a
-	// neighbour's spring), no spring is left over; every spring list of that length.)
-	const std::size_t n = g.keys.size();
-	if (ph.springKeys.size() != n || ph.springs.size() != n || ph.springNormals.size() != n || ph.springPoints.size() != n || ph.springDepths.size() != n
-	    || ph.depthOffsets.size() != n || ph.springWeights.size() != n)
-		return false;
-	for (std::size_t i = 0; i < n; ++i)
-		if (ph.springKeys[i] != g.keys[i] || (g.weight(int(i)) > 0 && !(ph.springWeights[i] > 0))) return false;
-	return true;
-}
 
 bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::continuesSingle(const SpheroPolyGeom& g, const SpheroPolyPhys& ph)
 {
@@ -350,52 +355,40 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::continuesSingle(const Sph
 bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::goSingle(
         const SpheroPolyGeom& g, SpheroPolyPhys& ph, const Body& b1, const Body& b2, const Vector3r& x1, const Vector3r& x2, const Vector3r& shiftVel)
 {
-	const State&    s1   = *b1.state;
-	const State&    s2   = *b2.state;
-	const Real      dt   = scene->dt;
-	const Vector3r& nn   = g.normals[0];
-	const Vector3r& c    = g.points[0];
-	const Real      d    = g.depths[0];
-	const Vector3r& nOld = ph.springNormals[0];
+	const State&    s1 = *b1.state;
+	const State&    s2 = *b2.state;
+	const Vector3r& nn = g.normals[0];
+	const Vector3r& x  = g.points[0];
+	const Real      d  = g.depths[0];
+	const Real      wt = g.weight(0); // (1)
+	const Real      off = offsetDeepBirths ? math::min(ph.depthOffsets[0], d) : Real(0); // the same contact keeps its offset
+	const Real      de  = d - off;
+	const Vector3r  Fe  = (wt * ph.kn * de) * nn;
+	const Vector3r  vRel = (s2.vel + s2.angVel.cross(x - x2)) - (s1.vel + s1.angVel.cross(x - x1)) + shiftVel;
 	Vector3r        s    = ph.springs[0];
-	// Rotate with the contact frame, then the tangential increment.
-	s -= s.cross(nOld.cross(nn));
-	s -= s.cross((dt * 0.5 * nOld.dot(s1.angVel + s2.angVel)) * nOld);
-	const Vector3r vRel = (s2.vel + s2.angVel.cross(c - x2)) - (s1.vel + s1.angVel.cross(c - x1)) + shiftVel;
-	const Real     vn   = nn.dot(vRel);
-	const Vector3r vt   = vRel - vn * nn;
-	s += vt * dt;
-	const Real off = offsetDeepBirths ? math::min(ph.depthOffsets[0], d) : Real(0); // the same contact keeps its offset
-	const Real de  = d - off;
-	Real       fn  = ph.kn * de - ph.gammaN * vn;
-	if (!allowAttraction && fn < 0) fn = 0;
-	const Real fsMax = ph.tangensOfFrictionAngle * ph.kn * de;
-	Vector3r   fs    = -ph.ks * s;
-	Real       plast = 0;
-	if (fs.squaredNorm() > fsMax * fsMax) {
-		const Real     ratio = fsMax / fs.norm();
-		const Vector3r trial = fs;
-		fs *= ratio;
-		s *= ratio;
-		plast = math::max(Real(0), ((trial - fs) / ph.ks).dot(fs));
-	}
-	const Vector3r F = fn * nn + fs - ph.gammaT * vt;
+	const auto      resp = spheropoly::contactResponse(lawOf(ph, allowAttraction), Fe, Vector3r((wt * d) * nn), vRel, s, ph.springNormals[0], ph.springNormals[0].dot(s1.angVel + s2.angVel), false, scene->dt);
+	const Vector3r  Fr   = resp.damper + resp.shear;
+	const Vector3r  F    = Fe + Fr;
 	if (ph.forces.size() != 1) ph.forces.resize(1);
-	ph.forces[0]        = F;
-	ph.normalForce      = fn * nn;
-	ph.shearForce       = fs - ph.gammaT * vt;
+	if (ph.loads.size() != 1) ph.loads.resize(1);
+	if (ph.shears.size() != 1) ph.shears.resize(1);
+	ph.forces[0]        = Fe;
+	ph.loads[0]         = resp.load;
+	ph.shears[0]        = resp.shear;
+	ph.normalForce      = resp.load * resp.normal;
+	ph.shearForce       = resp.shear;
 	ph.springs[0]       = s;
-	ph.springNormals[0] = nn;
-	ph.springPoints[0]  = c;
+	ph.springNormals[0] = resp.normal;
+	ph.springPoints[0]  = x;
 	ph.springDepths[0]  = d;
 	ph.depthOffsets[0]  = off;
-	addForces(b1.id, b2.id, F, (c - x1).cross(-F), (c - x2).cross(F));
+	// (Summed as the general loop sums them: the elastic part, then the contact's.)
+	addForces(b1.id, b2.id, F, Vector3r((x - x1).cross(-Fe) + (x - x1).cross(-Fr)), Vector3r((x - x2).cross(Fe) + (x - x2).cross(Fr)));
 	if (scene->trackEnergy) { // no contact vanished, none switched
 		// The pair's potential, as the general loop books it (less what an offset takes off).
-		scene->energy->add(0.5 * ph.kn * (g.potential + de * de - d * d) + (ph.ks > 0 ? 0.5 * fs.squaredNorm() / ph.ks : 0), "elastPotential", elastPotentialIx, /*reset*/ true);
-		const Real visc = (ph.gammaN * vn * vn + ph.gammaT * vt.squaredNorm()) * dt;
-		if (visc > 0) scene->energy->add(visc, "viscDamp", viscDampIx, /*reset*/ false);
-		if (plast > 0) scene->energy->add(plast, "plastDissip", plastDissipIx, /*reset*/ false);
+		scene->energy->add(0.5 * wt * ph.kn * (de * de - d * d) + 0.5 * ph.kn * g.potential + resp.shearEnergy, "elastPotential", elastPotentialIx, /*reset*/ true);
+		if (resp.viscous != 0) scene->energy->add(resp.viscous, "viscDamp", viscDampIx, /*reset*/ false);
+		if (resp.slip > 0) scene->energy->add(resp.slip, "plastDissip", plastDissipIx, /*reset*/ false);
 	}
 	return true;
 }

@@ -1,6 +1,6 @@
-// The multi-contact law: for every feature contact of a SpheroPolyGeom, a linear normal spring
-// with viscous damping and a Cundall tangential spring with Coulomb limit; forces and torques at
-// the contact points; energy bookkeeping in O.energy.
+// The multi-contact law: for every feature contact (term) of a SpheroPolyGeom a linear normal
+// spring, and for every physical contact (the terms that describe one) a normal dashpot that never
+// pulls and a Cundall tangential spring with one Coulomb limit; energy bookkeeping in O.energy.
 #pragma once
 
 #include <lib/base/openmp-accu.hpp>
@@ -24,21 +24,25 @@ public:
 	ThreadForces* threadForces = nullptr;
 	// clang-format off
 	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack,LawFunctor,
-		"Multi-contact law of [GalindoTorres2009]_ for :yref:`SpheroPolyGeom` + :yref:`SpheroPolyPhys`. For each feature contact (normal $\\vec n$ from body 1 to 2, depth $\\delta$, point $\\vec x_c$), the force on body 2 is\n\n"
-		"$\\vec F = w(k_n\\delta - \\gamma_n v_n)\\,\\vec n - w k_s\\vec\\xi - w\\gamma_t\\vec v_t$, with $w$ the contact's weight (:yref:`SpheroPolyGeom.weights`; 1 in the paper set), $v_n$, $\\vec v_t$ the normal and tangential relative velocity of body 2 at $\\vec x_c$, "
-		"the normal part clamped at 0 unless :yref:`allowAttraction<Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.allowAttraction>`, "
-		"and the spring $\\vec\\xi$ incremented by $\\vec v_t\\,\\Delta t$, rotated with the contact frame (as YADE's ScGeom does), and capped at $|k_s\\vec\\xi|\\le\\mu k_n\\delta$. "
-		"A contact of negative weight (a correction of the default set's inclusion-exclusion) has only its elastic part $w k_n\\delta\\,\\vec n$: no damping, no spring. "
-		"Body 1 gets $-\\vec F$; both get the torques of $\\pm\\vec F$ at $\\vec x_c$.\n\n"
-		"Springs follow their contact: by feature-pair key, and, when the key changes (a vertex moving from a face onto the neighbouring edge), by inheriting the spring of a vanished contact within "
-		":yref:`followRadius<Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.followRadius>` (rotated into the new tangent plane). "
-		"A contact that separates loses its spring (Cundall), unless :yref:`resetSprings<Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.resetSprings>` is False: the paper's code, whose springs are kept per feature pair and reused stale when it touches again.\n\n"
+		"Multi-contact law of [GalindoTorres2009]_ for :yref:`SpheroPolyGeom` + :yref:`SpheroPolyPhys`, with one normal load, one dashpot and one Coulomb limit per physical contact.\n\n"
+		"Each feature contact (term $t$: normal $\\vec n_t$ from body 1 to 2, depth $\\delta_t$, point $\\vec x_t$, weight $w_t$, :yref:`SpheroPolyGeom.weights`) pushes body 2 with its elastic force $w_t k_n\\delta_t\\vec n_t$ at $\\vec x_t$: "
+		"together the gradient of the pair's potential $k_n\\Phi/2$ (:yref:`SpheroPolyGeom.potential`). "
+		"The terms of one physical contact (:yref:`SpheroPolyGeom.components`: in the default set, the terms the inclusion-exclusion links; one term each in the paper and Voronoi sets) act as one contact: "
+		"its elastic force $\\vec F_e=\\sum_t w_t k_n\\delta_t\\vec n_t$ defines its normal $\\vec n=\\vec F_e/|\\vec F_e|$, its point $\\vec x_c$ is its positive terms' points weighted by $w_t\\delta_t$, and at $\\vec x_c$ it adds "
+		"a normal dashpot $-\\gamma_n v_n\\vec n$, clamped so that its load $N=|\\vec F_e|-\\gamma_n v_n$ never pulls (unless :yref:`allowAttraction<Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.allowAttraction>`), "
+		"and a tangential force $\\vec F_t=-k_s\\vec\\xi-\\gamma_t\\vec v_t$ capped by Coulomb, $|\\vec F_t|\\le\\mu N$ (both parts scaled together when it slides), "
+		"with $v_n$, $\\vec v_t$ the relative velocity of body 2 at $\\vec x_c$ and the spring $\\vec\\xi$ incremented by $\\vec v_t\\,\\Delta t$ and rotated with the contact frame (as YADE's ScGeom does). "
+		"Body 1 gets the opposite forces; both get their torques. The per-contact part is the kernel's ``spheropoly::contactResponse`` (kernel/ContactForce.hpp).\n\n"
+		"Each physical contact has one spring, named by the key of its term of largest $|w|\\delta$ (:yref:`SpheroPolyPhys.springKeys`). Next step a contact takes the spring whose key is among its terms' keys (contacts that merged: the sum of their springs, put into the new tangent plane); "
+		"a contact without one inherits the spring of a vanished contact within :yref:`followRadius<Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.followRadius>` (rotated into the new tangent plane; a vertex moving from a face onto its edge). "
+		"A contact that separates loses its spring (Cundall), unless :yref:`resetSprings<Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.resetSprings>` is False: the paper's code, whose springs are kept per feature pair and reused stale when that pair touches again "
+		"(while the two bodies keep touching elsewhere: an interaction whose contacts all separate is erased by YADE, springs and all).\n\n"
 		"A contact that appears at a finite depth with no predecessor (the former count-once set, ``contactSet='voronoi'``, switches between feature terms at non-zero depths; the default and the paper's sets do not) would create the energy $k_n\\delta^2/2$ from nothing; "
 		"with :yref:`offsetDeepBirths<Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.offsetDeepBirths>` its normal spring starts at zero force instead, acting on $\\delta-\\delta_0$ "
 		"(:yref:`SpheroPolyPhys.depthOffsets`), with $\\delta_0$ the part of the first depth that the approach speed does not explain (a pair's first contacts, including bodies created overlapping, get none) and $\\delta_0$ lowered to $\\delta$ whenever the contact is shallower: a switch never adds energy "
 		"(contacts that vanish at a finite depth still remove theirs, so the Voronoi set then dissipates at its switches; but under load the bodies sink into each other, so it is off by default: see doc/contact-model.md). "
-		"Do not use it with the default set: its terms hand over continuously, and the offsets would take force off ordinary hand-overs.\n\n"
-		"With ``O.trackEnergy``: ``elastPotential`` (the pairs' $k_n\\Phi/2$, :yref:`SpheroPolyGeom.potential`, less what offsets take off, $+ k_s\\xi^2/2$), ``viscDamp``, ``plastDissip``, and ``contactSwitch``: the potential of contacts that vanished while loaded "
+		"It acts on contacts of one term only, so do not use it with the default set: its terms hand over continuously, and the offsets would take force off ordinary hand-overs.\n\n"
+		"With ``O.trackEnergy``: ``elastPotential`` (the pairs' $k_n\\Phi/2$, less what offsets take off, $+|k_s\\xi|^2/(2k_s)$ per contact), ``viscDamp`` (the work the dashpots took out, as clamped), ``plastDissip`` (the Coulomb sliders'), and ``contactSwitch``: the potential of contacts that vanished while loaded "
 		"(a switch of the contact set, or the last step of an ordinary separation, of order $k_n(v_n\\Delta t)^2$).",
 		((bool,resetSprings,true,,"Reset a spring when its contact separates (Cundall). False: keep springs of separated feature pairs and reuse them (the authors' code)."))
 		((Real,followRadius,0.5,,"A new contact inherits the spring of a vanished one whose point was within followRadius times the smaller spheroradius (and whose normal is within 60 degrees)."))
@@ -48,7 +52,7 @@ public:
 		((int,contactSwitchIx,-1,(Attr::hidden|Attr::noSave),"Index in O.energy"))
 		((int,elastPotentialIx,-1,(Attr::hidden|Attr::noSave),"Index in O.energy"))
 		((int,viscDampIx,-1,(Attr::hidden|Attr::noSave),"Index in O.energy"))
-		((bool,fastPaths,true,Attr::noSave,"Take the shortcuts of a pair whose contacts all continue on last step's feature pairs, in the same order, none starting to push: with one contact of weight 1 a law of its own; with several, the springs updated where they are, without matching them. The same operations on the same numbers as the general matching: False sends every pair through it (for tests and benchmarks; not saved: a loaded simulation takes them). Counted in :yref:`singlePairs<Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.singlePairs>` and :yref:`inPlacePairs<Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.inPlacePairs>`."))
+		((bool,fastPaths,true,Attr::noSave,"Take the shortcuts of a pair whose physical contacts all continue on last step's springs, in the same order: with one term of weight 1 a law of its own; with several, the springs taken where they are, without matching them by key. The same operations on the same numbers as the general matching: False sends every pair through it (for tests and benchmarks; not saved: a loaded simulation takes them). Counted in :yref:`singlePairs<Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.singlePairs>` and :yref:`inPlacePairs<Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.inPlacePairs>`."))
 		((int,plastDissipIx,-1,(Attr::hidden|Attr::noSave),"Index in O.energy"))
 		,
 		/*ctor*/,
@@ -60,9 +64,7 @@ public:
 	DECLARE_LOGGER;
 
 private:
-	// The fast paths: every contact is on last step's spring of the same index (continuesAll: in
-	// place); the pair's only contact is on last step's only spring's feature pair (goSingle).
-	static bool continuesAll(const SpheroPolyGeom& g, const SpheroPolyPhys& ph);
+	// The fast path of a pair whose only term is on last step's only spring's feature pair.
 	static bool continuesSingle(const SpheroPolyGeom& g, const SpheroPolyPhys& ph);
 	// Force f2 on body 2 and -f2 on body 1, torques t1 and t2, into threadForces or O.forces.
 	void        addForces(Body::id_t id1, Body::id_t id2, const Vector3r& f2, const Vector3r& t1, const Vector3r& t2);

@@ -92,6 +92,7 @@ namespace {
 		g.depths.push_back(reach - d);
 		g.keys.push_back(Vector2i(0, 0)); // vertex 0 with vertex 0
 		g.weights.push_back(1);
+		g.components.push_back(0);
 		g.potential = (reach - d) * (reach - d);
 		if (reach - d >= math::min(A.radius, B.radius) || core) g.deepContacts = 1;
 	}
@@ -203,6 +204,7 @@ bool Ig2_SpheroPoly_Base::collide(
 	if (g.depths.size() != nc) g.depths.resize(nc);
 	if (g.keys.size() != nc) g.keys.resize(nc);
 	if (g.weights.size() != nc) g.weights.resize(nc);
+	if (g.components.size() != nc) g.components.resize(nc);
 	g.potential    = potential;
 	g.deepContacts = 0;
 	// Deep: the depth reached the smaller spheroradius (a zero-thickness Facet does not count).
@@ -217,6 +219,7 @@ bool Ig2_SpheroPoly_Base::collide(
 		g.depths[i]       = c.depth;
 		g.keys[i]         = swap ? Vector2i(int(c.key.b), int(c.key.a)) : Vector2i(int(c.key.a), int(c.key.b));
 		g.weights[i]      = c.weight;
+		g.components[i]   = c.component;
 		if (c.depth >= deepFrom || c.coreContact) ++g.deepContacts;
 	}
 	if (countDeep) reportDeep(g);
@@ -321,7 +324,8 @@ bool Ig2_Wall_SpheroPoly_SpheroPolyGeom::go(
 		g.normals.push_back(n);
 		g.depths.push_back(depth);
 		g.keys.push_back(Vector2i(int(spheropoly::FeatureId::pack(spheropoly::FeatureType::Face, 0)), int(spheropoly::FeatureId::pack(spheropoly::FeatureType::Vertex, v))));
-		g.weights.push_back(1); // a plane: each vertex's term is its only one
+		g.weights.push_back(1); // a plane: each vertex's term is its only one, its own contact
+		g.components.push_back(int(g.components.size()));
 		g.potential += depth * depth;
 		if (depth >= B.radius) ++g.deepContacts;
 	}

@@ -29,10 +29,21 @@ public:
 		depths.clear();
 		keys.clear();
 		weights.clear();
+		components.clear();
 		potential = 0;
 	}
 	// Weight of contact i (1 when the list is absent: a state saved before weights were kept).
 	Real weight(int i) const { return i < int(weights.size()) ? weights[i] : Real(1); }
+	// Physical contact of term i, and how many there are (each term its own when the list is
+	// absent: a state saved before contacts were kept; labels run 0, 1, ... in order of first term).
+	int component(int i) const { return i < int(components.size()) ? components[i] : i; }
+	int contactCount() const
+	{
+		int m = components.size() == depths.size() ? 0 : size();
+		for (int c : components)
+			m = std::max(m, c + 1);
+		return m;
+	}
 	// Proxies of non-SpheroPoly shapes (Sphere, Facet), built once per interaction.
 	std::shared_ptr<const SpheroPoly::Core> proxy;
 	Real                                    proxyRadius = -1;
@@ -57,6 +68,7 @@ public:
 		((vector<Real>,depths,,Attr::readonly,"Overlap depths $\\delta>0$ [m]."))
 		((vector<Vector2i>,keys,,Attr::readonly,"Feature-pair keys (see the class description)."))
 		((vector<Real>,weights,,Attr::readonly,"Weight of each contact in the pair's potential (see the class description)."))
+		((vector<int>,components,,Attr::readonly,"Physical contact of each feature contact (term): in the default set the terms that the inclusion-exclusion links (a term and the boundary terms its excess is measured over) are one physical contact, with one normal load, one dashpot and one Coulomb limit (:yref:`SpheroPolyPhys.loads`, :yref:`SpheroPolyPhys.shears`); numbered 0, 1, ... in the order of each one's first term. In the paper and Voronoi sets every term is its own."))
 		((Real,potential,0,Attr::readonly,"The pair's elastic potential divided by $k_n/2$ [m²]: $\\sum_i\\delta_i^2$ in the paper set, the inclusion-exclusion sum in the default set (see the class description)."))
 		((int,deepContacts,0,Attr::readonly,"Contacts of this step whose depth reached the smaller spheroradius (the cores may pass through each other: reduce the time step).")),
 		/*ctor*/ createIndex();,

@@ -13,20 +13,24 @@ public:
 	virtual ~SpheroPolyPhys();
 	// clang-format off
 	YADE_CLASS_BASE_DOC_ATTRS_CTOR(SpheroPolyPhys,FrictPhys,
-		"Physics of a spheropolytope interaction: every feature contact of the :yref:`SpheroPolyGeom` is a linear spring of stiffness :yref:`kn<NormPhys.kn>` with viscous damping "
-		":yref:`gammaN<SpheroPolyPhys.gammaN>`, and carries a Cundall tangential spring of stiffness :yref:`ks<NormShearPhys.ks>` capped by the Coulomb limit "
-		"$\\mu k_n\\delta$, $\\mu$ = :yref:`tangensOfFrictionAngle<FrictPhys.tangensOfFrictionAngle>`. "
-		":yref:`normalForce<NormPhys.normalForce>` and :yref:`shearForce<NormShearPhys.shearForce>` hold the sums over the contacts (force on body 2).",
-		((Real,gammaN,0,,"Normal viscous damping coefficient per contact [N s/m]."))
-		((Real,gammaT,0,,"Tangential viscous damping coefficient per contact [N s/m]."))
-		((vector<Vector3r>,springs,,Attr::readonly,"Tangential spring elongation $\\xi$ of each contact [m], in the order of :yref:`SpheroPolyGeom.keys`."))
-		((vector<Vector2i>,springKeys,,Attr::readonly,"Feature-pair key of each spring (follows :yref:`SpheroPolyGeom.keys`; with stale springs kept, also keys not touching now)."))
-		((vector<Vector3r>,springNormals,,(Attr::readonly),"Normal of each spring's contact at the last step (to rotate the spring with the contact frame)."))
-		((vector<Vector3r>,springPoints,,(Attr::readonly),"Point of each spring's contact at the last step (to follow a contact across feature pairs)."))
-		((vector<Real>,springDepths,,(Attr::readonly),"Depth $\\delta$ of each spring's contact at the last step [m] (0 for a stale spring kept by resetSprings=False)."))
-		((vector<Real>,springWeights,,(Attr::readonly),"Weight of each spring's contact at the last step (:yref:`SpheroPolyGeom.weights`), for the energy of a contact that vanishes."))
-		((vector<Real>,depthOffsets,,(Attr::readonly),"Depth offset $\\delta_0$ of each contact [m]: its normal spring acts on $\\delta-\\delta_0$. Non-zero only for a contact that appeared at a finite depth (a switch of the count-once contact set), see :yref:`Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.offsetDeepBirths`."))
-		((vector<Vector3r>,forces,,Attr::readonly,"Total force on body 2 of each contact at the last step [N], in the order of :yref:`SpheroPolyGeom.keys`.")),
+		"Physics of a spheropolytope interaction. Every feature contact (term) of the :yref:`SpheroPolyGeom` is a linear normal spring of stiffness :yref:`kn<NormPhys.kn>` (its force $w k_n\\delta\\vec n$, the gradient of the pair's potential); "
+		"every physical contact (:yref:`SpheroPolyGeom.components`: in the default set the terms the inclusion-exclusion links, elsewhere each term) adds one normal dashpot :yref:`gammaN<SpheroPolyPhys.gammaN>` along its normal, clamped so that the contact never pulls, "
+		"and one Cundall tangential spring of stiffness :yref:`ks<NormShearPhys.ks>` with the dashpot :yref:`gammaT<SpheroPolyPhys.gammaT>`, together capped by Coulomb's limit $|\\vec F_t|\\le\\mu N$ on that contact's normal load $N$, "
+		"$\\mu$ = :yref:`tangensOfFrictionAngle<FrictPhys.tangensOfFrictionAngle>`. "
+		":yref:`normalForce<NormPhys.normalForce>` and :yref:`shearForce<NormShearPhys.shearForce>` hold the sums over the physical contacts (force on body 2). "
+		"The spring lists hold one entry per physical contact, in the order of the contact labels (then, with ``resetSprings=False``, the stale springs).",
+		((Real,gammaN,0,,"Normal viscous damping coefficient per physical contact [N s/m]."))
+		((Real,gammaT,0,,"Tangential viscous damping coefficient per physical contact [N s/m]."))
+		((vector<Vector3r>,springs,,Attr::readonly,"Tangential spring elongation $\\xi$ of each physical contact [m]."))
+		((vector<Vector2i>,springKeys,,Attr::readonly,"Key of each spring: the feature-pair key (:yref:`SpheroPolyGeom.keys`) of its contact's term of largest $|w|\\delta$, by which the spring is found again next step (with stale springs kept, also keys not touching now)."))
+		((vector<Vector3r>,springNormals,,(Attr::readonly),"Normal of each spring's contact at the last step (the direction of its elastic force), to rotate the spring with the contact frame."))
+		((vector<Vector3r>,springPoints,,(Attr::readonly),"Point of each spring's contact at the last step (its terms' points weighted by $w\\delta$), where its dashpots and friction act, and to follow a contact across feature pairs."))
+		((vector<Real>,springDepths,,(Attr::readonly),"Depth of each spring's contact at the last step [m]: that of one term of the contact's weight and share of the potential, $\\sqrt{\\sum w\\delta^2/\\sum w}$ (a term's own depth for a contact of one term; 0 for a stale spring kept by resetSprings=False)."))
+		((vector<Real>,springWeights,,(Attr::readonly),"Weight of each spring's contact at the last step, the sum of its terms' :yref:`SpheroPolyGeom.weights`, for the energy of a contact that vanishes."))
+		((vector<Real>,depthOffsets,,(Attr::readonly),"Depth offset $\\delta_0$ of each physical contact [m]: its normal spring acts on $\\delta-\\delta_0$. Non-zero only for a contact of one term that appeared at a finite depth (a switch of the Voronoi contact set), see :yref:`Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.offsetDeepBirths`."))
+		((vector<Real>,loads,,Attr::readonly,"Normal load $N\\ge 0$ of each physical contact at the last step [N]: its terms' elastic forces along its normal plus its dashpot (with attraction allowed, of either sign)."))
+		((vector<Vector3r>,shears,,Attr::readonly,"Tangential force $\\vec F_t$ of each physical contact on body 2 at the last step [N] (spring plus dashpot, $|\\vec F_t|\\le\\mu N$)."))
+		((vector<Vector3r>,forces,,Attr::readonly,"Elastic force $w k_n(\\delta-\\delta_0)\\vec n$ on body 2 of each feature contact (term) at the last step [N], in the order of :yref:`SpheroPolyGeom.keys` (the dashpots and friction act per physical contact: :yref:`loads<SpheroPolyPhys.loads>`, :yref:`shears<SpheroPolyPhys.shears>`).")),
 		createIndex();
 	);
 	// clang-format on
@@ -51,8 +55,8 @@ public:
 		"Friction coefficient: :yref:`mu<Ip2_FrictMat_FrictMat_SpheroPolyPhys.mu>`, or $\\tan\\min(\\varphi_1,\\varphi_2)$ of the materials' friction angles. "
 		"Damping: :yref:`gammaN<Ip2_FrictMat_FrictMat_SpheroPolyPhys.gammaN>` directly, or from a restitution coefficient :yref:`en<Ip2_FrictMat_FrictMat_SpheroPolyPhys.en>`: "
 		"$\\zeta=-\\ln e/\\sqrt{\\pi^2+\\ln^2 e}$, $\\gamma_n = 2\\zeta\\sqrt{k_n m_e}$, $m_e=m_1m_2/(m_1+m_2)$ (a body that is not dynamic counts as infinitely heavy). "
-		"The restitution is exact for one contact at a time; $N$ simultaneous contacts of one pair damp as $\\sqrt N\\zeta$.",
-		((Real,kn,NaN,Attr::triggerPostLoad,"Normal stiffness per feature contact [N/m]; NaN: from the materials."))
+		"$\\gamma_n$ and $\\gamma_t$ act per physical contact. With attraction allowed, one contact rebounds with exactly $e$ (the formula's assumption); with the default no-attraction clamp the contact ends when its load vanishes, before the overlap does, and rebounds a little faster (doc/contact-model.md gives the closed form and the measured values); $N$ contacts landing together (a face landing flat) damp as $\\zeta\\sqrt N$.",
+		((Real,kn,NaN,Attr::triggerPostLoad,"Normal stiffness per feature contact (term) [N/m]; NaN: from the materials."))
 		((Real,ks,NaN,Attr::triggerPostLoad,"Tangential stiffness per feature contact [N/m]; NaN: from the materials (or ks/kn = harmonic Poisson ratio when kn is given)."))
 		((Real,mu,NaN,Attr::triggerPostLoad,"Friction coefficient; NaN: tan of the smaller friction angle of the materials."))
 		((Real,en,NaN,Attr::triggerPostLoad,"Normal restitution coefficient in (0, 1]; NaN: use gammaN."))

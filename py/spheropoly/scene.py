@@ -224,18 +224,28 @@ def checkTimeStep(dt=None):
 
 
 def contactsOf(interaction):
-    """The feature contacts of an interaction as a list of dicts (point, normal, depth, key, force,
-    weight: the contact's integer weight in the pair's potential sum w kn depth^2 / 2 (see
-    SpheroPolyGeom.weights), offset: the depth offset of a contact born deep, see
-    Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.offsetDeepBirths)."""
+    """The feature contacts (terms) of an interaction as a list of dicts: point, normal, depth,
+    key, weight (the term's weight in the pair's potential, see SpheroPolyGeom.weights), force (the
+    term's elastic force w kn (depth - offset) normal on body 2), offset (the depth offset of a
+    contact born deep, see Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.offsetDeepBirths) and
+    contact (the label of its physical contact, SpheroPolyGeom.components), with that physical
+    contact's load N and tangential force (SpheroPolyPhys.loads, .shears)."""
     g, p = interaction.geom, interaction.phys
     phys = isinstance(p, SpheroPolyPhys)
-    forces = p.forces if phys else [None] * len(g.depths)
-    offsets = p.depthOffsets if phys else []
-    weights = list(g.weights) or [1] * len(g.depths)
-    return [dict(point=g.points[k], normal=g.normals[k], depth=g.depths[k], key=tuple(g.keys[k]), force=forces[k] if k < len(forces) else None,
-                 weight=weights[k], offset=offsets[k] if k < len(offsets) else 0.0)
-            for k in range(len(g.depths))]
+    n = len(g.depths)
+    forces = list(p.forces) if phys else []
+    offsets = list(p.depthOffsets) if phys else []
+    weights = list(g.weights) or [1] * n
+    labels = list(g.components) if len(g.components) == n else list(range(n))
+    loads = list(p.loads) if phys else []
+    shears = list(p.shears) if phys else []
+
+    def at(seq, k, default=None):
+        return seq[k] if k < len(seq) else default
+
+    return [dict(point=g.points[k], normal=g.normals[k], depth=g.depths[k], key=tuple(g.keys[k]), force=at(forces, k),
+                 weight=weights[k], offset=at(offsets, labels[k], 0.0), contact=labels[k], load=at(loads, labels[k]),
+                 shear=at(shears, labels[k])) for k in range(n)]
 
 
 class LoadError(RuntimeError):

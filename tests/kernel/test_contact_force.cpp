@@ -91,7 +91,7 @@ TEST(ContactForce, CoulombOnTheContactsOwnLoadAndNoPull)
 		const Vec3   push    = n * (0.5 + U(rng));
 		Vec3         spring  = 1e-3 * U(rng) * randomUnit(rng);
 		const Vec3   vRel    = 3 * U(rng) * randomUnit(rng);
-		// Last step's normal: turned by up to 0.01 (the rotation is first order in the turn).
+		// Last step's normal: turned by up to 0.01.
 		const Vec3   nNow    = elastic.dot(push) > 0 ? Vec3(elastic.normalized()) : Vec3(push.normalized()); // the contact's normal
 		const Vec3   nOld    = (nNow + 0.01 * U(rng) * randomUnit(rng)).normalized();
 		const bool   fresh   = U(rng) < 0.5;
@@ -99,9 +99,9 @@ TEST(ContactForce, CoulombOnTheContactsOwnLoadAndNoPull)
 		const auto   r       = contactResponse(l, elastic, push, vRel, spring, nOld, U(rng), fresh, 1e-4);
 		EXPECT_GE(r.load, 0.0);
 		EXPECT_LE(r.shear.norm(), l.mu * r.load * (1 + 1e-12) + 1e-300) << k;
-		EXPECT_NEAR(r.shear.dot(r.normal), 0.0, 2e-4 * r.shear.norm());
+		EXPECT_NEAR(r.shear.dot(r.normal), 0.0, 1e-12 * (1 + r.shear.norm()));
 		EXPECT_NEAR((r.normal - nNow).norm(), 0.0, 1e-12);
-		EXPECT_NEAR(spring.dot(r.normal), 0.0, 2e-4 * spring.norm());
+		EXPECT_NEAR(spring.dot(r.normal), 0.0, 1e-12 * (1e-3 + spring.norm()));
 		EXPECT_GE(r.slip, 0.0);
 		// The load is the elastic load along the normal plus the dashpot, or zero where the dashpot
 		// would make it pull.

@@ -56,7 +56,13 @@ class TestResting(unittest.TestCase):
 class TestYadeSphereTwin(unittest.TestCase):
     """One-vertex spheropolytopes against YADE spheres under the equivalent YADE law
     (Ig2_Sphere_Sphere_ScGeom without ratcheting correction + Law2_ScGeom_FrictPhys_CundallStrack):
-    the same force and shear history, step by step."""
+    the same force and shear history, step by step. One difference is by design: YADE rotates the
+    shear spring with the contact frame to first order and keeps what that leaves along the new
+    normal (second order in the normal's turn per step); ours takes it off, so that the friction
+    force is tangential and Coulomb holds exactly. Over these 300 steps that differs by 1.0e-9 of
+    the peak force: the histories agree to TWIN (1e-8 of it)."""
+
+    TWIN = 1e-8
 
     def history(self, spheres, energy=False):
         r = 0.1
@@ -96,9 +102,9 @@ class TestYadeSphereTwin(unittest.TestCase):
         self.assertGreater(scale, 0)
         self.assertGreater(max(s.norm() for f, t, s, _, _ in ys), 0.05 * scale)  # friction was active
         for (f1, t1, s1, _, _), (f2, t2, s2, _, _) in zip(ys, sp):
-            self.assertLess((f1 - f2).norm(), 1e-9 * scale)
-            self.assertLess((s1 - s2).norm(), 1e-9 * scale)
-            self.assertLess((t1 - t2).norm(), 1e-9 * scale * 0.1)
+            self.assertLess((f1 - f2).norm(), self.TWIN * scale)
+            self.assertLess((s1 - s2).norm(), self.TWIN * scale)
+            self.assertLess((t1 - t2).norm(), self.TWIN * scale * 0.1)
 
     def test_same_energy_history(self):
         """With O.trackEnergy (the law's energy branch, also on the one-contact fast path): the
@@ -109,9 +115,9 @@ class TestYadeSphereTwin(unittest.TestCase):
         self.assertGreater(ys[-1][4], 0.01 * scale)  # the contact slid (dissipated 3 % of the peak potential)
         self.assertGreater(sum(1 for _, _, _, e, _ in ys if e > 0), 100)  # many steps in contact
         for (f1, _, _, e1, p1), (f2, _, _, e2, p2) in zip(ys, sp):
-            self.assertLess(abs(e1 - e2), 1e-9 * scale)
-            self.assertLess(abs(p1 - p2), 1e-9 * scale)
-            self.assertLess((f1 - f2).norm(), 1e-9 * max(f.norm() for f, _, _, _, _ in ys))
+            self.assertLess(abs(e1 - e2), self.TWIN * scale)
+            self.assertLess(abs(p1 - p2), self.TWIN * scale)
+            self.assertLess((f1 - f2).norm(), self.TWIN * max(f.norm() for f, _, _, _, _ in ys))
 
 
 class TestRestitution(unittest.TestCase):

@@ -10,8 +10,8 @@
 //     force), clamped (unless attraction is allowed) so that the contact's total normal force
 //     N = |F_e| - gamma_n v_n never pulls: N >= 0;
 //   * a Cundall spring xi in the tangent plane, rotated with the contact frame as YADE's ScGeom
-//     rotates its shear force (to first order in the normal's turn per step, so that a single
-//     sphere contact is YADE's own law), xi += v_t dt, and a tangential dashpot -gamma_t v_t;
+//     rotates its shear force (to first order in the normal's turn per step; what that leaves
+//     along the new normal is taken off), xi += v_t dt, and a tangential dashpot -gamma_t v_t;
 //     their sum is capped by Coulomb, |F_t| <= mu N, both scaled by the same factor when it slides.
 //
 // What each part of the force did over the step is returned for the energy books: the dampers'
@@ -86,6 +86,9 @@ ContactResponse<Real> contactResponse(
 	} else {
 		spring -= spring.cross(oldNormal.cross(n));
 		spring -= spring.cross((dt * Real(0.5) * twist) * oldNormal);
+		// The rotation is first order in the normal's turn per step: what it leaves along the new
+		// normal (second order) is taken off, so that F_t is tangential and Coulomb holds exactly.
+		spring -= spring.dot(n) * n;
 	}
 	const Real vn = n.dot(vRel);
 	const Vec3 vt = vRel - vn * n;
