@@ -193,16 +193,14 @@ TEST(FlatEdges, KeptTermsHoldNoFlatEdgePair)
 	}
 }
 
-// Not yet: flat edges make no edge-edge terms, but the vertex terms of flat features still count.
-// (1) The fan's centre vertex (all its edges flat: inside the planar face) makes a vertex-face term
-// under a cube's bottom face (5 contacts instead of 4) and a vertex-edge term under a rice.
-// (2) A vertex within reach of a flat edge (closer than sqrt((R_A + R_B)^2 - height^2)) has a
-// term with the neighbouring face too, whose closest point is on the flat edge: the Paper set
-// counts it (1.5 times the force of a rice with one end over the diagonal); the Unique set cancels
-// it through the flat edge's vertex-edge term, but the blend of ContactTolerances::exclusionBlend
-// rounds the cancellation (up to 0.4 % of the force). Needs vertexFace / vertexEdgePair to skip
-// flat features (doc/kernel.md, "Edge kinds"); run with --gtest_also_run_disabled_tests.
-TEST(FlatEdges, DISABLED_VertexTermsOfFlatFeatures)
+// The vertex terms of flat features: (1) the fan's centre vertex (all its edges flat: inside the
+// planar face) makes no term, so a cube's bottom face over it keeps its 4 contacts and a rice its
+// 2; (2) a vertex within reach of a flat edge (closer than sqrt((R_A + R_B)^2 - height^2)) makes
+// no term with the neighbouring face through that edge (the Paper set would count it: 1.5 times
+// the force of a rice with one end over the diagonal; the Unique set would cancel it only to the
+// blend of ContactTolerances::exclusionBlend, up to 0.4 % of the force). vertexFace keeps a term
+// whose closest point is on a flat feature only as a tie, for the feature's first face.
+TEST(FlatEdges, VertexTermsOfFlatFeatures)
 {
 	const Poly quad = quadPlate(), two = twoTrianglePlate(), fan = fanPlate();
 	const Poly cube = spheropoly_test::box(0.6, 0.6, 0.6, R), rice = spheropoly_test::rice(1.0, R);
@@ -229,11 +227,10 @@ TEST(FlatEdges, DISABLED_VertexTermsOfFlatFeatures)
 
 // The same at random poses: a rice, a box and a tetrahedron in any orientation over the middle of
 // the plate (its centre within 0.4 of the plate's, away from the rim), overlap 0 to 0.02: count,
-// force and potential on the two splits equal the quad's. With flat edges alone (the enabled
-// tests) 260 (Unique), 1291 (Paper) and 2 (Voronoi) of these 2 x 3000 comparisons differ (over
-// 2 x 20000 poses: by up to 108 %, 785 % and 50 % of the force); with the vertex terms of flat
-// features skipped as the test above describes, none.
-TEST(FlatEdges, DISABLED_RandomPosesOnSplitPlates)
+// force and potential on the two splits equal the quad's. Without the vertex terms of flat
+// features skipped (flat edges alone) 260 (Unique), 1291 (Paper) and 2 (Voronoi) of these
+// 2 x 3000 comparisons differ (over 2 x 20000 poses: by up to 108 %, 785 % and 50 % of the force).
+TEST(FlatEdges, RandomPosesOnSplitPlates)
 {
 	const Poly                             plates[] = { quadPlate(), twoTrianglePlate(), fanPlate() };
 	const Poly                             bodies[] = { spheropoly_test::rice(0.6, R), spheropoly_test::box(0.4, 0.3, 0.2, R), spheropoly_test::tetra(0.5, R) };

@@ -37,6 +37,10 @@
 //    Terms with the same minimal key are one contact. Its hard rules drop or add terms at finite
 //    depth (doc/contact-model.md, "the Voronoi set"): the potential jumps, and elastic
 //    collisions gain energy.
+// In every set, a face given in coplanar pieces counts as one face: an edge between coplanar
+// faces (EdgeKind::Flat) makes no edge-edge or vertex-edge term, a vertex whose edges are all flat
+// makes none, and a vertex-face term whose closest point is on a flat feature is kept only as a
+// tie for that feature's first face (doc/kernel.md, "Edge kinds").
 #pragma once
 
 #include "BoxPairs.hpp"
@@ -755,6 +759,7 @@ private:
 		const Vec3*           fv = verts(fs);
 		const Vec3&           x  = verts(vs)[v];
 		const Vec3&           nf = fs == Side::A ? fp.faceNormals[f] : nfB[f];
+		if (body(vs).vertexIsFlat(v)) return; // inside a planar face: not a feature
 		if (!replay_) {
 			const Vec3& fc = fs == Side::A ? fp.featureCentre[fp.faceSphere(f)] : fcB[f]; // the mean of the face's vertices
 			if ((x - fc).squaredNorm() > sqr(pairReach + fp.featureRadius[fp.faceSphere(f)])) return;
@@ -765,6 +770,22 @@ private:
 		const PointPolygonResult<Real> r    = distPointPolygon<Real>(x, fv, loop.data(), int(loop.size()), nf);
 		note(vs == Side::A ? VertexOfAFaceOfB : VertexOfBFaceOfA, v, f, r.sqrDistance);
 		if (!(r.sqrDistance < sqr(touchRadius))) return;
+		// Closest on a flat edge or a flat vertex of f: the projection is on a coplanar piece
+		// next to f, whose term holds the contact; kept only where it is on that feature (a tie),
+		// for the feature's first face.
+		if (r.feature.type != FeatureType::Face) {
+			const int  k    = r.feature.index;
+			const int  n    = int(loop.size());
+			const auto side = [&](int s) { // in-plane offset of x along f's inward normal of side s
+				const Vec3 in = fs == Side::A ? fp.faceInward[f][s] : Vec3(rotB_ * fp.faceInward[f][s]);
+				return (x - r.closest).dot(in);
+			};
+			if (r.feature.type == FeatureType::Edge && fp.edgeKinds[fp.faceEdges[f][k]] == EdgeKind::Flat) {
+				if (!(fp.edgeFaces[fp.faceEdges[f][k]][0] == f && side(k) >= 0)) return;
+			} else if (r.feature.type == FeatureType::Vertex && fp.vertexIsFlat(loop[k])) {
+				if (!(fp.vertexFaces[loop[k]][0] == f && side(k) >= 0 && side((k + n - 1) % n) >= 0)) return;
+			}
+		}
 		std::uint32_t faceSide    = FeatureId::pack(FeatureType::Face, f);
 		const Vec3    towardsVert = r.height >= 0 ? nf : Vec3(-nf); // from the face towards the vertex
 		if (set_ == ContactSet::Voronoi && r.feature.type != FeatureType::Face) {
@@ -939,6 +960,7 @@ private:
 		const Vec3&                    x  = verts(vs)[v];
 		const Vec3&                    e0 = ex[ep.edges[e][0]];
 		const Vec3&                    e1 = ex[ep.edges[e][1]];
+		if (ep.edgeKinds[e] == EdgeKind::Flat || body(vs).vertexIsFlat(v)) return; // inside a planar face
 		if (!replay_ && boxGap(x, x, e0.cwiseMin(e1), e0.cwiseMax(e1)) > pairReach + cullSlack) return;
 		const PointSegmentResult<Real> r = distPointSegment<Real>(x, e0, e1);
 		note(vs == Side::A ? VertexOfAEdgeOfB : VertexOfBEdgeOfA, v, e, r.sqrDistance);
@@ -965,6 +987,7 @@ private:
 	// isolated ones, `isolatedPairs`).
 	void vertexPair(int va, int vb, std::vector<FeatureContact<Real>>& out) const
 	{
+		if (a.vertexIsFlat(va) || b.vertexIsFlat(vb)) return; // inside a planar face
 		note(VertexVertex, va, vb, (vB[vb] - a.vertices[va]).squaredNorm());
 		push(a.vertices[va], vB[vb], FeatureKey { FeatureId::pack(FeatureType::Vertex, va), FeatureId::pack(FeatureType::Vertex, vb) }, out, [this] { return centreNormal(); });
 	}

@@ -87,6 +87,7 @@ template <class Real> struct Polytope {
 	std::vector<Real>               featureRadius;
 	std::vector<int>                freeEdges;        // edges with no face
 	std::vector<int>                isolatedVertices; // vertices on no edge
+	std::vector<std::uint8_t>       flatVertices;     // 1: every edge at the vertex is flat (vertexIsFlat)
 	Real                            lengthScale    = 0; // bounding-box diagonal (R for a point)
 	Real                            boundingRadius = 0; // max |v| about the frame origin (core only)
 	bool                            closed         = false; // every edge borders exactly two faces
@@ -104,6 +105,8 @@ template <class Real> struct Polytope {
 			if (edgeKinds[e] == EdgeKind::Reflex) return false;
 		return true;
 	}
+	// Inside a planar face given in pieces: every edge at v is flat (a fan's centre).
+	bool vertexIsFlat(int v) const { return flatVertices[v] != 0; }
 	// The other end of edge e seen from vertex v.
 	int otherEnd(int e, int v) const { return edges[e][0] == v ? edges[e][1] : edges[e][0]; }
 
@@ -298,7 +301,10 @@ Polytope<Real> Polytope<Real>::build(std::vector<Vec3> vertices, std::vector<std
 		p.featureCentre.push_back(c);
 		p.featureRadius.push_back(r);
 	}
+	p.flatVertices.assign(nv, 0);
 	for (int v = 0; v < nv; ++v) {
+		p.flatVertices[v] = !p.vertexEdges[v].empty()
+		        && std::all_of(p.vertexEdges[v].begin(), p.vertexEdges[v].end(), [&](int e) { return p.edgeKinds[e] == EdgeKind::Flat; });
 		if (p.vertexEdges[v].empty()) p.isolatedVertices.push_back(v);
 		p.boundingRadius = std::max(p.boundingRadius, vertices[v].norm());
 	}
