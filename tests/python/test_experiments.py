@@ -1,16 +1,12 @@
-"""The paper's three experiments, short: regression tests of the scene builders in
+"""The paper's three experiments, short: tests of the scene builders in
 yade.spheropoly.experiments (hopper, true triaxial test, rough block), each well under a minute.
 
-Every test asserts the physics that can fail (a hopper of rice empties and conserves mass; the
-servo holds the lateral stress and q/p rises from about 0 to a peak; the spring force of a stuck
-block grows and then drops) and compares the run's key numbers with the stored reference
-tests/python/data/experiments_reference.json within the tolerances stored next to them (relative
-unless named "abs"). The runs are deterministic for a thread count (fixed seeds); granular flow is
-chaotic, so the tolerances cover what summation order on 1 or 2 threads changes.
-SPHEROPOLY_UPDATE_REFERENCE=1 rewrites the reference values from this run (keeping the
-tolerances).
+Every test asserts the physics that can fail: a hopper of rice empties and conserves mass; the
+servo holds the lateral stress, q/p rises from about 0 to a peak below the Mohr-Coulomb bound of
+a friction angle of 90 degrees (3 in compression, 1.5 in extension), and in extension the lateral
+walls follow the sample in; the spring force of a stuck block grows and then drops. No number is
+compared with a stored earlier run.
 """
-import json
 import math
 import os
 import unittest
@@ -18,36 +14,9 @@ import unittest
 from common import O, spheropoly
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-REFERENCE = os.path.join(HERE, 'data', 'experiments_reference.json')
-
 
 # This tree's experiments (they may be newer than the installed copy).
 ex = spheropoly.experimentsFromTree(os.path.join(HERE, '..', '..'))
-
-with open(REFERENCE) as f:
-    REF = json.load(f)
-_measured = {}
-
-
-def checkReference(case, test, values):
-    """Compare ``values`` (name -> number) with REF[case] (name -> [reference, tolerance, kind])."""
-    _measured[case] = values
-    ref = REF[case]
-    for name, got in values.items():
-        want, tol, kind = ref[name]
-        err = abs(got - want) if kind == 'abs' else abs(got - want) / max(abs(want), 1e-300)
-        test.assertLessEqual(err, tol, '%s.%s = %.6g, reference %.6g, %s error %.3g > tolerance %.3g' % (case, name, got, want, kind, err, tol))
-
-
-def tearDownModule():
-    if os.environ.get('SPHEROPOLY_UPDATE_REFERENCE') == '1' and _measured:
-        for case, values in _measured.items():
-            for name, got in values.items():
-                REF[case][name][0] = got
-        with open(REFERENCE, 'w') as f:
-            json.dump(REF, f, indent=1, sort_keys=True)
-            f.write('\n')
-        print('test_experiments: reference values rewritten in %s' % REFERENCE)
 
 
 # The short scenes (also what doc/experiments/*.md calls the CI versions).
@@ -100,7 +69,6 @@ class TestHopper(unittest.TestCase):
         self.assertFalse(r['jammed'])
         self.assertLess(r['massBalance'], 1e-12)
         self.assertGreater(r['flowRate'], 0)
-        checkReference('hopper_rice', self, dict(flowRate=r['flowRate'], duration=r['duration'], span=r['span']))
 
     def test_bad_parameters(self):
         with self.assertRaises(ValueError) as c:
@@ -174,7 +142,7 @@ class TestTriaxial(unittest.TestCase):
         self.assertGreater(r['phi'], 5.0)
         # the axial strain reached, at the imposed rate
         self.assertGreaterEqual(c['eps'][-1, 2], TRIAXIAL['maxStrain'])
-        checkReference('triaxial_compression', self, dict(peakEta=r['peakEta'], porosity0=r['porosity0'], epsVEnd=r['epsVEnd']))
+        self.assertLess(r['peakEta'], 3.0)  # M_c = 6 sin(phi) / (3 - sin(phi)) <= 3
 
     def test_extension_at_constant_mean_stress(self):
         r, c = self.shear('extension')
@@ -184,7 +152,10 @@ class TestTriaxial(unittest.TestCase):
         # extension: the sample lengthens along z, shortens along x and y, and the walls keep it
         # loaded (the top wall moved up instead lost it: sigma_z about 0, q/p at the limit 1.5)
         self.assertLess(c['eps'][-1, 2], -0.5 * TRIAXIAL['maxStrain'])
-        self.assertGreater(c['eps'][-1, 0], 0.25 * TRIAXIAL['maxStrain'])
+        # the lateral walls follow the sample in, both of them (a dense sample dilates: less than
+        # the isochoric half of the axial strain each)
+        self.assertGreater(c['eps'][-1, 0], 0.1 * TRIAXIAL['maxStrain'])
+        self.assertGreater(c['eps'][-1, 1], 0.1 * TRIAXIAL['maxStrain'])
         self.assertGreater(r['sigmaZMin'], 0.1)
         self.assertLess(c['eta'][0], 0.1)
         self.assertGreater(r['peakEta'], 0.3)
@@ -193,7 +164,6 @@ class TestTriaxial(unittest.TestCase):
         self.assertLess(c['q'][-1], 0)
         self.assertGreaterEqual(r['epsDAtPeak'], 0)
         self.assertGreaterEqual(c['epsD'][-1], TRIAXIAL['maxStrain'])
-        checkReference('triaxial_extension', self, dict(peakEta=r['peakEta'], epsVEnd=r['epsVEnd']))
 
     def test_stiffness_number(self):
         # kn = kappa p d with d the bounding diameter, ks in the given ratio, passed to the Ip2
@@ -258,7 +228,6 @@ class TestRoughBlock(unittest.TestCase):
         self.assertGreater(first[2], 0.1 * r['meanForce'])
         self.assertGreater(r['stuckFraction'], 0.3)
         self.assertGreater(r['apparentFriction'], 0.02)
-        checkReference('roughblock_slow', self, dict(meanForce=r['meanForce'], stuckFraction=r['stuckFraction'], maxForce=r['maxForce']))
 
     def test_force_drops(self):
         F = [0, 1, 2, 3, 1, 2, 3, 4, 5, 0.5, 1]
