@@ -21,7 +21,7 @@ For every time step of --stability (the first one is the timed one, --dt) the sc
 Contacts: ours = sum of SpheroPolyGeom.nContacts over real interactions (mean of window start and
 end). LAMMPS reports no contact count; its configurations at the window start and end are loaded
 into YADE and counted with our definition (same count for both codes' per-contact times).
-Writes peers_<shape>s_<date>.csv/json into --out.
+Writes peers_<shape>s_w<window>[_skin<s>].csv/json into --out (the date inside the .json; a rerun replaces them).
 """
 import argparse
 import math
@@ -321,7 +321,7 @@ def main():
                    ('ratio LAMMPS/ours %.1f per step, %.1f per contact' % (r.get('ratioLammpsPerStep', float('nan')), r.get('ratioLammpsPerContact', float('nan'))))
                    if r['code'] == 'yade' and 'ratioLammpsPerStep' in r else ''))
             sys.stdout.flush()
-    name = 'peers_%ss_%s_w%d-%d' % (a.shape, stamp(), a.w0, a.w1) + ('_skin%g' % a.lmp_skin if a.lmp_skin != a.verlet else '')
+    name = 'peers_%ss_w%d-%d' % (a.shape, a.w0, a.w1) + ('_skin%g' % a.lmp_skin if a.lmp_skin != a.verlet else '')  # (the date is in the .json: a rerun replaces it)
     keys = ['code', 'shape', 'bodies', 'dt', 'window', 'verletDist', 'lammpsSkin', 'gamma', 'steps', 'secondsPerStep', 'contacts', 'secondsPerContactStep',
             'ratioLammpsPerStep', 'ratioLammpsPerContact', 'stable', 'atomsMin', 'firstLossStep', 'badBodies', 'zmin', 'zmax', 'kineticEnd', 'neighborPairs',
             'pairSeconds', 'cpuPercent', 'deepOverlaps', 'secondsPerStepRuns']

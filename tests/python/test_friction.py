@@ -103,17 +103,22 @@ class TestCoulombPerContact(unittest.TestCase):
                 stats['outside'] += 1
         return stats
 
-    def test_corner_over_edge(self):
+    def sweep(self, oris, x0, vel, dy):
+        """drive() for each orientation, the moving cube's lowest corner starting 0.02 deep
+        (1 + 2 R - 0.02 above the fixed cube's centre) at x0, offset by dy per run; the summed
+        statistics."""
         total = dict(steps=0, negative=0, sliding=0, clamped=0, multi=0, outside=0)
-        for k, axis in enumerate((Vector3(1, 1, 0), Vector3(1, -1, 0.3), Vector3(0.2, 1, 1))):
-            ori = Quaternion(axis.normalized(), 0.9 + 0.2 * k)
-            # The lowest corner of the moving cube, 1 + 2 R - 0.02 above the fixed cube's centre.
+        for k, ori in enumerate(oris):
             c = spheropoly.cube(1.0, 0.1)
             low = min((ori * c.state.ori * v)[2] for v in c.shape.vertices)
-            start = Vector3(0.3, 0.05 * k, 0.5 + 0.2 - 0.02 - low)
-            s = self.drive(ori, start, vel=(0.2, 0.02, 0), steps=10000)
+            s = self.drive(ori, Vector3(x0, dy * k, 0.5 + 0.2 - 0.02 - low), vel=vel, steps=10000)
             for key in total:
                 total[key] += s[key]
+        return total
+
+    def test_corner_over_edge(self):
+        oris = [Quaternion(axis.normalized(), 0.9 + 0.2 * k) for k, axis in enumerate((Vector3(1, 1, 0), Vector3(1, -1, 0.3), Vector3(0.2, 1, 1)))]
+        total = self.sweep(oris, 0.3, (0.2, 0.02, 0), 0.05)
         self.assertGreater(total['steps'], 10000)
         self.assertGreater(total['negative'], 100, total)  # the poses of the issue are reached
         self.assertGreater(total['sliding'], 1000, total)
@@ -121,15 +126,8 @@ class TestCoulombPerContact(unittest.TestCase):
         self.assertGreater(total['outside'], 1000, total)
 
     def test_cube_over_cube_edge(self):
-        total = dict(steps=0, negative=0, sliding=0, clamped=0, multi=0, outside=0)
-        for k, tilt in enumerate((0.03, 0.1, 0.25)):
-            ori = Quaternion(Vector3(0.3 * k, 1, 0.1).normalized(), tilt)
-            c = spheropoly.cube(1.0, 0.1)
-            low = min((ori * c.state.ori * v)[2] for v in c.shape.vertices)
-            start = Vector3(0.2, 0.1 * k, 0.5 + 0.2 - 0.02 - low)
-            s = self.drive(ori, start, vel=(0.25, 0, 0), steps=10000)
-            for key in total:
-                total[key] += s[key]
+        oris = [Quaternion(Vector3(0.3 * k, 1, 0.1).normalized(), tilt) for k, tilt in enumerate((0.03, 0.1, 0.25))]
+        total = self.sweep(oris, 0.2, (0.25, 0, 0), 0.1)
         self.assertGreater(total['steps'], 5000)
         self.assertGreater(total['negative'], 20, total)
         self.assertGreater(total['sliding'], 1000, total)
@@ -262,12 +260,12 @@ class TestEnergyBooks(unittest.TestCase):
 class TestTimeStepCountsShearAndDamping(unittest.TestCase):
     """timeStep counts k_s (the tangential springs stiffen a body's sliding and rotation as much as
     the normal ones) and the dashpots (the damped leap-frog's bound is (sqrt(1 + zeta^2) - zeta) 2
-    / omega). At the former estimate (k_n only, no damping; the largest of the translational and
+    / omega). At the estimate from k_n alone without damping (the largest of the translational and
     rotational frequencies) the motion grows; at timeStep(safety=1) it does not."""
 
     @staticmethod
-    def formerEstimate(b, kn, N):
-        """The former rule at safety 1: min(sqrt(m / (N kn)), sqrt(I_i / (N kn r_i^2)))."""
+    def knOnlyEstimate(b, kn, N):
+        """k_n alone, no damping, at safety 1: min(sqrt(m / (N kn)), sqrt(I_i / (N kn r_i^2))) (the paper's rule with N and rotation).""""
         old = math.sqrt(b.state.mass / (N * kn))
         verts = list(b.shape.vertices)
         for axis in range(3):
@@ -285,7 +283,7 @@ class TestTimeStepCountsShearAndDamping(unittest.TestCase):
         b = spheropoly.cube(edge=0.5, radius=0.05, center=(0, 0, 0.35 - 1e-4))
         O.bodies.append(b)
         O.engines = spheropoly.engines(gravity=(0, 0, -G), kn=1e4, ks=16e4, en=1.0)
-        old = self.formerEstimate(b, 1e4, 4)
+        old = self.knOnlyEstimate(b, 1e4, 4)
         O.dt = dt if dt is not None else old
         O.run(20, True)
         w0 = 1e-2
@@ -298,7 +296,7 @@ class TestTimeStepCountsShearAndDamping(unittest.TestCase):
 
     def test_stiff_shear(self):
         grown, old = self.twist()
-        self.assertGreater(grown, 20)  # unstable at the former estimate
+        self.assertGreater(grown, 20)  # unstable at the k_n-only estimate
         new = spheropoly.timeStep(safety=1)
         self.assertLess(new, old / 3)
         calm, _ = self.twist(dt=new)
@@ -317,7 +315,7 @@ class TestTimeStepCountsShearAndDamping(unittest.TestCase):
         O.engines = spheropoly.engines(gravity=(0, 0, -G), kn=kn, gammaN=gamma)
         O.engines[2].lawDispatcher.functors[0].allowAttraction = True
         b.state.pos = Vector3(0, 0, 0.25 - b.state.mass * G / kn)  # at rest under its weight
-        old = self.formerEstimate(b, kn, 1)
+        old = self.knOnlyEstimate(b, kn, 1)
         O.dt = dt if dt is not None else old
         O.run(20, True)
         v0 = 1e-3
