@@ -265,7 +265,7 @@ class TestTimeStepCountsShearAndDamping(unittest.TestCase):
 
     @staticmethod
     def knOnlyEstimate(b, kn, N):
-        """k_n alone, no damping, at safety 1: min(sqrt(m / (N kn)), sqrt(I_i / (N kn r_i^2))) (the paper's rule with N and rotation).""""
+        """k_n alone, no damping, at safety 1: min(sqrt(m / (N kn)), sqrt(I_i / (N kn r_i^2))) (the paper's rule with N and rotation)."""
         old = math.sqrt(b.state.mass / (N * kn))
         verts = list(b.shape.vertices)
         for axis in range(3):
