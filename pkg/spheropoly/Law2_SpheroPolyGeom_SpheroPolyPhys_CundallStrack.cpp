@@ -37,7 +37,6 @@ namespace {
 		std::vector<char>     fresh, used;
 		std::vector<Vector3r> staleS, staleN, staleP;
 		std::vector<Vector2i> staleK;
-		std::vector<Real>     staleZero, staleOne;
 	};
 	Scratch& scratch()
 	{
