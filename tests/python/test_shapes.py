@@ -24,7 +24,8 @@ def yermisVolume(l, R):
     return 3 * (PI * R * R * l + 4.0 / 3.0 * PI * R**3) - 3 * 16.0 / 3.0 * R**3 + 8 * (2 - math.sqrt(2)) * R**3
 
 
-class TestMass(unittest.TestCase):
+class MassCase(unittest.TestCase):
+    """A fresh scene with a density-1 material, and a relative comparison."""
 
     def setUp(self):
         reset()
@@ -32,6 +33,9 @@ class TestMass(unittest.TestCase):
 
     def assertRel(self, a, b, tol=1e-6):
         self.assertLess(abs(a - b), tol * abs(b), '%r vs %r' % (a, b))
+
+
+class TestMass(MassCase):
 
     def test_sphere(self):
         b = spheropoly.sphere(0.7)
@@ -174,15 +178,8 @@ def roundedCube(a, r):
     return V, I
 
 
-class TestMeshes(unittest.TestCase):
+class TestMeshes(MassCase):
     """polyhedron() welds coincident vertices and takes a closed mesh only, unless closed=False."""
-
-    def setUp(self):
-        reset()
-        O.materials.append(FrictMat(density=1.0))
-
-    def assertRel(self, a, b, tol=1e-6):
-        self.assertLess(abs(a - b), tol * abs(b), '%r vs %r' % (a, b))
 
     def test_unwelded_cube_is_the_cube(self):
         a, r = 1.0, 0.05
