@@ -194,6 +194,71 @@ class TestTriaxial(unittest.TestCase):
         with self.assertRaises(TypeError):
             ex.Triaxial(confining=100)
 
+    def test_extension_by_unloading(self):
+        r, c = self.shear('extensionUnloading')
+        # the lateral walls keep the confining pressure while the top wall moves up and unloads
+        self.assertLess(r['meanServoError'], 0.10)
+        self.assertLess(r['servoError'], 0.30)
+        self.assertLess(c['eps'][-1, 2], -0.5 * TRIAXIAL['maxStrain'])
+        # sigma_z falls below the lateral stress: q < 0, |q|/p up from about 0, below the
+        # tension-free 1.5
+        self.assertLess(c['q'][-1], 0)
+        self.assertLess(c['sigma'][-1, 2], 0.9 * c['sigma'][-1, :2].mean())
+        self.assertLess(c['eta'][0], 0.1)
+        self.assertGreater(r['peakEta'], 0.3)
+        self.assertLess(r['peakEta'], 1.5)
+        # the angles come from states with every wall loaded, which the summary counts
+        self.assertGreater(r['loadedShare'], 0.5)
+        self.assertGreaterEqual(r['minWallStress'], 0.0)
+
+    def test_loaded_walls_only(self):
+        # analysis() takes the peak and critical-state q/p from states in which every wall carries
+        # loadedFraction of the pressure: a synthetic record whose largest q/p comes with an
+        # unloaded wall (sigma_z = 0, the tension-free limit) must not give the angle
+        t = ex.Triaxial(aspect=0.5, n=8, pressure=100.0, path='extensionUnloading', loadedFraction=0.05, quiet=True)
+        t.build()
+        t.L0, t.porosity0, t.consolidationError, t.maxOverlap = [1.0, 1.0, 1.0], 0.4, 0.0, 0.0
+        rows = []
+        for k in range(50):
+            sz = 100.0 - 1.8 * k if k < 40 else 2.0 * (49 - k)  # unloads to 28, then falls to 0
+            L = [1.0 - 0.001 * k, 1.0 - 0.001 * k, 1.0 + 0.002 * k]
+            rows.append([0.01 * k] + L + [100.0, 100.0, sz, 40, min(100.0, sz)])
+        t.records = rows
+        r = t.analysis()
+        c = t.curves()
+        loaded = c['minWall'] >= 5.0
+        self.assertAlmostEqual(r['peakEta'], float(c['eta'][loaded].max()), delta=1e-12)
+        self.assertLess(r['peakEta'], float(c['eta'].max()) - 0.1)
+        self.assertLess(r['loadedShare'], 1.0)
+        # every state unloaded: no angle
+        for row in t.records:
+            row[-1] = 0.0
+        self.assertTrue(math.isnan(t.analysis()['phi']))
+
+    def test_inertial_number(self):
+        # strainRate = I / (d sqrt(rho / p)), d the bounding diameter; the analysis reports I
+        t = ex.Triaxial(aspect=0.4, n=8, pressure=50.0, density=2.0, inertialNumber=1e-3, quiet=True)
+        t.build()
+        self.assertAlmostEqual(t.strainRate * t.span * math.sqrt(2.0 / 50.0), 1e-3, delta=1e-15)
+        with self.assertRaises(ValueError) as c:
+            ex.Triaxial(inertialNumber=-1)
+        self.assertIn('inertialNumber', str(c.exception))
+
+    def test_group_runs(self):
+        rows = [dict(path='compression', aspect=0.3, n=125, inertialNumber=1e-3, phi=p, phiCritical=p - 5, psi=float('nan'), peakEta=1.0, criticalEta=0.9)
+                for p in (30.0, 32.0, 34.0)]
+        rows.append(dict(path='compression', aspect=0.3, n=250, inertialNumber=1e-3, phi=31.0, phiCritical=float('nan'), psi=10.0, peakEta=1.0,
+                         criticalEta=0.9))
+        g = ex.triaxial.groupRuns(rows)
+        self.assertEqual([(x['n'], x['runs']) for x in g], [(125, 3), (250, 1)])
+        self.assertAlmostEqual(g[0]['phi'], 32.0)
+        self.assertAlmostEqual(g[0]['phi_sd'], 2.0)
+        self.assertEqual((g[0]['phi_min'], g[0]['phi_max']), (30.0, 34.0))
+        self.assertEqual(g[0]['psi_runs'], 0)
+        self.assertTrue(math.isnan(g[0]['psi']))
+        self.assertTrue(math.isnan(g[1]['phi_sd']))
+        self.assertEqual(g[1]['phiCritical_runs'], 0)
+
     def test_angles(self):
         # Drucker-Prager matched to Mohr-Coulomb, both ways: M_c = 6 sin(phi)/(3 - sin(phi))
         phi = math.radians(30)

@@ -148,6 +148,31 @@ def readCSV(path):
     return cols
 
 
+def readSummaries(folder, name, required=(), who='summary'):
+    """Every row of every CSV called ``name`` under ``folder`` (searched recursively), as dicts
+    with the file's folder under 'folder'. A file that lacks a column of ``required`` (written by
+    an older version of the experiment) is skipped with a line naming it. Exits with a message when
+    no such file exists."""
+    import glob
+    files = sorted(glob.glob(os.path.join(folder, '**', name), recursive=True))
+    if not files:
+        print('%s: no %s under %s' % (who, name, folder))
+        sys.exit(1)
+    rows = []
+    for f in files:
+        c = readCSV(f)
+        missing = [k for k in required if k not in c]
+        if missing:
+            print('%s: %s lacks %s (an older version of the experiment wrote it): skipped' % (who, f, ', '.join(missing)))
+            continue
+        n = len(next(iter(c.values()))) if c else 0
+        for k in range(n):
+            r = {key: c[key][k] for key in c}
+            r['folder'] = os.path.dirname(f)
+            rows.append(r)
+    return rows
+
+
 def pyplot():
     """matplotlib.pyplot on the Agg backend (no display needed)."""
     import matplotlib

@@ -11,16 +11,27 @@ part, Gamma v: without it in the gain the loop oscillates), capped at ``wallSpee
 
 1. consolidation: all six walls at the confining pressure until every stress is within
    ``tolerance`` of it and the grains are quiet;
-2. shear, one of two drained paths:
+2. shear, one of three drained paths (the top wall moves at a constant true strain rate, the
+   bottom wall stands):
 
-   * compression: the top wall moves down at constant strain rate, the bottom wall stands, the
-     four lateral walls keep the confining pressure (the conventional path);
-   * extension at constant mean stress: the top wall moves up at constant strain rate, the bottom
-     wall stands, and the four lateral walls are servo-controlled to (3 p - sigma_z)/2, so that p
-     stays at the confining pressure while sigma_z falls. (With the lateral stresses held at p
-     instead, the sample does not follow the top wall: sigma_z drops to about 0. Driving the
-     lateral walls in with the top wall servo-controlled to 3 p - sigma_x - sigma_y works with
-     soft contacts but not with stiff ones: the lateral stresses grow without bound.)
+   * ``compression``: the top wall moves down, the four lateral walls keep the confining pressure
+     (the conventional path);
+   * ``extension``, at constant mean stress: the top wall moves up, and the four lateral walls are
+     servo-controlled to (3 p - sigma_z)/2, so that p stays at the confining pressure while
+     sigma_z falls;
+   * ``extensionUnloading``, at constant lateral stress: the top wall moves up, the four lateral
+     walls keep the confining pressure (the conventional extension by axial unloading).
+
+   (Driving the lateral walls in with the top wall servo-controlled to 3 p - sigma_x - sigma_y
+   works with soft contacts but not with stiff ones: the lateral stresses grow without bound.)
+
+A friction angle is quoted only from states in which every wall carries at least
+``loadedFraction`` of the confining pressure (:meth:`Triaxial.analysis`): near the tension-free
+limit (sigma_z -> 0 in extension) the Drucker-Prager angle measures that limit, not a friction.
+
+The strain rate is given directly or through the inertial number I = strainRate d sqrt(rho / p)
+(``inertialNumber``; d the grain's bounding diameter, rho its density): a test is quasi-static
+for I <= 1e-3.
 
 The contact stiffness can scale with the pressure: a stiffness number ``kappa`` = kn / (p d) > 0,
 with d the grain's bounding diameter, sets kn = kappa p d (and ks in the ratio ks/kn given);
@@ -36,6 +47,7 @@ which is Bolton's sin(psi) = -(d eps_v/d eps_1)/(2 - d eps_v/d eps_1) rewritten)
 """
 import math
 import os
+import time
 
 from yade.wrapper import Omega, FrictMat
 from yade.minieigenHP import Vector3
@@ -45,7 +57,8 @@ from . import common
 
 O = Omega()
 
-PATHS = ('compression', 'extension')
+PATHS = ('compression', 'extension', 'extensionUnloading')
+EXTENSIONS = ('extension', 'extensionUnloading')
 
 
 class Triaxial(object):
@@ -55,8 +68,13 @@ class Triaxial(object):
     :param n: number of grains (on an nx x ny x nz grid, nx = ny = floor(n^(1/3))).
     :param volume: grain volume (the authors': 0.3).
     :param pressure: confining pressure (the authors': 100).
-    :param path: ``'compression'`` or ``'extension'`` (at constant mean stress).
+    :param path: ``'compression'``, ``'extension'`` (at constant mean stress) or
+        ``'extensionUnloading'`` (at constant lateral stress).
     :param strainRate: axial strain rate of the shear phase [1/s] (the authors': 1e-3).
+    :param inertialNumber: if > 0, the strain rate is inertialNumber / (d sqrt(density / pressure))
+        instead (d: the grain's bounding diameter); <= 1e-3 is quasi-static.
+    :param loadedFraction: a state counts for the friction angles only if every wall carries at
+        least this fraction of the confining pressure.
     :param maxStrain: the shear phase ends at this axial strain (compression) or deviatoric strain
         (extension).
     :param kn, ks, mu, en: contact stiffnesses per feature contact [N/m] (the authors': 1e4, 8e3),
@@ -81,15 +99,17 @@ class Triaxial(object):
     :param seed: seed of the random grain orientations.
     """
 
-    def __init__(self, aspect=0.3, n=64, volume=0.3, pressure=100.0, path='compression', strainRate=0.05, maxStrain=0.15, kn=1e4, ks=8e3,
+    def __init__(self, aspect=0.3, n=64, volume=0.3, pressure=100.0, path='compression', strainRate=0.05, inertialNumber=0.0, maxStrain=0.15, kn=1e4, ks=8e3,
                  mu=0.25, consolidationMu=0.0, en=0.3, kappa=0.0, density=1.0, damping=0.2, gain=0.5, integralGain=0.05, wallSpeed=0.5, tolerance=0.02, consolidationTime=4.0, servoPeriod=5,
-                 wallRadius=0.05, safety=0.15, dt=0.0, seed=1, contactSet='unique', quiet=False):
+                 wallRadius=0.05, safety=0.15, dt=0.0, seed=1, contactSet='unique', loadedFraction=0.05, quiet=False):
         self.aspect = common.inRange(aspect, 'aspect', 0, 1, loOpen=True)
         self.n = common.count(n, 'n', minimum=8)
         self.volume = common.positive(volume, 'volume')
         self.pressure = common.positive(pressure, 'pressure')
         self.path = common.choice(path, 'path', PATHS)
         self.strainRate = common.positive(strainRate, 'strainRate')
+        self.inertialNumber = common.nonNegative(inertialNumber, 'inertialNumber')
+        self.loadedFraction = common.inRange(loadedFraction, 'loadedFraction', 0, 1, hiOpen=True)
         self.maxStrain = common.inRange(maxStrain, 'maxStrain', 0, 0.9, loOpen=True)
         self.kn = common.positive(kn, 'kn')
         self.ks = common.nonNegative(ks, 'ks')
@@ -129,6 +149,9 @@ class Triaxial(object):
         probe = spheropoly.yermisFromAspect(self.aspect, self.volume)
         self.span = 2 * probe.shape.boundingRadius
         self.grainMass = probe.state.mass
+        if self.inertialNumber > 0:  # I = rate d sqrt(rho / p)
+            self.strainRate = self.inertialNumber / (self.span * math.sqrt(self.density / self.pressure))
+        self.cost = dict(consolidationSteps=0, shearSteps=0, consolidationTime=0.0, shearTime=0.0)
         # contact stiffness: as given, or from the stiffness number kappa = kn / (p d)
         if self.kappa > 0:
             self.knUsed = self.kappa * self.pressure * self.span
@@ -261,7 +284,7 @@ class Triaxial(object):
     def _record(self, w):
         L = self.dimensions()
         sig = [0.5 * (w[2 * a][0] + w[2 * a + 1][0]) for a in range(3)]
-        self.records.append([O.time] + L + sig + [sum(x[1] for x in w)])
+        self.records.append([O.time] + L + sig + [sum(x[1] for x in w), min(x[0] for x in w)])
 
     # ------------------------------------------------------------ phases
     def _quiet(self):
@@ -277,6 +300,7 @@ class Triaxial(object):
             raise RuntimeError('Triaxial: call build() first')
         self.recording = False
         prog = common.Progress('triaxial consolidation', quiet=self.quiet)
+        clock, iter0 = time.time(), O.iter
         chunk = max(self.servoPeriod, int(0.02 / O.dt) // self.servoPeriod * self.servoPeriod)
         t0 = O.time
         redone = False
@@ -296,6 +320,8 @@ class Triaxial(object):
         if self.dt <= 0:
             O.dt = spheropoly.timeStep(safety=self.safety)
         self.L0 = self.dimensions()
+        self.cost['consolidationSteps'] += O.iter - iter0
+        self.cost['consolidationTime'] += time.time() - clock
         self.porosity0 = 1 - self.volume * len(self.grainIds) / (self.L0[0] * self.L0[1] * self.L0[2])
         prog(1, 'done: stress error %.1f %%, porosity %.3f, dt %.3g' % (100 * err, self.porosity0, O.dt), force=True)
 
@@ -308,17 +334,19 @@ class Triaxial(object):
           ``strainRate``, the bottom wall stands, and the four lateral walls are servo-controlled to
           sigma_x = sigma_y = (3 p - sigma_z)/2 (on top of the speed that keeps the volume
           constant), so that p stays at the confining pressure while sigma_z falls; ends at
-          deviatoric strain maxStrain.
+          deviatoric strain maxStrain;
+        * extension by unloading: the same with the lateral walls at the confining pressure.
         """
         setFriction(self.mu, self.grainIds)
+        clock, iter0 = time.time(), O.iter
         # wall indices: 0 x-, 1 x+, 2 y-, 3 y+, 4 z- (bottom), 5 z+ (top)
-        ext = self.path == 'extension'
+        ext = self.path in EXTENSIONS
         self.integral = {}
         self.integralGain = self.integralGainShear
         self.driven = {5: -self.strainRate if ext else self.strainRate}
         self.standing = {4}
         if ext:
-            self.constantMeanStress = True
+            self.constantMeanStress = self.path == 'extension'
             # each lateral wall follows the axial extension at constant volume (its axis shortens at
             # half the axial rate, shared by its two walls); the servo corrects for dilation and stress
             self.feedForward = {k: 0.25 * self.strainRate for k in range(4)}
@@ -341,6 +369,8 @@ class Triaxial(object):
         self.constantMeanStress = False
         self.feedForward = {}
         self.integralGain = 0.0
+        self.cost['shearSteps'] += O.iter - iter0
+        self.cost['shearTime'] += time.time() - clock
         prog(1, 'done', force=True)
 
     # ------------------------------------------------------------ analysis
@@ -355,25 +385,38 @@ class Triaxial(object):
         epsD = 2.0 / 3.0 * np.abs(eps[:, 2] - 0.5 * (eps[:, 0] + eps[:, 1]))
         p = sig.mean(axis=1)
         q = sig[:, 2] - 0.5 * (sig[:, 0] + sig[:, 1])
-        return dict(time=t, eps=eps, epsV=epsV, epsD=epsD, sigma=sig, p=p, q=q, eta=np.abs(q) / p, contacts=r[:, 7])
+        return dict(time=t, eps=eps, epsV=epsV, epsD=epsD, sigma=sig, p=p, q=q, eta=np.abs(q) / p, contacts=r[:, 7], minWall=r[:, 8])
 
     def analysis(self, last=False):
         """Key numbers. With ``last``: the latest eta and eps_v only. Otherwise: peak eta (M) and
         the friction angle phi from it, the critical-state eta (mean over the last 20 % of the
         strain), the dilatancy ratio D (slope of eps_v against eps_d from the minimum of eps_v over
-        the next ``0.05`` of eps_d, least squares) and psi, the lateral-stress error of the servo."""
+        the next ``0.05`` of eps_d, least squares) and psi, the error of the servo-controlled
+        stress, the inertial number and the cost (steps, wall time).
+
+        Peak and critical-state eta count only the states in which every wall carries at least
+        ``loadedFraction`` of the confining pressure (``loadedShare``: the share of such states
+        after the first 10 % of the shear); with none, phi and phiCritical are nan."""
         import numpy as np
         c = self.curves()
         if last:
             return dict(eta=float(c['eta'][-1]), epsV=float(c['epsV'][-1]), epsD=float(c['epsD'][-1]), p=float(c['p'][-1]))
         eta, epsD, epsV = c['eta'], c['epsD'], c['epsV']
-        k = int(np.argmax(eta))
-        M = float(eta[k])
-        ext = self.path == 'extension'
-        sinPhi = 3 * M / (6 - M) if ext else 3 * M / (6 + M)
-        phi = math.degrees(math.asin(min(1.0, sinPhi)))
-        late = epsD >= 0.8 * epsD[-1]
-        etaCrit = float(eta[late].mean())
+        loaded = c['minWall'] >= self.loadedFraction * self.pressure
+        ext = self.path in EXTENSIONS
+        nan = float('nan')
+
+        def angle(m):
+            if math.isnan(m):
+                return nan
+            s = 3 * m / (6 - m) if ext else 3 * m / (6 + m)
+            return math.degrees(math.asin(min(1.0, s)))
+
+        k = int(np.argmax(np.where(loaded, eta, -1.0))) if loaded.any() else 0
+        M = float(eta[k]) if loaded.any() else nan
+        phi = angle(M)
+        late = (epsD >= 0.8 * epsD[-1]) & loaded
+        etaCrit = float(eta[late].mean()) if late.any() else nan
         m = int(np.argmin(epsV))
         sel = (epsD >= epsD[m]) & (epsD <= epsD[m] + 0.05)
         D = float(np.polyfit(epsD[sel], epsV[sel], 1)[0]) if sel.sum() >= 3 and np.ptp(epsD[sel]) > 0 else float('nan')
@@ -382,21 +425,25 @@ class Triaxial(object):
         else:
             s = 3 * D / (6 - D) if ext else 3 * D / (6 + D)
             psi = math.degrees(math.asin(max(-1.0, min(1.0, s))))
-        sinCrit = 3 * etaCrit / (6 - etaCrit) if ext else 3 * etaCrit / (6 + etaCrit)
-        phiCrit = math.degrees(math.asin(min(1.0, sinCrit)))
-        # the servo-controlled stresses: the lateral ones in compression, the mean stress in extension
-        held = c['p'][:, None] if ext else c['sigma'][:, :2]
-        dev = np.abs(held[len(held) // 10:] / self.pressure - 1)
-        sz = c['sigma'][len(held) // 10:, 2] / self.pressure
+        phiCrit = angle(etaCrit)
+        # the servo-controlled stresses: the mean stress at constant p, the lateral ones otherwise
+        held = c['p'][:, None] if self.path == 'extension' else c['sigma'][:, :2]
+        after = len(held) // 10
+        dev = np.abs(held[after:] / self.pressure - 1)
+        sz = c['sigma'][after:, 2] / self.pressure
+        steps = self.cost['consolidationSteps'] + self.cost['shearSteps']
+        wall = self.cost['consolidationTime'] + self.cost['shearTime']
         return dict(aspect=self.aspect, pressure=self.pressure, path=self.path, n=len(self.grainIds), porosity0=self.porosity0, peakEta=M,
                     epsDAtPeak=float(epsD[k]), phi=phi, criticalEta=etaCrit, phiCritical=phiCrit, dilatancy=D, psi=psi, epsVMin=float(epsV[m]),
                     epsVEnd=float(epsV[-1]), servoError=float(dev.max()), meanServoError=float(dev.mean()), sigmaZMin=float(sz.min()),
                     sigmaZMax=float(sz.max()), consolidationError=self.consolidationError, dt=O.dt, strainRate=self.strainRate, kn=self.knUsed,
-                    kappa=self.knUsed / (self.pressure * self.span), span=self.span,
-                    maxOverlap=self.maxOverlap)
+                    kappa=self.knUsed / (self.pressure * self.span), span=self.span, maxOverlap=self.maxOverlap, seed=self.seed,
+                    inertialNumber=self.strainRate * self.span * math.sqrt(self.density / self.pressure), loadedShare=float(loaded[after:].mean()),
+                    minWallStress=float(c['minWall'][after:].min() / self.pressure), bodies=len(O.bodies), threads=O.numThreads, steps=steps,
+                    shearSteps=self.cost['shearSteps'], wallTime=wall, msPerStep=1e3 * wall / max(steps, 1))
 
     def tag(self):
-        return '%s_a%.2f_p%g' % (self.path, self.aspect, self.pressure)
+        return '%s_a%.2f_p%g_n%d_s%d' % (self.path, self.aspect, self.pressure, len(self.grainIds), self.seed)
 
     def write(self, folder):
         """Write <folder>/triaxial_<tag>.csv (the shear-phase curves) and return its path."""
@@ -404,9 +451,9 @@ class Triaxial(object):
         rows = []
         for k in range(len(c['time'])):
             rows.append([c['time'][k]] + list(c['eps'][k]) + [c['epsV'][k], c['epsD'][k]] + list(c['sigma'][k]) +
-                        [c['p'][k], c['q'][k], c['eta'][k], int(c['contacts'][k])])
+                        [c['p'][k], c['q'][k], c['eta'][k], int(c['contacts'][k]), c['minWall'][k]])
         path = os.path.join(folder, 'triaxial_%s.csv' % self.tag())
-        common.writeCSV(path, ['time', 'eps_x', 'eps_y', 'eps_z', 'eps_v', 'eps_d', 'sigma_x', 'sigma_y', 'sigma_z', 'p', 'q', 'q_over_p', 'wall_contacts'],
+        common.writeCSV(path, ['time', 'eps_x', 'eps_y', 'eps_z', 'eps_v', 'eps_d', 'sigma_x', 'sigma_y', 'sigma_z', 'p', 'q', 'q_over_p', 'wall_contacts', 'min_wall_stress'],
                         rows)
         return path
 
@@ -434,8 +481,8 @@ def plotFigure4(runs, summary, path, aspect=None):
     for res, c in runs:
         if abs(res['aspect'] - aspect) > 1e-9:
             continue
-        label = '%s p=%g' % (res['path'][:4], res['pressure'])
-        style = '-' if res['path'] == 'compression' else '--'
+        label = '%s p=%g' % ({'compression': 'comp', 'extension': 'ext p', 'extensionUnloading': 'ext unl'}[res['path']], res['pressure'])
+        style = {'compression': '-', 'extension': '--'}.get(res['path'], ':')
         line, = ax[0, 0].plot(c['epsD'], c['eta'], style, label=label)
         ax[0, 1].plot(c['epsD'], c['epsV'], style, label=label, color=line.get_color())
         ax[0, 2].plot(c['epsD'], c['sigma'][:, 2] / res['pressure'], style, label='$\\sigma_z/p_0$ ' + label, color=line.get_color())
@@ -452,7 +499,7 @@ def plotFigure4(runs, summary, path, aspect=None):
         a.legend(fontsize=7)
     for col, key, name in ((0, 'phi', 'peak friction angle $\\phi$ [deg]'), (1, 'phiCritical', 'critical-state friction angle [deg]'),
                            (2, 'psi', 'dilatancy angle $\\psi$ [deg]')):
-        for pathName, marker in (('compression', 'o-'), ('extension', 's--')):
+        for pathName, marker in (('compression', 'o-'), ('extension', 's--'), ('extensionUnloading', '^:')):
             rows = [r for r in summary if r['path'] == pathName and not math.isnan(r[key])]
             alphas = sorted(set(r['aspect'] for r in rows))
             if not alphas:
@@ -477,7 +524,7 @@ def run(out='', aspects=(0.3, ), pressures=(100.0, ), paths=PATHS, picture=False
     """One test per (aspect, pressure, path) with the parameters ``kw`` of :class:`Triaxial`; writes
     each run's CSV, triaxial_summary.csv (one line per run: :meth:`Triaxial.analysis`) and
     triaxial.png (like Fig. 4) into ``out`` (default out/triaxial-<date>); with ``picture``, also
-    triaxial_<path>_a<aspect>_p<pressure>_bodies.png, the sample at the end of the shear between its
+    triaxial_<tag>_bodies.png (:meth:`Triaxial.tag`), the sample at the end of the shear between its
     translucent walls (:func:`spheropoly.picture`). Returns the summary."""
     aspects = common.numbers(aspects, 'aspects', check=lambda v, n: common.inRange(v, n, 0, 1, loOpen=True))
     pressures = common.numbers(pressures, 'pressures')
@@ -496,17 +543,51 @@ def run(out='', aspects=(0.3, ), pressures=(100.0, ), paths=PATHS, picture=False
                 t.shear()
                 t.write(folder)
                 if picture:
-                    png = os.path.join(folder, 'triaxial_%s_a%.2f_p%g_bodies.png' % (path, a, p))
+                    png = os.path.join(folder, 'triaxial_%s_bodies.png' % t.tag())
                     print('triaxial: picture %s' % spheropoly.picture(png, size=(480, 480), color='id', fixedOpacity=0.1, fit='moving', zoom=0.9,
                                                                     title='%s, aspect %.2f, p = %g: end of the shear' % (path, a, p)))
                 res = t.analysis()
                 summary.append(res)
                 runs.append((res, t.curves()))
                 print('triaxial: %s a=%.2f p=%g: peak q/p %.3f (phi %.1f deg), critical q/p %.3f (phi %.1f deg), D %.3f (psi %.1f deg), '
-                      'sigma_z/p %.2f..%.2f, servo error %.1f %% (mean %.1f %%)' %
+                      'sigma_z/p %.2f..%.2f, servo error %.1f %% (mean %.1f %%), all walls loaded in %.0f %% of the states; '
+                      'I = %.2g; %d bodies, %d steps, %.0f s (%.2f ms/step)' %
                       (path, a, p, res['peakEta'], res['phi'], res['criticalEta'], res['phiCritical'], res['dilatancy'], res['psi'], res['sigmaZMin'],
-                       res['sigmaZMax'], 100 * res['servoError'], 100 * res['meanServoError']))
-    keys = sorted(summary[0])
-    common.writeCSV(os.path.join(folder, 'triaxial_summary.csv'), keys, [[r[k] for k in keys] for r in summary])
+                       res['sigmaZMax'], 100 * res['servoError'], 100 * res['meanServoError'], 100 * res['loadedShare'], res['inertialNumber'],
+                       res['bodies'], res['steps'], res['wallTime'], res['msPerStep']))
+                keys = sorted(summary[0])  # after every test: a stopped sweep keeps what it ran
+                common.writeCSV(os.path.join(folder, 'triaxial_summary.csv'), keys, [[r[k] for k in keys] for r in summary])
     plotFigure4(runs, summary, os.path.join(folder, 'triaxial.png'), aspect=aspects[0])
     return summary
+
+
+def readRun(path):
+    """The shear-phase curves of a test from its CSV (:meth:`Triaxial.write`), as :meth:`Triaxial.curves` gives them."""
+    import numpy as np
+    c = common.readCSV(path)
+    f = {k: np.asarray(v, dtype=float) for k, v in c.items()}
+    return dict(time=f['time'], eps=np.stack([f['eps_x'], f['eps_y'], f['eps_z']], axis=1), epsV=f['eps_v'], epsD=f['eps_d'],
+                sigma=np.stack([f['sigma_x'], f['sigma_y'], f['sigma_z']], axis=1), p=f['p'], q=f['q'], eta=f['q_over_p'], contacts=f['wall_contacts'],
+                minWall=f['min_wall_stress'])
+
+
+def groupRuns(rows, keys=('path', 'aspect', 'n', 'inertialNumber'), fields=('phi', 'phiCritical', 'psi', 'peakEta', 'criticalEta')):
+    """Group summary rows (dicts of :meth:`Triaxial.analysis`) by ``keys`` and give, per group and
+    field, the runs, mean, sample standard deviation, min and max over the runs whose value is a
+    number (seeds and pressures of one group are its spread). Returns a list of dicts sorted by the
+    keys; ``runs`` counts every row of the group, ``<field>_runs`` those with a number."""
+    groups = {}
+    for r in rows:
+        groups.setdefault(tuple(r[k] for k in keys), []).append(r)
+    out = []
+    for key in sorted(groups):
+        g = groups[key]
+        d = dict(zip(keys, key))
+        d['runs'] = len(g)
+        for f in fields:
+            v = [float(r[f]) for r in g if not math.isnan(float(r[f]))]
+            m = sum(v) / len(v) if v else float('nan')
+            sd = math.sqrt(sum((x - m)**2 for x in v) / (len(v) - 1)) if len(v) > 1 else float('nan')
+            d.update({f + '_runs': len(v), f: m, f + '_sd': sd, f + '_min': min(v) if v else float('nan'), f + '_max': max(v) if v else float('nan')})
+        out.append(d)
+    return out
