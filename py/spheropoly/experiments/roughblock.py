@@ -20,6 +20,7 @@ threshold above its latest minimum).
 """
 import math
 import os
+import time
 
 from yade.wrapper import Omega, FrictMat
 from yade.minieigenHP import Vector3
@@ -142,6 +143,7 @@ class RoughBlock(object):
         self.force = 0.0
         self.recordPeriod = 1
         self.stable = spheropoly.timeStep(safety=1.0)
+        self.cost = dict(steps=0, wallTime=0.0)
         self.built = True
         return self
 
@@ -165,7 +167,10 @@ class RoughBlock(object):
         """Let the block come down on the base under the load, the tip standing (settleTime)."""
         if not self.built:
             raise RuntimeError('RoughBlock: call build() first')
+        clock, iter0 = time.time(), O.iter
         O.run(max(1, int(self.settleTime / O.dt)), True)
+        self.cost['steps'] += O.iter - iter0
+        self.cost['wallTime'] += time.time() - clock
         self.stable = spheropoly.timeStep(safety=1.0)
 
     def pull(self):
@@ -177,18 +182,22 @@ class RoughBlock(object):
         prog = common.Progress('roughblock v=%g' % self.speed, quiet=self.quiet)
         chunk = max(1, steps // 50)
         done = 0
+        clock, iter0 = time.time(), O.iter
         while done < steps:
             n = min(chunk, steps - done)
             O.run(n, True)
             done += n
             prog(done / float(steps), 'tip %.4f  spring force %.1f' % (self.tip(), self.force))
+        self.cost['steps'] += O.iter - iter0
+        self.cost['wallTime'] += time.time() - clock
         prog(1, 'done', force=True)
 
     def analysis(self):
         """Stick-slip measures of the sliding regime (from the first time the block moves as fast as
         the tip, ``slidingFrom`` in tip travel): stuck fraction, force drops (count, mean and largest
         amplitude, mean drop / mean force), mean and largest spring force, apparent friction
-        coefficient (mean force / load), mean block speed / tip speed."""
+        coefficient (mean force / load), mean block speed / tip speed; the set-up (asperity count and
+        tilt, seed) and the cost (bodies, steps, wall time, ms per step)."""
         import numpy as np
         r = np.array(self.records)
         t, F, v = r[:, 0], r[:, 5], r[:, 3]
@@ -205,7 +214,8 @@ class RoughBlock(object):
                     apparentFriction=mean / self.load, stuckFraction=stuck, drops=len(drops), meanDrop=float(np.mean(amps)) if amps else 0.0,
                     maxDrop=float(max(amps)) if amps else 0.0, relativeDrop=(float(np.mean(amps)) / mean) if amps and mean > 0 else 0.0,
                     meanSpeedRatio=float(np.mean(v) / self.speed), slidingFrom=float(r[k0, 1]), duration=float(r[-1, 0]), dt=O.dt,
-                    stableDt=self.stable)
+                    stableDt=self.stable, tilt=self.tilt, seed=self.seed, travel=self.travel, bodies=len(O.bodies), steps=self.cost['steps'],
+                    wallTime=self.cost['wallTime'], msPerStep=1e3 * self.cost['wallTime'] / max(1, self.cost['steps']))
 
     def write(self, folder):
         """Write <folder>/roughblock_v<speed>.csv and return its path."""
@@ -286,10 +296,11 @@ def run(out='', speeds=(1e-2, 1.0), picture=False, **kw):
                                                               contactRadius=1.5 * rb.radius, title='spring speed %g: end of the pull, contacts in red' % v))
         res = rb.analysis()
         runs.append((rb, res))
-        print('roughblock: v=%g: mean force %.1f (apparent friction %.3f), stuck %.1f %% of the time, %d force drops of mean %.1f (%.0f %% of the mean force)' %
-              (v, res['meanForce'], res['apparentFriction'], 100 * res['stuckFraction'], res['drops'], res['meanDrop'], 100 * res['relativeDrop']))
-    summary = [res for rb, res in runs]
-    keys = sorted(summary[0])
-    common.writeCSV(os.path.join(folder, 'roughblock_summary.csv'), keys, [[r[k] for k in keys] for r in summary])
+        print('roughblock: v=%g: mean force %.1f (apparent friction %.3f), stuck %.1f %% of the time, %d force drops of mean %.1f (%.0f %% of the mean '
+              'force); %d steps, %.0f s (%.3f ms/step)' % (v, res['meanForce'], res['apparentFriction'], 100 * res['stuckFraction'], res['drops'],
+                                                          res['meanDrop'], 100 * res['relativeDrop'], res['steps'], res['wallTime'], res['msPerStep']))
+        summary = [x for _, x in runs]
+        keys = sorted(summary[0])  # after every speed: a stopped run keeps what it ran
+        common.writeCSV(os.path.join(folder, 'roughblock_summary.csv'), keys, [[r[k] for k in keys] for r in summary])
     plotForces(runs, os.path.join(folder, 'roughblock.png'))
     return summary
