@@ -12,8 +12,14 @@ earlier versions) and writes into --dir:
 * hopper_sweep.csv: one line per run (aspect, seed, flow rate, discharged fraction, jammed);
 * hopper_jamming.csv: per aspect ratio the runs, the jammed runs, the jamming probability and its
   95 % Wilson interval, the mean flow rate of the flowing runs;
+* hopper_critical.csv: per hopper opening, the critical aspect ratio and its 95 % interval;
 * hopper_sweep.png: flow rate of every run and the jamming probability against the aspect ratio,
-  with the critical aspect ratio.
+  with the critical aspect ratio (the runs of the smallest opening when there are several), and
+  the critical aspect ratio against the opening.
+
+Runs of different openings are kept apart: at constant grain volume, α and the opening over the
+grain size change together, so α_c against the opening shows whether it is a property of the
+hopper's size.
 
 The critical aspect ratio is where the jamming probability (non-increasing least-squares fit)
 falls to 1/2, with a 95 % interval from posterior draws of each aspect ratio's probability
@@ -48,14 +54,26 @@ def main():
         for k in range(len(c['aspect'])):
             runs.append(dict(aspect=c['aspect'][k], seed=int(c['seed'][k]) if 'seed' in c else 1, flowRate=c['flowRate'][k],
                              dischargedFraction=c['dischargedFraction'][k], jammed=str(c['jammed'][k]) == 'True', n=c['n'][k],
-                             openingOverSpan=c['openingOverSpan'][k], file=f))
-    runs.sort(key=lambda r: (r['aspect'], r['seed']))
-    ex.common.writeCSV(os.path.join(a.dir, 'hopper_sweep.csv'), ['aspect', 'seed', 'flowRate', 'dischargedFraction', 'jammed', 'openingOverSpan', 'n'],
-                       [[r['aspect'], r['seed'], r['flowRate'], r['dischargedFraction'], r['jammed'], r['openingOverSpan'], int(r['n'])] for r in runs])
+                             openingOverSpan=c['openingOverSpan'][k], opening=c['opening'][k] if 'opening' in c else float('nan'),
+                             wallTime=c['wallTime'][k] if 'wallTime' in c else float('nan'), file=f))
+    runs.sort(key=lambda r: (r['opening'], r['aspect'], r['seed']))
+    ex.common.writeCSV(os.path.join(a.dir, 'hopper_sweep.csv'),
+                       ['opening', 'aspect', 'seed', 'flowRate', 'dischargedFraction', 'jammed', 'openingOverSpan', 'n', 'wallTime'],
+                       [[r['opening'], r['aspect'], r['seed'], r['flowRate'], r['dischargedFraction'], r['jammed'], r['openingOverSpan'], int(r['n']),
+                         r['wallTime']] for r in runs])
     for r in runs:
-        print('hopper_summary: aspect %.3f seed %d: flow rate %.4g, discharged %.1f %%, %s' %
-              (r['aspect'], r['seed'], r['flowRate'], 100 * r['dischargedFraction'], 'JAMMED' if r['jammed'] else 'flowing'))
-    jp = ex.hopper.jammingProbability([r['aspect'] for r in runs], [r['jammed'] for r in runs])
+        print('hopper_summary: opening %g aspect %.3f seed %d: flow rate %.4g, discharged %.1f %%, %s' %
+              (r['opening'], r['aspect'], r['seed'], r['flowRate'], 100 * r['dischargedFraction'], 'JAMMED' if r['jammed'] else 'flowing'))
+    openings = sorted(set(r['opening'] for r in runs), key=lambda o: (o != o, o))
+    perOpening = []
+    for o in openings:
+        sel = [r for r in runs if r['opening'] == o or (o != o and r['opening'] != r['opening'])]
+        jo = ex.hopper.jammingProbability([r['aspect'] for r in sel], [r['jammed'] for r in sel])
+        perOpening.append((o, sel, jo))
+        print('hopper_summary: opening %g: %d runs, critical aspect ratio %s (95 %%: %s..%s)' %
+              (o, len(sel), '%.3f' % jo['critical'] if jo['critical'] is not None else 'not crossed', jo['low'], jo['high']))
+    runs = perOpening[0][1]  # the figure's first panels and the tables below: the smallest opening
+    jp = perOpening[0][2]
     rows = []
     for t in jp['table']:
         rates = [r['flowRate'] for r in runs if abs(r['aspect'] - t['aspect']) < 1e-9 and not r['jammed']]
@@ -78,12 +96,26 @@ def main():
               (crit, bound(jp['low'], -1), bound(jp['high'], 1), 100 * jp['crossingDraws']))
     if old is not None:
         print('hopper_summary: seed 1 alone: between the jammed and the flowing aspect ratio, %.3f +- %.3f' % (old, half))
-    ex.common.writeCSV(os.path.join(a.dir, 'hopper_critical.csv'), ['critical', 'low95', 'high95', 'crossingDraws', 'seed1Bracket', 'seed1HalfWidth'],
-                       [[crit if crit is not None else float('nan'), jp['low'] if jp['low'] is not None else float('nan'),
-                         jp['high'] if jp['high'] is not None else float('nan'), jp['crossingDraws'], old if old is not None else float('nan'),
-                         half if half is not None else float('nan')]])
+    nan = float('nan')
+
+    def num(x):
+        return x if x is not None else nan
+
+    ex.common.writeCSV(os.path.join(a.dir, 'hopper_critical.csv'), ['opening', 'runs', 'critical', 'low95', 'high95', 'crossingDraws'],
+                       [[o, len(sel), num(jo['critical']), num(jo['low']), num(jo['high']), jo['crossingDraws']] for o, sel, jo in perOpening])
     plt = ex.common.pyplot()
-    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.2))
+    fig, (ax, bx, cx) = plt.subplots(1, 3, figsize=(16, 4.2))
+    known = [(o, jo) for o, sel, jo in perOpening if jo['critical'] is not None]
+    cx.errorbar([o for o, jo in known], [jo['critical'] for o, jo in known],
+                yerr=[[jo['critical'] - (jo['low'] if jo['low'] is not None else jo['critical']) for o, jo in known],
+                      [(jo['high'] if jo['high'] is not None else jo['critical']) - jo['critical'] for o, jo in known]], fmt='o-', capsize=3,
+                label='critical $\\alpha$ (95 %; one-sided where the range ends)')
+    cx.axhspan(0.25, 0.27, color='grey', alpha=0.2, label='paper: 0.25-0.27')
+    cx.set_xlabel('hopper opening')
+    cx.set_ylabel('critical aspect ratio')
+    cx.set_title('critical aspect ratio against the opening')
+    cx.grid(alpha=0.3)
+    cx.legend(fontsize=8)
     fl = [r for r in runs if not r['jammed']]
     jm = [r for r in runs if r['jammed']]
     ax.plot([r['aspect'] for r in fl], [r['flowRate'] for r in fl], 'o', label='flowing run (steady rate)')

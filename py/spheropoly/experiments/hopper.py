@@ -18,6 +18,7 @@ Use::
 or all at once: ``hopper.run(out='out/myhopper', shape='rice')``.
 """
 import math
+import time
 
 from yade.wrapper import Omega, FrictMat
 from yade import spheropoly
@@ -163,6 +164,8 @@ class Hopper(object):
                                        mu=self.mu, en=self.en)
         O.dt = spheropoly.timeStep(safety=self.safety)
         self.removedMass = 0.0
+        self.cost = dict(steps=0, wallTime=0.0)
+        self.bodiesAtStart = len(O.bodies)
         self.built = True
         return self
 
@@ -184,6 +187,8 @@ class Hopper(object):
         scale = self.settleEnergy * self.grainMass * self.gravity * self.span * self.n
         chunk = max(1, int(0.02 / O.dt))
         t0 = O.time
+        clock, iter0 = time.time(), O.iter
+        self.bodiesAtStart = len(O.bodies)
         while O.time - t0 < self.fillTime:
             O.run(chunk, True)
             ek = self._kinetic()
@@ -192,6 +197,8 @@ class Hopper(object):
             if O.time - t0 > 0.5 and ek < scale:
                 break
         O.dt = spheropoly.timeStep(safety=self.safety)  # now counting the actual contacts
+        self.cost['steps'] += O.iter - iter0
+        self.cost['wallTime'] += time.time() - clock
         self.settledKinetic = self.fillLog[-1][1]
         prog(1, 'settled: kinetic=%.3g J, dt=%.3g s' % (self.settledKinetic, O.dt), force=True)
 
@@ -209,6 +216,7 @@ class Hopper(object):
         chunk = max(1, int(0.01 / O.dt))
         lastOut, self.jammed = 0.0, False
         below = -self.span - 2 * self.wallRadius
+        clock, iter0 = time.time(), O.iter
         while True:
             O.run(chunk, True)
             for i in self._live():
@@ -226,6 +234,8 @@ class Hopper(object):
             if t - lastOut >= self.jamTime:
                 self.jammed = True
                 break
+        self.cost['steps'] += O.iter - iter0
+        self.cost['wallTime'] += time.time() - clock
         prog(1, 'done: discharged %.1f %%%s' % (100 * self.removedMass / self.totalMass, ', jammed' if self.jammed else ''), force=True)
 
     # ------------------------------------------------------------ analysis
@@ -236,7 +246,7 @@ class Hopper(object):
     def results(self):
         """Key numbers of the discharge: flow rate (slope of the discharged mass between 20 % and
         80 % of the finally discharged mass, least squares), discharged fraction, jammed flag,
-        duration, mass balance error."""
+        duration, mass balance error; the cost (bodies at the start, steps, wall time, ms per step)."""
         import numpy as np
         h = np.array(self.history)
         t, m = h[:, 0], h[:, 1]
@@ -249,7 +259,9 @@ class Hopper(object):
         return dict(shape=self.shape, aspect=self.aspect if self.shape != 'tetra' else float('nan'), n=self.n, span=self.span,
                     opening=self.opening, openingOverSpan=self.opening / self.span, totalMass=self.totalMass, discharged=float(final),
                     dischargedFraction=float(final / self.totalMass), flowRate=rate, jammed=bool(self.jammed), duration=float(t[-1]),
-                    massBalance=float(abs(self.massLeft() + self.removedMass - self.totalMass) / self.totalMass), dt=O.dt, seed=self.seed)
+                    massBalance=float(abs(self.massLeft() + self.removedMass - self.totalMass) / self.totalMass), dt=O.dt, seed=self.seed,
+                    bodies=self.bodiesAtStart, steps=self.cost['steps'], wallTime=self.cost['wallTime'],
+                    msPerStep=1e3 * self.cost['wallTime'] / max(1, self.cost['steps']))
 
     def write(self, folder, tag=None):
         """Write <folder>/hopper_<tag>.csv (time, discharged mass, grains left),
