@@ -190,10 +190,8 @@ def runTimed(n):
     """Run n steps; returns (wall seconds, CPU seconds of the process) from the start of the first
     step to the end of the last, read inside the simulation thread by two PyRunners (the first
     engine at the first step, the last engine at the last step), while this thread waits in
-    O.run(n, True), which sleeps in 40 ms ticks and takes no CPU to speak of.
-
-    Before session 10 this thread polled O.running every 0.2 ms instead: that took 10 % of a core,
-    from the OpenMP team itself when it had both cores (doc/benchmarks.md, section 4, "Session 10")."""
+    O.run(n, True), which sleeps in 40 ms ticks and takes no CPU to speak of. (A thread polling
+    O.running instead would take CPU from the OpenMP team when it has every core.)"""
     import __main__
     from yade.wrapper import PyRunner
     if n < 1:
@@ -230,6 +228,7 @@ def timeWindow(w0, w1, count=contacts):
 
 
 def stamp():
+    """Today's date, recorded inside the JSON (the file names carry no date: a rerun replaces them)."""
     return time.strftime('%Y-%m-%d')
 
 

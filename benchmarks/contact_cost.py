@@ -1,5 +1,5 @@
 # encoding: utf-8
-"""First timing of the contact code, measured side by side in one run (issue: multi-feature contacts).
+"""Cost of a contact in YADE's engine loop, our bodies against YADE spheres side by side in one run.
 
     build/bin/yade -j1 -n -x benchmarks/contact_cost.py [--bodies=216] [--steps=400] [--settle=10000] [--spheres-only] [--out=benchmarks/results]
 
@@ -10,14 +10,15 @@ after the pile has formed):
   * rounded cubes, with each pruning stage on and off: bounding-sphere/feature culling and the
     candidate cache.
 Reports time per step and per feature contact, and the ratio to the peer (from wall time, and
-from the process's CPU time); writes CSV and JSON.
+from the process's CPU time); writes contact_cost.csv/json/png (with --spheres-only:
+contact_cost_spheres<N>) into --out.
 """
 import argparse
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
-from benchlib import options, stamp, write, pyplot, savefig, contacts, runTimed, buildBox
+from benchlib import options, write, pyplot, savefig, contacts, runTimed, buildBox
 from yade.wrapper import Omega
 
 O = Omega()
@@ -29,7 +30,7 @@ def args():
     ap.add_argument('--steps', type=int, default=400)
     ap.add_argument('--settle', type=int, default=10000)
     ap.add_argument('--spheres-only', action='store_true', help='only the engine-loop floor: YADE spheres against one-vertex bodies '
-                    '(written as contact_cost_<date>_spheres<N>)')
+                    '(written as contact_cost_spheres<N>)')
     ap.add_argument('--out', default=os.path.join('benchmarks', 'results'))
     a = options(ap)
     if a.bodies < 1 or a.steps < 1 or a.settle < 0:
@@ -67,7 +68,7 @@ def main():
                1e6 * r['secondsPerContactStep'], r['ratioToYadeSpheres']))
     keys = ['scene', 'cull', 'margin', 'bodies', 'steps', 'contacts', 'secondsPerStep', 'secondsPerContactStep', 'ratioToYadeSpheres', 'cpuSecondsPerStep',
             'cpuRatioToYadeSpheres']
-    stem = write(a.out, 'contact_cost_%s' % stamp() + ('_spheres%d' % a.bodies if a.spheres_only else ''), rows, keys)
+    stem = write(a.out, 'contact_cost' + ('_spheres%d' % a.bodies if a.spheres_only else ''), rows, keys)
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(6, 3.6))
     labels = [r['scene'] + ('' if 'cull' not in r else '\ncull=%s margin=%g' % (r['cull'], r['margin'])) for r in rows]

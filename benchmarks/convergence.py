@@ -24,7 +24,7 @@ and the pruning stages of the contact search against the force error they introd
   largest reference force (torque). Target: none (the stages only skip work). The rows also give
   the real interactions' cacheRefreshes, termRefreshes and termReuses summed at the end.
 
-Writes convergence_timestep_<date> and convergence_stages_<date> (.csv/.json/.png) into --out.
+Writes convergence_timestep and convergence_stages (.csv/.json/.png) into --out.
 """
 import argparse
 import math
@@ -34,7 +34,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
-from benchlib import buildPile, window, options, stamp, write, pyplot, savefig, slope
+from benchlib import buildPile, window, options, write, pyplot, savefig, slope
 from yade import spheropoly
 from yade.spheropoly.experiments.roughblock import RoughBlock
 from yade.wrapper import Omega, FrictMat
@@ -155,7 +155,7 @@ def partTimestep(a):
         rows += res
     keys = ['contactSet', 'dt', 'steps', 'energyError', 'energyErrorAll', 'trajectoryError', 'energyOrder', 'trajectoryOrder', 'contactFraction', 'referenceDt']
     ig2 = [f for f in O.engines[2].geomDispatcher.functors if hasattr(f, 'termMargin')][0]  # the engines' defaults, as run
-    stem = write(a.out, 'convergence_timestep_%s' % stamp(), rows, keys, duration=a.duration, orders=meta,
+    stem = write(a.out, 'convergence_timestep', rows, keys, duration=a.duration, orders=meta,
                  ig2=dict(cullFeatures=ig2.cullFeatures, candidateMargin=ig2.candidateMargin, cacheMinFeatures=ig2.cacheMinFeatures,
                           termMargin=ig2.termMargin, handoverBlend=ig2.handoverBlend))
     plt = pyplot()
@@ -243,7 +243,7 @@ def partStages(a):
             sys.stdout.flush()
     keys = ['scene', 'variant', 'cullFeatures', 'candidateMargin', 'cacheMinFeatures', 'termMargin', 'window', 'forceError', 'torqueError',
             'secondsPerStep', 'ratioToReference', 'contactsEnd', 'cacheRefreshesEnd', 'termRefreshesEnd', 'termReusesEnd']
-    stem = write(a.out, 'convergence_stages_%s' % stamp(), rows, keys)
+    stem = write(a.out, 'convergence_stages', rows, keys)
     plt = pyplot()
     scenes = sorted(set(r['scene'] for r in rows), key=[r['scene'] for r in rows].index)
     fig, ax = plt.subplots(1, len(scenes), figsize=(10, 4.8), sharey=True)

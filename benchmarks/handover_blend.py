@@ -14,7 +14,7 @@
   --pile-steps for each eta, and the mean number of feature terms (the rounding spreads
   near-coincident corners over more terms).
 
-Writes handover_blend_<date>.csv/.json/.png into --out.
+Writes handover_blend.csv/.json/.png into --out.
 """
 import argparse
 import os
@@ -22,7 +22,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..', 'tests', 'python'))
-from benchlib import buildPile, window, stamp, write, pyplot, savefig, slope, runTimed, contacts
+from benchlib import buildPile, window, write, pyplot, savefig, slope, runTimed, contacts
 from yade import spheropoly
 from scenes import collisions
 from yade.wrapper import Omega
@@ -106,7 +106,7 @@ def main():
     for r in rows:
         r['pileTimeRatio'] = r['pileSecondsPerStep'] / ref
     keys = list(rows[0].keys())
-    stem = write(args.out, 'handover_blend_' + stamp(), rows, keys, etas=etas, dts=dts, pileWindow=[w0, w1])
+    stem = write(args.out, 'handover_blend', rows, keys, etas=etas, dts=dts, pileWindow=[w0, w1])
     plt = pyplot()
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
     for r in rows:

@@ -14,7 +14,7 @@ body gives the baseline, subtracted before dividing by the count. Kinds:
   cube           spheropoly.cube, one geometry: the factories share one SpheroPoly between bodies;
   cube-distinct  the same cubes, each with its own shape (core vertices scaled by 1 + 1e-9 k).
 Sharing is also checked directly: the first and last bodies' shapes are one C++ object (same repr address).
-Writes memory_<date>.csv/json/png into --out.
+Writes memory.csv/json/png into --out.
 """
 import argparse
 import json
@@ -23,7 +23,7 @@ import resource
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
-from benchlib import intList, options, stamp, write, pyplot, savefig, runChild
+from benchlib import intList, options, write, pyplot, savefig, runChild
 from yade import utils, spheropoly
 from yade.wrapper import (Omega, FrictMat, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator, Bo1_Sphere_Aabb,
                           Ig2_Sphere_Sphere_ScGeom, Ip2_FrictMat_FrictMat_FrictPhys, Law2_ScGeom_FrictPhys_CundallStrack)
@@ -114,7 +114,7 @@ def main():
         if r['count'] in peer and peer[r['count']] > 0:
             r['ratioToYadeSpheres'] = r['bytesPerBody'] / peer[r['count']]
     keys = ['kind', 'count', 'peakRssKiB', 'baselineKiB', 'bytesPerBody', 'ratioToYadeSpheres', 'sharedShape', 'interactions']
-    stem = write(a.out, 'memory_%s' % stamp(), rows, keys)
+    stem = write(a.out, 'memory', rows, keys)
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(5.5, 3.8))
     for kind in a.kinds:

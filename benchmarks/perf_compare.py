@@ -9,12 +9,12 @@ the ratios share the machine's load. Run with /usr/bin/python3 (Debian's, with m
 Each YADE is a launcher (e.g. build/bin/yade of a work tree, or of a second tree checked out at
 the commit before a change). For every repetition, every thread count and every launcher:
   * --scene=cubes (default): `YADE -jN -n -x benchmarks/peers/cubes.py --skip-lammps --window=...`
-    once (wall and CPU time per step of the window, contacts); writes perf_cubes_<date>.csv/json
+    once (wall and CPU time per step of the window, contacts); writes perf_cubes.csv/json
     with one row per run and, per label and thread count, the median time per step and its ratio
     to the first label;
   * --scene=spheres: `YADE -jN -n -x benchmarks/contact_cost.py --spheres-only --bodies=B --steps=S`
     for every B of --bodies (YADE spheres and one-vertex bodies on the same packing, in the same
-    process; S from --steps, one per body count); writes perf_spheres_<date>.csv/json/png with one
+    process; S from --steps, one per body count); writes perf_spheres.csv/json/png with one
     row per run (both times and their ratio, also from CPU time) and, per label, thread count and
     body count, the medians, the median ratio to YADE spheres and the speed-up of the one-vertex
     bodies over the first label.
@@ -194,7 +194,7 @@ def main():
     work = tempfile.mkdtemp(prefix='perf_compare_')
     rows, summary, keys = (cubes if a.scene == 'cubes' else spheres)(a, work)
     stamp = time.strftime('%Y-%m-%d')
-    base = os.path.join(a.out, 'perf_%s_%s' % (a.scene, stamp))
+    base = os.path.join(a.out, 'perf_%s' % a.scene)  # a rerun replaces it; the date is in the .json
     with open(base + '.json', 'w') as f:
         json.dump(dict(date=stamp, command=' '.join(sys.argv), builds=dict(a.labels), rows=rows, summary=summary), f, indent=1)
     writeCsv(base + '.csv', keys, rows)

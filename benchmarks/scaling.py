@@ -38,8 +38,9 @@ against two OpenMP threads, in one run.
   (a run without the balancer), then in a second run after InteractionBalancer.balance() at each
   of those steps.
 
-Writes scaling_bodies_<date>, scaling_features_<date>, scaling_threads_<date>, scaling_order_<date>
-(.csv/.json/.png) into --out.
+Writes scaling_bodies, scaling_features, scaling_threads, scaling_order (.csv/.json/.png) into --out
+(scaling_margins with --term-margins; scaling_threads_<N>-<M> when --thread-bodies is not 320), so
+that a rerun replaces them; the date is inside the .json.
 """
 import argparse
 import json
@@ -49,7 +50,7 @@ import statistics
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
-from benchlib import NZ, buildPile, buildBox, timeWindow, window, intList, options, stamp, write, pyplot, savefig, slope, runChild
+from benchlib import NZ, buildPile, buildBox, timeWindow, window, intList, options, write, pyplot, savefig, slope, runChild
 from yade import spheropoly
 from yade.spheropoly.experiments.roughblock import RoughBlock
 from yade.wrapper import Omega
@@ -68,7 +69,7 @@ def args():
     ap.add_argument('--feature-settle', type=float, default=0.03, help='time under the load before the timed steps (the block touches after about 0.01)')
     ap.add_argument('--speed', type=float, default=0.5, help='spring-tip speed of the rough block')
     ap.add_argument('--term-margins', default='', help="features: instead of the scan, time each asperity count's block at these Ig2.termMargin "
-                    "values (comma-separated), window by window in turn on the same sliding block; writes scaling_margins_<date>")
+                    "values (comma-separated), window by window in turn on the same sliding block; writes scaling_margins")
     ap.add_argument('--threads', default='1,2')
     ap.add_argument('--thread-reps', type=int, default=1, help='rounds of the thread counts (interleaved); the median per count is reported')
     ap.add_argument('--balance-periods', default='200,0', help="threads: the pile with each of these InteractionBalancer periods (0: none), as separate scenes")
@@ -163,7 +164,7 @@ def partBodies(a):
     s = slope([r['bodies'] for r in rows], [r['secondsPerStep'] for r in rows])
     print('fitted slope of log(time per step) against log(bodies): %.2f' % s)
     keys = ['bodies', 'nx', 'ny', 'window', 'steps', 'secondsPerStep', 'contacts', 'secondsPerBodyStep', 'secondsPerContactStep', 'cpuPercent']
-    stem = write(a.out, 'scaling_bodies_%s' % stamp(), rows, keys, slopeTimeVsBodies=s)
+    stem = write(a.out, 'scaling_bodies', rows, keys, slopeTimeVsBodies=s)
     plt = pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(8, 3.4))
     N = [r['bodies'] for r in rows]
@@ -218,7 +219,7 @@ def partMargins(a):
                              secondsPerStepWindows=' '.join('%.4g' % x for x in times[m])))
             print('asperities %4d, termMargin %.2f: %8.1f us/step (median of %d windows: %s)' % (n, m, 1e6 * t, len(times[m]), rows[-1]['secondsPerStepWindows']))
         sys.stdout.flush()
-    write(a.out, 'scaling_margins_%s' % stamp(), rows, ['asperities', 'termMargin', 'steps', 'rounds', 'secondsPerStep', 'secondsPerStepWindows'])
+    write(a.out, 'scaling_margins', rows, ['asperities', 'termMargin', 'steps', 'rounds', 'secondsPerStep', 'secondsPerStepWindows'])
 
 
 def partFeatures(a):
@@ -253,7 +254,7 @@ def partFeatures(a):
           '%.2f against their sum; of CPU time per step: %.2f against touching contacts' % (sC, sP, sF, sU))
     keys = ['asperities', 'baseAsperities', 'blockFeatures', 'baseFeatures', 'featureProduct', 'steps', 'secondsPerStep', 'contacts', 'secondsPerContactStep',
             'cacheMinFeatures', 'candidateMargin', 'cpuPercent', 'cpuSecondsPerStep', 'secondsPerStepWindows']
-    stem = write(a.out, 'scaling_features_%s' % stamp(), rows, keys, slopeVsContacts=sC, slopeVsFeatureProduct=sP, slopeVsFeatureSum=sF,
+    stem = write(a.out, 'scaling_features', rows, keys, slopeVsContacts=sC, slopeVsFeatureProduct=sP, slopeVsFeatureSum=sF,
                  slopeCpuVsContacts=sU, speed=a.speed)
     plt = pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(8, 3.4))
@@ -305,7 +306,7 @@ def partOrder(a):
                   (rows[-1]['order'], step, n, eighths, 100 * rows[-1]['firstHalf']))
             sys.stdout.flush()
     keys = ['order', 'step', 'interactions', 'contacts', 'firstHalf'] + ['eighth%d' % (k + 1) for k in range(8)]
-    stem = write(a.out, 'scaling_order_%s' % stamp(), rows, keys)
+    stem = write(a.out, 'scaling_order', rows, keys)
     plt = pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(9, 3.4), sharey=True)
     for k, order in enumerate(("YADE's", 'balanced')):
@@ -377,7 +378,7 @@ def partThreads(a):
                   (m['scene'], m['threads'], m['speedupPaired'], m['balancerGainPaired']))
     keys = ['scene', 'threads', 'bodies', 'window', 'runs', 'secondsPerStep', 'speedup', 'speedupPaired', 'balancerGainPaired', 'secondsPerStepBest',
             'speedupBest', 'contacts', 'cpuPercent'] + engineKeys + [k.replace('PerStep', 'Speedup') for k in engineKeys]
-    stem = write(a.out, 'scaling_threads_%s' % stamp(), summary, keys, runs=rows, threadReps=a.thread_reps)
+    stem = write(a.out, 'scaling_threads' + ('' if a.threadBodies == [320] else '_' + '-'.join(str(n) for n in a.threadBodies)), summary, keys, runs=rows, threadReps=a.thread_reps)
     plt = pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(9, 3.6))
     scenes = [c[0] for c in children]

@@ -19,7 +19,7 @@ Stiffness: a face resting flat gets 4 x 1000 from our 4 vertex contacts and n^2 
 clump's sphere contacts, so k = 4000 / n^2 per sphere contact (young = k / R; the floor's young
 is half that, as Ig2_Facet_Sphere_ScGeom gives the facet the radius 2R). The clumps use
 --peer-verlet (default 0.05 = 0.2 R, YADE's usual choice for spheres), ours 0.2 as in cubes.py.
-Writes peers_clumps_<date>.csv/json/png into --out (ratio: clump time / ours).
+Writes peers_clumps.csv/json/png into --out (ratio: clump time / ours).
 """
 import argparse
 import math
@@ -30,7 +30,7 @@ import numpy
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..'))
 from benchlib import (EDGE, RADIUS, DENSITY, KN, layout, quaternion, periodicFloor, floorHalfWidth, buildPile, contacts, dynamicBodies, timeWindow,
-                      window, intList, options, stamp, write, pyplot, savefig)
+                      window, intList, options, write, pyplot, savefig)
 from yade import utils
 from yade.wrapper import (Omega, FrictMat, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator, Bo1_Sphere_Aabb, Bo1_Facet_Aabb,
                           Ig2_Sphere_Sphere_ScGeom, Ig2_Facet_Sphere_ScGeom, Ip2_FrictMat_FrictMat_FrictPhys, Law2_ScGeom_FrictPhys_CundallStrack)
@@ -150,7 +150,7 @@ def main():
                1e6 * r['secondsPerStep'], r['contacts'], r['ratioToOursPerStep']))
     keys = ['code', 'resolution', 'spheresPerBody', 'shapeError', 'shapeErrorClosedForm', 'window', 'dt', 'verletDist', 'steps', 'secondsPerStep', 'contacts',
             'secondsPerContactStep', 'ratioToOursPerStep', 'cpuPercent']
-    stem = write(a.out, 'peers_clumps_%s' % stamp(), rows, keys, spheroradius=RADIUS, coreEdge=EDGE, samples=a.samples)
+    stem = write(a.out, 'peers_clumps', rows, keys, spheroradius=RADIUS, coreEdge=EDGE, samples=a.samples)
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(5.5, 3.8))
     cl = rows[1:]

@@ -34,7 +34,7 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..'))
 from benchlib import (NX, NY, NZ, SPACING, RADIUS, DENSITY, KN, H, layout, makeBody, buildPile, contacts, dynamicBodies, timeWindow, window, options,
-                      stamp, write)
+                      write)
 from yade.wrapper import Omega, FrictMat
 
 O = Omega()

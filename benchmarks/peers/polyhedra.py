@@ -16,7 +16,7 @@ series value young/2).
 
 Contacts: Polyhedra make one contact per touching pair (penetrationVolume > 0); ours are counted
 both as touching pairs and as feature contacts (nContacts). Writes
-peers_polyhedra_<date>.csv/json/png into --out with the ratios (Polyhedra time / ours).
+peers_polyhedra.csv/json/png into --out with the ratios (Polyhedra time / ours).
 """
 import argparse
 import os
@@ -24,7 +24,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..'))
 from benchlib import (EDGE, RADIUS, DENSITY, KN, layout, quaternion, periodicFloor, floorHalfWidth, buildPile, contacts, touchingPairs,
-                      dynamicBodies, timeWindow, window, options, stamp, write, pyplot, savefig)
+                      dynamicBodies, timeWindow, window, options, write, pyplot, savefig)
 from yade import utils
 from yade.wrapper import (Omega, PolyhedraMat, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator, Bo1_Polyhedra_Aabb,
                           Ig2_Polyhedra_Polyhedra_PolyhedraGeom, Ip2_PolyhedraMat_PolyhedraMat_PolyhedraPhys, Law2_PolyhedraGeom_PolyhedraPhys_Volumetric)
@@ -105,7 +105,7 @@ def main():
                'ratio Polyhedra/ours %.1f per step, %.1f per pair' % (r['ratioPeerPerStep'], r['ratioPeerPerPair']) if r is ours else ''))
     keys = ['code', 'window', 'dt', 'verletDist', 'bodies', 'mass', 'steps', 'secondsPerStep', 'pairs', 'secondsPerPairStep', 'featureContacts',
             'secondsPerFeatureContactStep', 'ratioPeerPerStep', 'ratioPeerPerPair', 'zmin', 'zmax', 'kineticEnd', 'cpuPercent']
-    stem = write(a.out, 'peers_polyhedra_%s' % stamp(), [ours, peer], keys, polyhedronSide=SIDE, polyhedraKn=KN_VOLUME)
+    stem = write(a.out, 'peers_polyhedra', [ours, peer], keys, polyhedronSide=SIDE, polyhedraKn=KN_VOLUME)
     plt = pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(8, 3.4))
     names = ['ours (rounded cube)', 'YADE Polyhedra']
