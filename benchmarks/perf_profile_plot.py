@@ -1,7 +1,8 @@
-"""Bar chart of benchmarks/results/perf_profile_<date>.csv (instructions per step by function,
-before and after the contact-loop optimisation; callgrind, see doc/peers.md).
+"""Bar chart of a callgrind profile's instructions per step by function, of two builds side by side
+(CSV columns function, before_instr_per_step, after_instr_per_step; benchmarks/results/perf_profile.csv,
+doc/benchmarks.md). Writes the PNG next to the CSV.
 
-    /usr/bin/python3 benchmarks/perf_profile_plot.py benchmarks/results/perf_profile_2026-12-13.csv
+    /usr/bin/python3 benchmarks/perf_profile_plot.py benchmarks/results/perf_profile.csv
 """
 import csv
 import sys

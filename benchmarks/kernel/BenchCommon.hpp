@@ -18,7 +18,7 @@ inline double median(std::vector<double> v)
 	return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// Today's date (UTC) as YYYY-MM-DD, for the result files' names.
+// Today's date (UTC) as YYYY-MM-DD, recorded inside the result files (their names carry none).
 inline std::string today()
 {
 	char              buf[32];

@@ -7,8 +7,8 @@
 //   bench_replay POSES [--reps=3] [--out=DIR]
 //   bench_replay POSES --only=kept [--reps=N]   one mode, no check, no files (for a profiler)
 //   --term-margin=F   the kept terms' margin, F (R1 + R2) (default the Ig2's, ContactTolerances::termMargin)
-//   --frame=vertices  pose each pair in the frame of the body with more vertices, the Ig2's rule
-//                     before poseInFirst (default: poseInFirst, the Ig2's)
+//   --frame=vertices  pose each pair in the frame of the body with more vertices, for comparison
+//                     (default: poseInFirst, the Ig2's); the files get the suffix _frame-vertices
 //
 // Modes (each a peer of the others, interleaved rep by rep):
 //   fresh     the reference: no kept terms, every call searches the candidate features and all
@@ -28,8 +28,8 @@
 // may have been on a differently loaded machine: read it as an estimate). The timed pass also
 // splits the calls of the kept mode into eight classes: pairs of two bodies of one shape (cube and
 // cube) or of two shapes (floor and cube), touching or apart (contacts found or not), searched or
-// replayed; each with its calls per step, mean time and kept terms (classes_<date>.csv). Writes
-// replay_<date>.csv and .json into --out (default benchmarks/kernel/results).
+// replayed; each with its calls per step, mean time and kept terms (classes.csv). Writes
+// replay.csv and .json into --out (default benchmarks/kernel/results); a rerun replaces them.
 #include <spheropoly/kernel/FeatureContacts.hpp>
 
 #include "BenchCommon.hpp"
@@ -313,7 +313,8 @@ int main(int argc, char** argv)
 		timedPass[m] = run(t, modes[m], true);
 	bool         same = true;
 	const double loop = loopSeconds(path);
-	const std::string stem = outDir + "/replay_" + spheropoly_bench::today();
+	const std::string suffix = frameByVertices ? "_frame-vertices" : "";
+	const std::string stem   = outDir + "/replay" + suffix;
 	std::error_code   made;
 	std::filesystem::create_directories(outDir, made);
 	std::ofstream csv(stem + ".csv"), json(stem + ".json");
@@ -350,7 +351,7 @@ int main(int argc, char** argv)
 		json << line;
 	}
 	json << "]}\n";
-	std::ofstream classes(outDir + "/classes_" + spheropoly_bench::today() + ".csv");
+	std::ofstream classes(outDir + "/classes" + suffix + ".csv");
 	classes << "mode,shapes,touching,searched,callsPerStep,nsPerCall,usPerStep,keptTerms\n";
 	for (int m = 0; m < nModes; ++m)
 		for (int c = 0; c < 8; ++c) {

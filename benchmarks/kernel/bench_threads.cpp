@@ -46,8 +46,9 @@
 //
 //   bench_threads [--pairs=1000] [--steps=400] [--reps=5] [--scenes=cube,tetra] [--depth=0.03]
 //                 [--out=benchmarks/kernel/results]
-// writes OUT/threads_<date>.csv (one row per repetition) and OUT/threads_<date>.json (the
-// configuration, the rows and the summary); plot with benchmarks/kernel/plot_threads.py.
+// writes OUT/threads.csv (one row per repetition) and OUT/threads.json (the date, the
+// configuration, the rows and the summary; a rerun replaces them); plot with
+// benchmarks/kernel/plot_threads.py.
 #include <spheropoly/kernel/FeatureContacts.hpp>
 
 #include "../../tests/kernel/tools/Shapes.hpp"
@@ -491,7 +492,7 @@ Rep run(const Poly& A, const Poly& B, const Options& o, const std::vector<Pair>&
 
 int main(int argc, char** argv) {
     const Options o = parse(argc, argv);
-    const std::string stem = o.out + "/threads_" + today();
+    const std::string stem = o.out + "/threads";
     // The runs of one round, in order: threads and variant.
     const std::pair<int, Variant> runs[] = {{1, Variant::Own},    {2, Variant::Own},    {2, Variant::Alternating},  {1, Variant::Bodies},
                                             {2, Variant::Bodies}, {1, Variant::Forces}, {2, Variant::Forces}, {1, Variant::ForcesPadded},

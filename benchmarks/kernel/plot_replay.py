@@ -1,10 +1,9 @@
-"""Plot a bench_replay result (results/replay_<date>.json): the narrow phase's time per step on the
+"""Plot a bench_replay result (results/replay.json by default): the narrow phase's time per step on the
 cube pile's trajectory, split into searches and replays, for each caching mode, next to the YADE
 InteractionLoop of the timed run the poses came from.
 
-    /usr/bin/python3 benchmarks/kernel/plot_replay.py [benchmarks/kernel/results/replay_<date>.json]
+    /usr/bin/python3 benchmarks/kernel/plot_replay.py [benchmarks/kernel/results/replay.json]
 """
-import glob
 import json
 import os
 import sys
@@ -14,7 +13,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 here = os.path.dirname(os.path.abspath(__file__))
-path = sys.argv[1] if len(sys.argv) > 1 else sorted(glob.glob(os.path.join(here, "results", "replay_*[0-9].json")))[-1]
+path = sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, "results", "replay.json")
 data = json.load(open(path))
 rows = data["rows"]
 names = [r["mode"] for r in rows]

@@ -1,7 +1,6 @@
-"""Plot a bench_threads run (results/threads_<date>.json, the newest one unless a path is given): the
+"""Plot a bench_threads run (results/threads.json unless a path is given): the
 2-thread speed-up of each variant and scene, and ns per pair-step on 1 and 2 threads of each variant
 (first scene; median of the quiet repetitions, dots: every repetition). Writes the PNG next to the JSON."""
-import glob
 import json
 import os
 import sys
@@ -10,10 +9,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 here = os.path.dirname(os.path.abspath(__file__))
-runs = sys.argv[1:] or sorted(glob.glob(os.path.join(here, "results", "threads_*.json")))
-if not runs:
-    sys.exit("plot_threads.py: no results/threads_*.json: run bench_threads first")
-path = runs[-1]
+path = sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, "results", "threads.json")
+if not os.path.exists(path):
+    sys.exit("plot_threads.py: no %s: run bench_threads first" % path)
 run = json.load(open(path))
 summary = run["summary"]
 # variant: (speed-up key, 1-thread key, 2-thread key)
