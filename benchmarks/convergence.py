@@ -44,12 +44,12 @@ O = Omega()
 VARIANTS = (  # name, cullFeatures, candidateMargin, cacheMinFeatures, termMargin
     ('reference: no culling, no cache, no kept terms', False, 0.0, 10**9, 0.0),
     ('culling', True, 0.0, 10**9, 0.0),
-    ('former default (culling, cache from 64 features, margin 1)', True, 1.0, 64, 0.0),
+    ('culling + cache from 64 features, margin 1', True, 1.0, 64, 0.0),
     ('culling + cache forced, margin 1', True, 1.0, 0, 0.0),
     ('culling + cache forced, margin 0.2', True, 0.2, 0, 0.0),
     ('no culling, cache forced, margin 1', False, 1.0, 0, 0.0),
     ('culling + kept terms 0.1', True, 0.0, 10**9, 0.1),
-    ('default (former default + kept terms 0.1)', True, 1.0, 64, 0.1),
+    ('default: culling + cache from 64 features, margin 1 + kept terms 0.1', True, 1.0, 64, 0.1),
     ('culling + cache forced, margin 1 + kept terms 0.1', True, 1.0, 0, 0.1),
     ('culling + cache forced, margin 0.2 + kept terms 0.1', True, 0.2, 0, 0.1),
 )

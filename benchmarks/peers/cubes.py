@@ -14,8 +14,8 @@ For every time step of --stability (the first one is the timed one, --dt) the sc
   1. writes a LAMMPS data file and input into --work (default out/peers/, not committed), runs `lmp` as a
      separate process up to the window start, then the window as its own `run` (its "Loop time"
      is LAMMPS's time), then dumps positions and quaternions;
-  2. builds the same bodies in YADE, runs up to the window start, times the window with
-     time.perf_counter around the window's O.run (benchlib.runTimed);
+  2. builds the same bodies in YADE, runs up to the window start, times the window
+     (benchlib.runTimed: the clocks read inside the simulation thread);
   3. checks stability: LAMMPS's atom count (thermo, lost atoms ignored) and finite thermo; in
      YADE every position finite and inside the cell in z.
 Contacts: ours = sum of SpheroPolyGeom.nContacts over real interactions (mean of window start and

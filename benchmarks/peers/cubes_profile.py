@@ -16,13 +16,14 @@ sum of heights) that two builds must share to the last digit when the physics is
 and allowBiggerThanPeriod) by YADE's InsertionSortCollider (the bounding spheres' boxes) or by
 SpheroPolyCollider with spinSteps N (default 50), and runs 200 steps before timing, so that the
 collider has made its boxes; it then also prints the interactions, the collider's runs and its
-tight boxes. States saved before session 9 hold an InsertionSortCollider; later ones, a
-SpheroPolyCollider.
+tight boxes. A state holds the collider it was saved with (spheropoly.engines() gives a
+SpheroPolyCollider; a state saved with InsertionSortCollider keeps that one).
 
 --loop=yade|sums|calls replaces the loaded state's interaction loop (the same functor objects, so
 the interactions keep theirs) by YADE's InteractionLoop (yade), or by SpheroPolyInteractionLoop
 with the law's forces summed per thread (sums) or added to O.forces at every pair (calls: its
-threadForces off). States saved before session 10 hold an InteractionLoop.
+threadForces off). A state holds the loop it was saved with (spheropoly.engines() gives a
+SpheroPolyInteractionLoop).
 
 --dump=PATH then loads the state again and runs the same steps (the same trajectory: -j1 is
 deterministic), writing the pose of every body pair whose narrow phase runs at each step (an
