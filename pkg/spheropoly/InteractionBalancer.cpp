@@ -131,7 +131,7 @@ void InteractionBalancer::reorder(Scene& sc)
 		sliceOf[i] = l.slice;
 		if (--room[l.slice] > 0) open.push({ l.cost + c[i], l.rank, l.slice });
 	}
-	// Within a slice, the former order (pairs found together stay together).
+	// Within a slice, the container's order (pairs found together stay together).
 	std::vector<shared_ptr<Interaction>> order(n);
 	std::vector<Real>                    cNew(n);
 	for (std::size_t i = 0; i < n; ++i) {

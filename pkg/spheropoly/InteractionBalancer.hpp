@@ -5,10 +5,11 @@
 // guided schedule hands the first thread ceil(n / threads) interactions at once, so the first half
 // of the container goes to one thread on two. YADE appends interactions as the collider finds them
 // and fills an erased one's slot with the last, so the pairs that touched first stay at the front:
-// in a pile that is forming, the first half holds 87-92 % of the contacts, and a second thread
-// gains nothing (doc/benchmarks.md, section 4, "The container's order"). Reordering them every few hundred steps, with an estimate of each pair's cost,
-// gives both threads equal shares. The engine does nothing on one thread (no work, and the order
-// of the sums, so the results, stay those of a run without it).
+// in the forming cube pile the first half holds 92 % of the contacts at step 2000, and a second
+// thread gains little (doc/benchmarks.md, section 5, "Container order"). Reordering them every
+// few hundred steps, with an estimate of each pair's cost, gives both threads equal shares. The
+// engine does nothing on one thread (no work, and the order of the sums, so the results, stay
+// those of a run without it).
 #pragma once
 
 #include <pkg/common/PeriodicEngines.hpp>
@@ -36,9 +37,9 @@ public:
 	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(InteractionBalancer,PeriodicEngine,
 		"Reorders the interaction container (every :yref:`iterPeriod<PeriodicEngine.iterPeriod>` steps, 200 by default) so that the estimated work of the interactions is spread evenly along it, for the OpenMP loop of :yref:`InteractionLoop`. "
 		"That loop's guided schedule gives the first thread the first 1/N of the container at once; YADE keeps the interactions in the order the collider found them, so the pairs in contact gather at the front and a second thread is left the cheap ones. "
-		"The engine sorts the interactions by an estimated cost (a :yref:`SpheroPolyGeom`: 1 + its kept feature pairs / 2 + 2 per contact; another geometry: 1; none yet: 0.1), deals them, most costly first, into :yref:`blocks<InteractionBalancer.blocks>` equal slices of the container of at least 4 interactions (each to the slice of least cost so far; ties to the slices in bit-reversed order, so that a few costly pairs spread over the whole container), and keeps the former order within each slice. "
+		"The engine sorts the interactions by an estimated cost (a :yref:`SpheroPolyGeom`: 1 + its kept feature pairs / 2 + 2 per contact; another geometry: 1; none yet: 0.1), deals them, most costly first, into :yref:`blocks<InteractionBalancer.blocks>` equal slices of the container of at least 4 interactions (each to the slice of least cost so far; ties to the slices in bit-reversed order, so that a few costly pairs spread over the whole container), and keeps the container's order within each slice. "
 		"It is inactive on one thread (nothing to balance; the order of the force sums, so the results, stay those of a run without it). "
-		":func:`yade.spheropoly.engines` puts one between InteractionLoop and NewtonIntegrator; ``balance()`` reorders the current scene at once. See doc/benchmarks.md, section 'Threads'.",
+		":func:`yade.spheropoly.engines` puts one between InteractionLoop and NewtonIntegrator; ``balance()`` reorders the current scene at once. See doc/benchmarks.md, section 5, 'Threads' and 'Container order'.",
 		((int,blocks,32,Attr::triggerPostLoad,"Number of equal slices of the container that get equal estimated costs (>= 1; 32 balances up to about 8 threads)."))
 		((long,reorders,0,(Attr::readonly | Attr::noSave),"How many times the container was reordered."))
 		((Real,firstHalfBefore,0,(Attr::readonly | Attr::noSave),"Share of the estimated cost in the first half of the container, before the last reorder (0.5: even)."))

@@ -44,7 +44,7 @@ namespace {
 		return s;
 	}
 	// Depth, offset and weight of last step's contact j (0, 0, 1 when unknown: a stale spring, or
-	// a state saved before these were kept).
+	// a saved state that holds none of them).
 	Real lastDepth(const SpheroPolyPhys& ph, std::size_t j) { return j < ph.springDepths.size() ? ph.springDepths[j] : Real(0); }
 	Real lastOffset(const SpheroPolyPhys& ph, std::size_t j) { return j < ph.depthOffsets.size() ? ph.depthOffsets[j] : Real(0); }
 	Real lastWeight(const SpheroPolyPhys& ph, std::size_t j) { return j < ph.springWeights.size() ? ph.springWeights[j] : Real(1); }

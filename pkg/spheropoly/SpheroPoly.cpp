@@ -139,7 +139,7 @@ void Bo1_SpheroPoly_Aabb::go(const shared_ptr<Shape>& shape, shared_ptr<Bound>& 
 {
 	const SpheroPoly& s = static_cast<const SpheroPoly&>(*shape);
 	const auto&       p = s.poly();
-	// A bound of another class (none yet, or a plain Aabb of a state saved before) is replaced.
+	// A bound of another class (none yet, or a plain Aabb of a saved state) is replaced.
 	SpheroPolyAabb* sb = bound ? dynamic_cast<SpheroPolyAabb*>(bound.get()) : nullptr;
 	if (!sb) bound = shared_ptr<Bound>(sb = new SpheroPolyAabb);
 	// Not this->scene: YADE caches the functor on the Shape (Shape::boundFunctor), and the Python

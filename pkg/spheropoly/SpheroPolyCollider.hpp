@@ -7,7 +7,7 @@
 // the cube about its bounding sphere: 2.23 wide for the benchmark's rounded cubes, whose own box
 // is 1.5-2.23 wide. In their pile those boxes overlap in 1.4-2 times as many pairs as the bodies'
 // own boxes do, and each such pair costs YADE's loop, and the narrow phase when the bounding
-// spheres overlap, at every step (doc/benchmarks.md, section 4, "Session 9: the broad phase").
+// spheres overlap, at every step (doc/benchmarks.md, section 5, "Broad phase").
 //
 // Here each bound records the orientation it was made at and the rotation it covers (a
 // SpheroPolyAabb); isActivated() also returns true when some body has turned further, and the
@@ -39,7 +39,7 @@ public:
 		"the collider runs again as soon as some body has turned by more than its $\\theta$ (besides YADE's own reasons: a body moved by more than its sweep, bodies added...). "
 		"Under another collider the same functor gives the bounding sphere's box, valid in every orientation. "
 		"The contacts are those of :yref:`InsertionSortCollider` with bounding-sphere boxes (every box holds its body until the next run); fewer pairs of boxes overlap, so YADE's loop and the narrow phase visit fewer pairs. "
-		":func:`yade.spheropoly.engines` uses it. See doc/benchmarks.md, section 4, 'Session 9: the broad phase'.",
+		":func:`yade.spheropoly.engines` uses it. See doc/benchmarks.md, section 5, 'Broad phase'.",
 		((Real,spinSteps,50,Attr::triggerPostLoad,"A body's box covers the rotation it makes in this many steps at its present angular velocity (at least :yref:`minSpin<SpheroPolyCollider.minSpin>`). Larger: wider boxes, fewer runs. Finite and >= 0."))
 		((Real,minSpin,0.01,Attr::triggerPostLoad,"The least rotation a box covers [rad] (a body at rest). In (0, pi/2]."))
 		((long,spinRuns,0,(Attr::readonly | Attr::noSave),"How many runs the rotation check started (YADE's own reasons not counted)."))

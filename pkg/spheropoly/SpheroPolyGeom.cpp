@@ -196,7 +196,7 @@ bool Ig2_SpheroPoly_Base::collide(
 	finder.blend(handoverBlend).find(found);
 	const Real potential = finder.potential(); // of the contacts, / (kn / 2)
 
-	// Sized once and written in place (each push_back was a call of its own, five per contact).
+	// Sized once and written in place (a push_back per value would be a call of its own, five per contact).
 	const std::size_t nc = found.size();
 	// (Mostly the size of the last step: checked inline, resize is a call of its own.)
 	if (g.points.size() != nc) g.points.resize(nc);

@@ -32,10 +32,10 @@ public:
 		components.clear();
 		potential = 0;
 	}
-	// Weight of contact i (1 when the list is absent: a state saved before weights were kept).
+	// Weight of contact i (1 when the list is absent: a saved state that holds no weights).
 	Real weight(int i) const { return i < int(weights.size()) ? weights[i] : Real(1); }
 	// Physical contact of term i, and how many there are (each term its own when the list is
-	// absent: a state saved before contacts were kept; labels run 0, 1, ... in order of first term).
+	// absent: a saved state that holds no contacts; labels run 0, 1, ... in order of first term).
 	int component(int i) const { return i < int(components.size()) ? components[i] : i; }
 	int contactCount() const
 	{
@@ -128,7 +128,7 @@ protected:
 public:
 	// clang-format off
 	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(Ig2_SpheroPoly_Base,IGeomFunctor,"Common base of the spheropolytope Ig2 functors (not used directly).",
-		((string,contactSet,"unique",Attr::triggerPostLoad,"Which feature contacts are summed: ``'unique'`` (default): each physical contact counted once, by inclusion-exclusion over the vertex-vertex, vertex-edge, edge-edge and vertex-face pairs, with a potential that is continuous in the poses (elastic collisions conserve energy) and forces that are its gradient; ``'paper'``: the published sum of every edge-edge, vertex-face and face-vertex pair (with vertex-edge and vertex-vertex pairs for shapes without faces), duplicates included, as in [GalindoTorres2009]_; ``'voronoi'``: the former count-once set of hard Voronoi-region rules, kept for comparison (its terms appear and vanish at finite depth: elastic collisions gain energy). See doc/contact-model.md."))
+		((string,contactSet,"unique",Attr::triggerPostLoad,"Which feature contacts are summed: ``'unique'`` (default): each physical contact counted once, by inclusion-exclusion over the vertex-vertex, vertex-edge, edge-edge and vertex-face pairs, with a potential that is continuous in the poses (elastic collisions conserve energy) and forces that are its gradient; ``'paper'``: the published sum of every edge-edge, vertex-face and face-vertex pair (with vertex-edge and vertex-vertex pairs for shapes without faces), duplicates included, as in [GalindoTorres2009]_; ``'voronoi'``: a count-once set of hard Voronoi-region rules, for comparison (its terms appear and vanish at finite depth: elastic collisions gain energy). See doc/contact-model.md."))
 		((Real,handoverBlend,spheropoly::ContactTolerances::exclusionBlend,Attr::triggerPostLoad,"Default contact set: where one feature term hands over to another (a vertex leaving a face for its edge), the excess of the term is rounded over this relative band, so that the potential is C1 and the integrator's energy error stays second order in the time step; there the term counts up to handoverBlend x 4/27 of its depth squared less. 0: the sharp rule, exactly once but with a kink at each hand-over. In [0, 1)."))
 		((bool,paperSet,false,(Attr::readonly | Attr::noSave),"True when :yref:`contactSet<Ig2_SpheroPoly_Base.contactSet>` is ``'paper'``."))
 		((bool,warnDeep,true,,"Log a warning (once per functor) when a contact's depth reaches the smaller spheroradius."))

@@ -12,11 +12,10 @@
 // loop) is synced first, so that after the loop O.forces holds every force, synced, as YADE's loop
 // leaves it before NewtonIntegrator, whose own sync then has nothing to do.
 //
-// Measured (doc/benchmarks.md, section 4, "Session 10"): on two threads the step was 2-3 % faster
-// in ten interleaved runs of the 320-cube pile and three rounds of 1280 cubes, all of it
-// NewtonIntegrator's sync (another five rounds of 320 cubes had it the other way, within this
-// machine's noise); the loop itself takes the same time within the noise, so the shared stores
-// cost YADE's loop less than bench_threads' model predicts. On one thread the same time.
+// Measured (doc/benchmarks.md, section 5, "Threads"): on two threads the 320-cube pile takes
+// 266.6 us/step with these sums and 270.4 us/step with the law adding to O.forces at every pair
+// (threadForces off), a difference within this machine's noise; the shared stores cost YADE's
+// loop less than bench_threads' model predicts. On one thread the same time.
 //
 // The sums are the same: on one thread bit for bit (each body's contributions are added in the
 // same order, starting from the same zero), on several in another order, as YADE's dynamic
@@ -80,10 +79,10 @@ public:
 	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(SpheroPolyInteractionLoop,InteractionLoop,
 		":yref:`InteractionLoop` in which :yref:`Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack` adds its forces and torques into per-thread sums of the loop's own instead of calling ``O.forces.addF``/``addT`` for every pair; "
 		"after the loop each body's sums go into ``O.forces`` (which is synced then, as NewtonIntegrator would sync it). "
-		"YADE's container stores a flag and a per-thread maximum that all threads share at every call, and NewtonIntegrator's sync sums every body's per-thread arrays; here NewtonIntegrator finds the container synced (on two threads the step was 2-3 % faster in ten interleaved runs of the 320-cube pile and in three of 1280 cubes, within the noise in another five). "
+		"YADE's container stores a flag and a per-thread maximum that all threads share at every call, and NewtonIntegrator's sync sums every body's per-thread arrays; here NewtonIntegrator finds the container synced (on two threads the 320-cube pile's step takes 266.6 us against 270.4 us with :yref:`threadForces<SpheroPolyInteractionLoop.threadForces>` off). "
 		"The results are those of :yref:`InteractionLoop`, bit for bit on one thread. "
 		"Constructed like InteractionLoop, from the lists of Ig2, Ip2 and Law2 functors; :func:`yade.spheropoly.engines` uses it. Other laws in the loop add through ``O.forces`` as usual. "
-		"See doc/benchmarks.md, section 4, 'Session 10'.",
+		"See doc/benchmarks.md, section 5, 'Threads'.",
 		((bool,threadForces,true,,"Sum the multi-contact law's forces per thread (False: the law calls ``O.forces`` at every pair, as under :yref:`InteractionLoop`; for comparisons)."))
 		((long,flushes,0,(Attr::readonly | Attr::noSave),"Steps whose per-thread sums went into ``O.forces``.")),
 		/*ctor*/,

@@ -59,7 +59,7 @@ def experimentsFromTree(root):
     return importlib.import_module(__name__ + '.experiments')
 
 
-# ParaView export and pictures (issue 22): the recorder engine, the one-off writers, PNG pictures.
+# ParaView export and pictures: the recorder engine, the one-off writers, PNG pictures.
 from . import surface, vtkexport  # noqa: E402
 from .vtkexport import VTKRecorder, picture  # noqa: E402
 __all__ += ['surface', 'vtkexport', 'VTKRecorder', 'picture']

@@ -37,8 +37,9 @@ def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks
     :param damping: YADE's non-viscous damping of NewtonIntegrator (0: none).
     :param contactSet: ``'unique'`` (default: each physical contact once, by inclusion-exclusion
         over the feature pairs; continuous potential, conserves energy), ``'paper'`` (the published
-        sum, duplicates included; continuous too) or ``'voronoi'`` (the former count-once rules,
-        kept for comparison: its terms appear at finite depth and elastic collisions gain energy).
+        sum, duplicates included; continuous too) or ``'voronoi'`` (count-once rules
+        by Voronoi regions, for comparison: its terms appear at finite depth and elastic collisions
+        gain energy).
         See doc/contact-model.md.
     :param kn, ks, mu, en, gammaN: contact parameters (see
         :yref:`Ip2_FrictMat_FrictMat_SpheroPolyPhys`); None: from the materials.

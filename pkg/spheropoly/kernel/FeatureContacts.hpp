@@ -26,7 +26,7 @@
 //    sum_t w_t D(t) with integer weights w_t; the terms of weight 0 are dropped. The min in X is
 //    smoothed near hand-overs (ContactTolerances::exclusionBlend) so that the potential is C1;
 //    there the weights are fractional.
-//  * ContactSet::Voronoi -- the former count-once set, kept to measure against: closest points
+//  * ContactSet::Voronoi -- a count-once set, for comparison with the others: closest points
 //    reduced to their minimal features and kept when locally closest (Voronoi-region tests):
 //      - vertex / face interior: always kept (no edge-face family could take it over);
 //      - vertex / edge: kept if the vertex lies in the edge's normal wedge (outside the bordering
@@ -1118,7 +1118,7 @@ private:
 			// X = D f(S / D): f(r) = 1 - r up to 1 - eta, 0 from 1 on (a boundary pair as deep as t
 			// takes all of it), between them the cubic eta (1 - u)^2 (1 + u), u = (r - 1 + eta) / eta,
 			// which joins both with matching slopes (C1) and never exceeds 1 - r.
-			// Compared as S against D, so that only the band divides (the division was the longest
+			// Compared as S against D, so that only the band divides (a division would be the longest
 			// step of this loop, whose terms wait for their boundary terms' excesses).
 			const Real D = sqr(out[start + t].depth);
 			if (s >= D) { // r >= 1

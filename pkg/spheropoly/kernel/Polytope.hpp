@@ -63,7 +63,7 @@ struct PolytopeTolerances {
 //    the shape: no edge-edge terms (FeatureContacts.hpp), neither convex nor reflex for a
 //    vertex's convexity. Its vertex-edge terms stay: in the Unique set they are the boundary
 //    terms through which the terms of a vertex against the two faces count one contact.
-// (The values are those of SpheroPoly.topology()'s names; Flat was added last.)
+// (The values are those of SpheroPoly.topology()'s names; Flat is the last.)
 enum class EdgeKind : std::uint8_t { Free = 0, Boundary = 1, Convex = 2, Reflex = 3, Flat = 4 };
 
 template <class Real> struct Polytope {
