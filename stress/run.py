@@ -148,7 +148,7 @@ def elasticBoxScene(n, safety, L=1.0, contactSet='unique'):
 def elasticBox(rows, short):
     """Frictionless, undamped bodies bouncing in a box of plates: energy drift against dt, for the
     default unique set and the paper's (both continuous: the error must be the integrator's and
-    shrink with dt), and, for comparison, the former Voronoi set (whose switches gain energy)."""
+    shrink with dt), and, for comparison, the Voronoi set (whose switches gain energy)."""
     n = 8 if short else 27
     duration = 4.0 if short else 20.0
     safeties = (0.2, 0.1) if short else (0.4, 0.2, 0.1, 0.05)
@@ -175,7 +175,7 @@ def elasticBox(rows, short):
             if contactSet in drifts:
                 rows.append((tag, 'max |E - E0| / E0', worst, limit, worst <= limit, cmd))
                 drifts[contactSet].append((O.dt, worst))
-            else:  # the former count-once set, for comparison (not a default): its gain is recorded, not held
+            else:  # the count-once Voronoi set, for comparison (not a default): its gain is recorded, not held
                 rows.append((tag, 'max gain (E - E0) / E0 (comparison)', gain, '', True, cmd))
             rows.append((tag, 'final (E - E0) / E0', (E1 - E0) / E0, '', True, cmd))
             rows.append((tag, 'all finite and inside the box', int(allFinite() and inside), 1, allFinite() and inside, cmd))
@@ -191,7 +191,7 @@ def elasticBox(rows, short):
 
 def elasticLong(rows, short):
     """The elastic box for 10^6 steps (short: 8 bodies, 3e4 steps) with the default unique and the
-    paper's contact sets at three time steps (short: two), and the former Voronoi set at one for
+    paper's contact sets at three time steps (short: two), and the Voronoi set at one for
     comparison: energy drift against dt over long runs. Writes the energy histories
     (elastic_long.csv) and their plot (elastic_long.png) next to the table."""
     n = 8 if short else 27
@@ -214,7 +214,7 @@ def elasticLong(rows, short):
         inside = all(abs(O.bodies[i].state.pos[a]) < 1.1 for i in ids for a in range(3))
         tag = 'elastic box, %d bodies, %s set, safety %g (dt %.3g, %d steps)' % (n, contactSet, safety, O.dt, nSteps)
         limit = 0.02 if safety <= 0.1 else 0.1
-        held = contactSet != 'voronoi'  # the former set is a comparison: recorded, not held
+        held = contactSet != 'voronoi'  # the Voronoi set is a comparison: recorded, not held
         rows.append((tag, 'max |E - E0| / E0' + ('' if held else ' (comparison)'), worst, limit if held else '', worst <= limit or not held, cmd))
         rows.append((tag, 'final (E - E0) / E0', hist[-1][1], '', True, cmd))
         ok = allFinite() and inside

@@ -1,8 +1,9 @@
 # encoding: utf-8
-"""Reproduction (fixed, doc/peers.md): in a periodic cell, with the collider's allowBiggerThanPeriod,
-rounded cubes resting on a fixed plate larger than the period fell through it when verletDist >= 0.24
-(spheroradius 0.25), and YADE's infinite utils.wall hung the run. The regression test is
-tests/python/test_parallel.py, TestPeriodicFloor.
+"""Reproduction (doc/peers.md): in a periodic cell, with the collider's allowBiggerThanPeriod, rounded
+cubes resting on a fixed plate larger than the period fall through it when verletDist >= 0.24
+(spheroradius 0.25) with bounds as YADE makes them, and YADE's infinite utils.wall hangs the run;
+with the plugin's bounds neither happens. The test is tests/python/test_parallel.py,
+TestPeriodicFloor.
 
     build/bin/yade -j1 -n -x benchmarks/peers/repro_floor.py [--wall] [--aperiodic]
 

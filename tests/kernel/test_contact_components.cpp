@@ -80,7 +80,7 @@ TEST(ContactComponents, EveryNegativeTermBelongsToAContactThatPushes)
 	const double                           R = 0.1;
 	const Poly                             A = spheropoly_test::box(1, 1, 1, R), B = spheropoly_test::box(1, 1, 1, R);
 	int poses = 0, withNegative = 0, multiTerm = 0;
-	double worstTermSumRatio = 0; // sum over w > 0 of w delta / |sum w delta n|, per pair (the old friction budget)
+	double worstTermSumRatio = 0; // sum over w > 0 of w delta / |sum w delta n|, per pair (a Coulomb limit on the terms' summed loads)
 	double worstContactRatio = 0; // the same per physical contact
 	int    pullingContacts = 0, contacts = 0;
 	for (int k = 0; k < 10000; ++k) {
@@ -125,7 +125,7 @@ TEST(ContactComponents, EveryNegativeTermBelongsToAContactThatPushes)
 	            "largest sum_{w>0} w delta / |sum w delta n|: per pair %.2f, per physical contact %.3f\n",
 	            poses, withNegative, 100.0 * withNegative / poses, contacts, multiTerm, pullingContacts, worstTermSumRatio, worstContactRatio);
 	EXPECT_GT(poses, 7500);
-	EXPECT_GT(withNegative, poses / 100); // the generator reaches the poses of the issue
+	EXPECT_GT(withNegative, poses / 100); // the generator reaches poses with negative weights
 	EXPECT_EQ(pullingContacts, 0);
 }
 

@@ -365,11 +365,10 @@ TEST(Contacts, CandidateCacheChangesNothing)
 }
 
 // Large candidate lists are paired through a grid (FeatureContactFinder::forPairs, BoxPairGrid)
-// instead of nested loops (the name is from the sort-and-sweep the grid replaced). Two rough
-// plates (a face with 300 asperities each: free edges, and 100 small tetrahedra for the
-// vertex-face and edge-edge families) pressed into each other: the contacts equal, bit for bit
-// and in order, those of the finder that tests every feature pair.
-TEST(Contacts, SweepMatchesEveryPair)
+// instead of nested loops. Two rough plates (a face with 300 asperities each: free edges, and 100
+// small tetrahedra for the vertex-face and edge-edge families) pressed into each other: the
+// contacts equal, bit for bit and in order, those of the finder that tests every feature pair.
+TEST(Contacts, GridMatchesEveryPair)
 {
 	std::mt19937                           rng(12);
 	std::uniform_real_distribution<double> u(-1, 1);
@@ -493,9 +492,9 @@ TEST(Contacts, KeptTermsChangeNothing)
 // kept. A cube tilted by 0.04 rad rests with its lowest bottom edge 0.02 deep on another (terms
 // kept within 0.05 of touch) and is lifted by 0.002 a step: its other bottom vertices, 0.02 out of
 // touch at the kept pose, are evaluated once B has moved that far, and their gap found there then
-// leaves them out for the rest of the lift. Counted from the kept pose alone (the rule before),
-// they would be evaluated at every replay from then on: the test counts what that rule evaluates
-// from the kept gaps and B's displacement. The contacts equal a full search's throughout.
+// leaves them out for the rest of the lift. Counted from the kept pose alone (the pose-only
+// rule), they would be evaluated at every replay from then on: the test counts what that rule
+// evaluates from the kept gaps and B's displacement. The contacts equal a full search's throughout.
 TEST(Contacts, ReplaysSkipPairsFoundOutOfTouch)
 {
 	const Poly             A = box(1, 1, 1, 0.25), B = box(1, 1, 1, 0.25);
@@ -506,7 +505,7 @@ TEST(Contacts, ReplaysSkipPairsFoundOutOfTouch)
 	const double theta = 0.04;
 	const Mat3   R     = rot(theta, V3(0, 1, 0));
 	const V3     t0(0.2, 0.1, 0.98 + 0.5 * (std::cos(theta) + std::sin(theta))); // lowest core vertex 0.48 above A's core
-	long         before = 0, touched = 0;
+	long         poseOnly = 0, touched = 0;
 	for (int step = 0; step <= 20; ++step) {
 		const V3                            t = t0 + V3(0, 0, 0.002 * step);
 		std::vector<FeatureContact<double>> kept, full;
@@ -518,14 +517,14 @@ TEST(Contacts, ReplaysSkipPairsFoundOutOfTouch)
 		touched += long(full.size());
 		if (step > 0)
 			for (const auto& term : cache.terms)
-				before += term.gap <= (t - t0).norm(); // the former rule: kept gap against the motion since
+				poseOnly += term.gap <= (t - t0).norm(); // the pose-only rule: kept gap against the motion since
 	}
 	ASSERT_GT(touched, 0);
 	ASSERT_EQ(cache.termRefresh, 1); // one search, then replays only
 	ASSERT_EQ(cache.termReuse, 20);
-	EXPECT_GT(before, 60); // the former rule evaluates the lifted vertices' pairs at every replay after step 10
-	EXPECT_LT(cache.termEvaluations, before * 3 / 4) << "the former rule: " << before;
-	std::printf("replayed pairs evaluated: %ld (the former rule: %ld), %zu kept\n", cache.termEvaluations, before, cache.terms.size());
+	EXPECT_GT(poseOnly, 60); // the pose-only rule evaluates the lifted vertices' pairs at every replay after step 10
+	EXPECT_LT(cache.termEvaluations, poseOnly * 3 / 4) << "the pose-only rule: " << poseOnly;
+	std::printf("replayed pairs evaluated: %ld (the pose-only rule: %ld), %zu kept\n", cache.termEvaluations, poseOnly, cache.terms.size());
 }
 
 // poseInFirst: a cube tilting on a plate 50 wide keeps its terms when posed in the plate's frame

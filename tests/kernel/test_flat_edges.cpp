@@ -2,8 +2,8 @@
 // one planar face given in pieces, and makes no edge-edge terms (kernel/FeatureContacts.hpp). So a
 // body resting on a square plate has the same contacts, force and potential whether the square is
 // one quad, two triangles or a fan of six triangles around a centre vertex, in every contact set
-// (issue 20, "a face is a face"; before, a rice across the two triangles had 3 contacts instead of
-// 2, and 1.5 times the force).
+// (were the diagonal an edge, a rice across the two triangles would have 3 contacts instead of 2,
+// and 1.5 times the force).
 #include <spheropoly/kernel/FeatureContacts.hpp>
 
 #include "tools/Shapes.hpp"

@@ -273,7 +273,7 @@ class TestFunctors(SceneKept):
         ig = O.engines[2].geomDispatcher.functors[0]
         self.bad(ValueError, 'contactSet', setattr, ig, 'contactSet', 'Unique ')
         self.assertEqual(ig.contactSet, 'unique')
-        # The three names are accepted, each gives its own set (the former rules: 'voronoi').
+        # The three names are accepted, each gives its own set (the Voronoi-region rules: 'voronoi').
         for name in ('voronoi', 'paper', 'unique'):
             ig2 = Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom(contactSet=name)
             self.assertEqual((ig2.contactSet, ig2.paperSet), (name, name == 'paper'))

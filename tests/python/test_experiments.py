@@ -5,7 +5,7 @@ Every test asserts the physics that can fail: a hopper of rice empties and conse
 servo holds the lateral stress, q/p rises from about 0 to a peak below the Mohr-Coulomb bound of
 a friction angle of 90 degrees (3 in compression, 1.5 in extension), and in extension the lateral
 walls follow the sample in; the spring force of a stuck block grows and then drops. No number is
-compared with a stored earlier run.
+compared with a stored run.
 """
 import math
 import os

@@ -75,8 +75,8 @@ class TestPeriodic(unittest.TestCase):
     def test_bounds_after_reset(self):
         """The factories share one Shape per core, and YADE caches the bound functor on the Shape:
         after O.reset() a body's Bo1 may be a functor of an earlier scene. It must still bound the
-        body for the scene it is in (before the fix it read the earlier, freed scene: an aperiodic
-        scene first, then a periodic one, left the plate's bound unwidened, doc/peers.md)."""
+        body for the scene it is in, not the earlier, freed one (read from there, an aperiodic
+        scene first, then a periodic one, would leave the plate's bound unwidened, doc/peers.md)."""
         L = 9.2
         for periodic in (False, True, False, True):
             reset(1e-3)
@@ -153,13 +153,13 @@ def runFloor(floor, verletDist, steps, collider):
 class TestPeriodicFloor(unittest.TestCase):
     """A floor bigger than the period (allowBiggerThanPeriod): 16 cubes overlapping it in their
     bounds from the first step must all be found by the collider, and bounce on it as they do
-    without the periodic cell. Before the fix, YADE's initial sweep found only the cubes within
-    the plate's length modulo the period (8 of 16), and those overlapping from the start were
-    never found later: at verletDist >= 0.24 half the cubes fell through (doc/peers.md)."""
+    without the periodic cell. With bounds as YADE makes them, its initial sweep finds only the
+    cubes within the plate's length modulo the period (8 of 16), and those overlapping from the
+    start are never found later: at verletDist >= 0.24 half the cubes fall through (doc/peers.md)."""
 
     def check(self, floor, verletDist, steps=1800):
         # YADE's collider (the bounding spheres' boxes: every cube's overlaps the floor's from the
-        # first step at these verletDist, the case of the bug) and SpheroPolyCollider (the cubes'
+        # first step at these verletDist, the case YADE's bounds miss) and SpheroPolyCollider (the cubes'
         # own boxes: found later, as they fall).
         for collider in ('isc', 'spin'):
             res = runFloor(floor, verletDist, steps, collider)

@@ -195,7 +195,7 @@ class TestMeshes(MassCase):
             self.assertRel(b.state.mass, V, 1e-6)
             for k in range(3):
                 self.assertRel(b.state.inertia[k], I, 1e-6)
-        self.assertRel(V, 1.324086, 1e-6)  # issue 20: 0.595 when it was taken as an open shell
+        self.assertRel(V, 1.324086, 1e-6)  # 0.595 if it were taken as an open shell
         # The closed form above is the factory's.
         c = spheropoly.cube(a, r)
         self.assertRel(c.state.mass, V, 1e-12)

@@ -1,5 +1,6 @@
 """The short stress suite (stress/run.py --short) inside the test run: every row must pass, and
-the key numbers are asserted here with their own limits. Also the regressions it found.
+the key numbers are asserted here with their own limits. Also the failure modes it exposes
+(doc/stress.md, "Failure modes and their guards").
 
 The suite runs in its own YADE process with one thread (build/bin/yade -j1, or $SPHEROPOLY_YADE):
 on a loaded 2-core machine two OpenMP threads make these small scenes up to 10 times slower."""
@@ -51,8 +52,8 @@ class TestShortStress(unittest.TestCase):
     def test_elastic_energy(self):
         for r in self.find('elastic box', 'max |E - E0| / E0'):
             self.assertLess(r[2], 0.02 if 'safety 0.1' in r[0] else 0.1, r)
-        # The default set is held like the paper's (its potential is continuous since the
-        # inclusion-exclusion set replaced the Voronoi rules, whose rows are a comparison only).
+        # The default set is held like the paper's (its inclusion-exclusion potential is
+        # continuous); the Voronoi set's rows are a comparison only.
         self.assertEqual(len(self.find('unique set', 'max |E - E0| / E0')), 4)  # two dt in each scenario
         orders = self.find('elastic box', 'fitted order of max energy error in dt')
         self.assertEqual(len(orders), 4)  # elasticBox and elasticLong, of the unique and the paper set
@@ -97,16 +98,15 @@ class TestShortStress(unittest.TestCase):
 
 
 class TestRegressions(unittest.TestCase):
-    """Failures the stress suite found."""
+    """The failure modes the stress suite exposes, each held by its guard."""
 
     def test_fixed_pair_counts_no_deep_overlap(self):
-        """Two fixed plates whose cores cross (the first box of plates in stress/run.py) get an
-        interaction from YADE's collider (it pairs fixed bodies too); the Ig2 counted their contacts
-        in deepOverlaps and logged 'reduce O.dt', although neither body can move. Fixed: pairs of
-        fixed bodies are not counted."""
+        """Two fixed plates whose cores cross (as at the edges of a box of plates) get an
+        interaction from YADE's collider (it pairs fixed bodies too); neither body can move, so the
+        Ig2 counts none of their contacts in deepOverlaps and logs no 'reduce O.dt'."""
         reset()
         O.materials.append(FrictMat(density=1000))
-        # Two fixed plates whose cores cross (depth = R1 + R2), as the first box of stress/run.py had.
+        # Two fixed plates whose cores cross (depth = R1 + R2), as at the edges of a box of plates.
         h, Rp = 1.1, 0.05
         O.bodies.append(spheropoly.polygon([(0, -h, -h), (0, h, -h), (0, h, h), (0, -h, h)], Rp, center=(1.05, 0, 0), fixed=True))
         O.bodies.append(spheropoly.polygon([(-h, 0, -h), (h, 0, -h), (h, 0, h), (-h, 0, h)], Rp, center=(0, 1.05, 0), fixed=True))
@@ -131,7 +131,7 @@ class TestRegressions(unittest.TestCase):
         return worst / E0
 
     def test_no_energy_jump_in_elastic_box(self):
-        """Full elastic box: with the former count-once rules ('voronoi') two flat boxes (ids 9 and
+        """Full elastic box: with the count-once Voronoi rules ('voronoi') two flat boxes (ids 9 and
         21, (0.4, 0.25, 0.1), R 0.04) in one edge-edge contact gain a second contact at step 783,
         face 0 of body 9 / vertex 2 of body 21, born at depth 0.0224 (0.56 R): its spring energy
         appears from nothing and the total energy jumps by 3.4 % of E0 in one step; such jumps
@@ -141,7 +141,7 @@ class TestRegressions(unittest.TestCase):
         self.assertLess(self.worstStepGain('unique'), 5e-4)
 
     def test_deep_birth_offset_adds_no_energy(self):
-        """The same scene with the former count-once rules ('voronoi') and Law2.offsetDeepBirths on: contacts born deep (the
+        """The same scene with the count-once Voronoi rules ('voronoi') and Law2.offsetDeepBirths on: contacts born deep (the
         face-vertex one near step 783 of the plain run) start at zero force (a positive depth
         offset), no step gains more than 0.5 % of E0 where the plain run gains 3.4 % in one step,
         and O.energy's books balance (kinetic + elastic + contactSwitch = E0 within 1 %)."""
@@ -165,7 +165,7 @@ class TestRegressions(unittest.TestCase):
         self.assertLess(E, 1.005 * E0)
 
     def test_energy_of_fixed_pairs_not_counted(self):
-        """The suite's own energy must ignore fixed-fixed pairs (it counted them at first)."""
+        """The suite's own energy must ignore fixed-fixed pairs."""
         reset()
         O.materials.append(FrictMat(density=1000))
         for p in stress.box(1.0):

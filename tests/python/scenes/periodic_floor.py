@@ -4,7 +4,7 @@
 # The plate is a fixed spheropolygon 5 periods wide (allowBiggerThanPeriod). Writes to OUT one
 # line per case ("periodic" or "aperiodic"): the number of cubes with a (potential) interaction
 # with the floor after the first step, the number that had a real one at some step (sampled every
-# 10 steps), and each cube's lowest height over the run (%.17g). Run in its own process: before the fix, the wall case never returned.
+# 10 steps), and each cube's lowest height over the run (%.17g). Run in its own process: a case that hangs (utils.wall under YADE's Bo1_Wall_Aabb) fails by the caller's timeout.
 import sys
 from yade import utils, spheropoly
 from yade.wrapper import Omega, FrictMat
