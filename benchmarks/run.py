@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
 """Run every benchmark at its small default, one after the other (doc/benchmarks.md):
 
-    python3 benchmarks/run.py [--only=NAME,...] [--skip=NAME,...] [--yade=build/bin/yade] [--list]
+    python3 benchmarks/run.py [--only=NAME,...] [--skip=NAME,...] [--yade=build/bin/yade] [--out=out/benchmarks] [--list]
 
-Each benchmark is `yade -j1 -n -x benchmarks/<script>` (the threads part of scaling.py starts its own
--j1 and -j2 children) and writes CSV/JSON/PNG into benchmarks/results/. The LAMMPS peer runs only
-when /usr/bin/lmp exists (`apt-get install -y lammps`, the optional benchmark dependency of
-scripts/install-deps.sh). Stops at the first failure; prints the wall time of each.
+Each benchmark is `yade -j1 -n -x benchmarks/<script> ... --out=OUT` (the threads part of scaling.py
+starts its own -j1 and -j2 children) and writes CSV/JSON/PNG into OUT, by default out/benchmarks/
+(not committed): these short windows are a smoke run of every benchmark, and the figures of
+benchmarks/results/ come from the commands of doc/benchmarks.md, which write there. The LAMMPS peer
+runs only when /usr/bin/lmp exists (`apt-get install -y lammps`, the optional benchmark dependency
+of scripts/install-deps.sh). Stops at the first failure; prints the wall time of each.
 """
 import argparse
 import os
@@ -33,6 +35,8 @@ def main():
     ap.add_argument('--only', default='')
     ap.add_argument('--skip', default='')
     ap.add_argument('--yade', default=os.path.join(ROOT, 'build', 'bin', 'yade'))
+    ap.add_argument('--out', default=os.path.join('out', 'benchmarks'),
+                    help='where the results go (default out/benchmarks; relative to the repository)')
     ap.add_argument('--list', action='store_true')
     a = ap.parse_args()
     names = [b[0] for b in BENCHMARKS]
@@ -54,7 +58,7 @@ def main():
         if name == 'lammps' and not os.path.exists('/usr/bin/lmp'):
             print('== %s: skipped (/usr/bin/lmp not installed: apt-get install -y lammps)' % name)
             continue
-        cmd = [a.yade, '-j1', '-n', '-x', os.path.join('benchmarks', script)] + extra
+        cmd = [a.yade, '-j1', '-n', '-x', os.path.join('benchmarks', script)] + extra + ['--out=' + a.out]
         print('== %s: %s' % (name, ' '.join(cmd)))
         sys.stdout.flush()
         t0 = time.time()
