@@ -1,13 +1,18 @@
 #!/usr/bin/env bash
 # The project's test command:  bash scripts/test.sh
-# Builds what is missing first (scripts/setup.sh --no-demo: reuses the cached YADE), then runs
+# Checks the documentation's links (scripts/check-links.py: one test), builds what is missing
+# (scripts/setup.sh --no-demo: reuses the cached YADE), then runs
 #   1. the kernel unit tests (GoogleTest, through ctest),
 #   2. the Python tests inside YADE (yade -n -x tests/python/run.py),
 # and ends with one summary line "tests: N passed, N failed". Exit status non-zero on any failure.
 # Arguments are passed to the Python runner as name patterns (e.g. `bash scripts/test.sh contact`).
 set -uo pipefail
 repo=$(cd "$(dirname "$0")/.." && pwd)
-bash "$repo/scripts/setup.sh" --no-demo || { echo "tests: 0 passed, 1 failed (setup failed)"; exit 1; }
+
+echo "== documentation links (scripts/check-links.py)"
+if python3 "$repo/scripts/check-links.py"; then l_passed=1; l_failed=0; else l_passed=0; l_failed=1; fi
+
+bash "$repo/scripts/setup.sh" --no-demo || { echo "tests: $l_passed passed, $(( l_failed + 1 )) failed (setup failed)"; exit 1; }
 export PATH=/usr/sbin:/usr/bin:/sbin:/bin
 log=$(mktemp -d)
 
@@ -28,8 +33,8 @@ p_failed=$(sed -n 's/^python: \([0-9]*\) passed, \([0-9]*\) failed.*/\2/p' "$log
 p_passed=${p_passed:-0}; p_failed=${p_failed:-1}
 [ "$py_rc" -ne 0 ] && [ "$p_failed" -eq 0 ] && p_failed=1
 
-passed=$(( k_total - k_failed + p_passed ))
-failed=$(( k_failed + p_failed ))
-echo "kernel: $(( k_total - k_failed )) passed, $k_failed failed; python: $p_passed passed, $p_failed failed"
+passed=$(( l_passed + k_total - k_failed + p_passed ))
+failed=$(( l_failed + k_failed + p_failed ))
+echo "links: $l_passed passed, $l_failed failed; kernel: $(( k_total - k_failed )) passed, $k_failed failed; python: $p_passed passed, $p_failed failed"
 echo "tests: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
