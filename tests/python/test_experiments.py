@@ -26,6 +26,16 @@ TRIAXIAL = dict(aspect=0.3, n=27, pressure=100.0, strainRate=0.1, maxStrain=0.06
 ROUGH = dict(asperities=200, speed=0.2, travel=1.0, settleTime=0.3, samples=1500, seed=1, quiet=True)
 
 
+def assertRejected(test, cls, cases):
+    """Each (keywords, exception, name) of ``cases``: ``cls(**keywords)`` raises ``exception``
+    whose message names ``name`` (None: any message; a misspelt keyword is a TypeError)."""
+    for kw, exc, name in cases:
+        with test.assertRaises(exc, msg='%s(%r)' % (cls.__name__, kw)) as c:
+            cls(**kw)
+        if name is not None:
+            test.assertIn(name, str(c.exception))
+
+
 class TestScriptParams(unittest.TestCase):
 
     def test_presets_and_command_line(self):
@@ -71,17 +81,9 @@ class TestHopper(unittest.TestCase):
         self.assertGreater(r['flowRate'], 0)
 
     def test_bad_parameters(self):
-        with self.assertRaises(ValueError) as c:
-            ex.Hopper(shape='banana')
-        self.assertIn('shape', str(c.exception))
-        with self.assertRaises(ValueError) as c:
-            ex.Hopper(opening=-1)
-        self.assertIn('opening', str(c.exception))
-        with self.assertRaises(ValueError) as c:
-            ex.Hopper(opening=9, top=8)
-        self.assertIn('top', str(c.exception))
-        with self.assertRaises(TypeError):
-            ex.Hopper(openning=3)
+        assertRejected(self, ex.Hopper, [(dict(shape='banana'), ValueError, 'shape'), (dict(opening=-1), ValueError, 'opening'),
+                                         (dict(opening=9, top=8), ValueError, 'top'), (dict(n=2.5), TypeError, 'n'),
+                                         (dict(fillDamping=1), ValueError, 'fillDamping'), (dict(openning=3), TypeError, None)])
 
     def test_critical_aspect(self):
         c, h = ex.hopper.criticalAspect([0.15, 0.2, 0.25, 0.3, 0.4], [True, True, False, False, False])
@@ -182,17 +184,13 @@ class TestTriaxial(unittest.TestCase):
         self.assertIn('kappa', str(c.exception))
 
     def test_bad_parameters(self):
-        with self.assertRaises(ValueError) as c:
-            ex.Triaxial(path='shear')
-        self.assertIn('path', str(c.exception))
-        with self.assertRaises(ValueError) as c:
-            ex.Triaxial(aspect=1.5)
-        self.assertIn('aspect', str(c.exception))
-        with self.assertRaises(ValueError) as c:
-            ex.Triaxial(pressure=0)
-        self.assertIn('pressure', str(c.exception))
-        with self.assertRaises(TypeError):
-            ex.Triaxial(confining=100)
+        assertRejected(self, ex.Triaxial, [(dict(path='shear'), ValueError, 'path'), (dict(aspect=1.5), ValueError, 'aspect'),
+                                           (dict(aspect=0), ValueError, 'aspect'), (dict(pressure=0), ValueError, 'pressure'),
+                                           (dict(n=4), ValueError, 'n'), (dict(loadedFraction=1), ValueError, 'loadedFraction'),
+                                           (dict(contactSet='voronoi'), ValueError, 'contactSet'), (dict(confining=100), TypeError, None)])
+        # integralGain is kept for the shear; the servo starts proportional only
+        t = ex.Triaxial(integralGain=0.1)
+        self.assertEqual(t.integralGainShear, 0.1)
 
     def test_extension_by_unloading(self):
         r, c = self.shear('extensionUnloading')
@@ -301,16 +299,9 @@ class TestRoughBlock(unittest.TestCase):
         self.assertAlmostEqual(d[1][2], 4.5)
 
     def test_bad_parameters(self):
-        with self.assertRaises(ValueError) as c:
-            ex.RoughBlock(speed=0)
-        self.assertIn('speed', str(c.exception))
-        with self.assertRaises(ValueError) as c:
-            ex.RoughBlock(tilt=95)
-        self.assertIn('tilt', str(c.exception))
-        with self.assertRaises(TypeError):
-            ex.RoughBlock(asperities=2.5)
-        with self.assertRaises(TypeError):
-            ex.RoughBlock(velocity=1)
+        assertRejected(self, ex.RoughBlock, [(dict(speed=0), ValueError, 'speed'), (dict(tilt=95), ValueError, 'tilt'),
+                                             (dict(asperities=2.5), TypeError, 'asperities'), (dict(samples=5), ValueError, 'samples'),
+                                             (dict(velocity=1), TypeError, None)])
 
 
 if __name__ == '__main__':

@@ -21,6 +21,40 @@ O = Omega()
 from ..checks import number, positive, nonNegative, inRange, count  # noqa: F401 (re-exported)
 
 
+def _rule(text):
+    """The check of one rule of :func:`setParameters`: '>0', '>=0', 'int>=K' or an interval such
+    as '(0,1]' (a round bracket: that end open)."""
+    t = text.replace(' ', '')
+    if t == '>0':
+        return positive
+    if t == '>=0':
+        return nonNegative
+    if t.startswith('int>='):
+        k = int(t[5:])
+        return lambda x, name: count(x, name, minimum=k)
+    if len(t) >= 5 and t[0] in '[(' and t[-1] in '])' and ',' in t:
+        lo, hi = (float(v) for v in t[1:-1].split(','))
+        return lambda x, name: inRange(x, name, lo, hi, loOpen=t[0] == '(', hiOpen=t[-1] == ')')
+    raise ValueError('setParameters: unknown rule %r' % (text, ))
+
+
+def setParameters(obj, values, rules, choices=None):
+    """Check the constructor arguments ``values`` (a dict, e.g. ``locals()``) and set each as an
+    attribute of ``obj``: ``rules`` maps a rule ('>0', '>=0', 'int>=K', or an interval '(0,1]')
+    to the space-separated names it applies to, ``choices`` a name to its allowed values. Every
+    name is checked before any is set, so a bad value leaves ``obj`` as it was; the error (from
+    :mod:`spheropoly.checks`) names the parameter."""
+    checked = {}
+    for rule, names in rules.items():
+        check = _rule(rule)
+        for name in names.split():
+            checked[name] = check(values[name], name)
+    for name, options in (choices or {}).items():
+        checked[name] = choice(values[name], name, options)
+    for name, v in checked.items():
+        setattr(obj, name, v)
+
+
 
 def choice(x, name, options):
     """``x`` if it is one of ``options``, else ValueError listing them."""

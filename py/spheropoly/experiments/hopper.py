@@ -60,32 +60,14 @@ class Hopper(object):
     def __init__(self, shape='rice', n=120, volume=0.3, aspect=None, tetraRadius=0.2, opening=2.5, top=8.0, angle=35.0, wallRadius=0.05,
                  kn=1e4, en=0.3, mu=0.0, density=1.0, gravity=9.81, fillDamping=0.3, fillTime=3.0, settleEnergy=1e-3, maxTime=12.0,
                  jamTime=1.5, safety=0.15, seed=1, contactSet='unique', quiet=False):
-        self.shape = common.choice(shape, 'shape', SHAPES)
-        self.n = common.count(n, 'n')
-        self.volume = common.positive(volume, 'volume')
         if aspect is None:
-            aspect = 0.5 if self.shape == 'rice' else 0.3
-        self.aspect = common.inRange(aspect, 'aspect', 0, 1, loOpen=True)
-        self.tetraRadius = common.inRange(tetraRadius, 'tetraRadius', 0, 10, loOpen=True)
-        self.opening = common.positive(opening, 'opening')
-        self.top = common.positive(top, 'top')
+            aspect = 0.5 if shape == 'rice' else 0.3
+        common.setParameters(self, locals(), {'>0': 'volume opening top wallRadius kn density gravity fillTime settleEnergy maxTime jamTime',
+                                              '>=0': 'mu', '(0,1]': 'aspect en safety', '(0,10]': 'tetraRadius', '(0,80]': 'angle',
+                                              '[0,1)': 'fillDamping', 'int>=1': 'n', 'int>=0': 'seed'},
+                              choices=dict(shape=SHAPES, contactSet=('unique', 'paper')))
         if self.top <= self.opening:
             raise ValueError('top (%g) must be larger than opening (%g)' % (self.top, self.opening))
-        self.angle = common.inRange(angle, 'angle', 0, 80, loOpen=True)
-        self.wallRadius = common.positive(wallRadius, 'wallRadius')
-        self.kn = common.positive(kn, 'kn')
-        self.en = common.inRange(en, 'en', 0, 1, loOpen=True)
-        self.mu = common.nonNegative(mu, 'mu')
-        self.density = common.positive(density, 'density')
-        self.gravity = common.positive(gravity, 'gravity')
-        self.fillDamping = common.inRange(fillDamping, 'fillDamping', 0, 1, hiOpen=True)
-        self.fillTime = common.positive(fillTime, 'fillTime')
-        self.settleEnergy = common.positive(settleEnergy, 'settleEnergy')
-        self.maxTime = common.positive(maxTime, 'maxTime')
-        self.jamTime = common.positive(jamTime, 'jamTime')
-        self.safety = common.inRange(safety, 'safety', 0, 1, loOpen=True)
-        self.seed = common.count(seed, 'seed', minimum=0)
-        self.contactSet = common.choice(contactSet, 'contactSet', ('unique', 'paper'))
         self.quiet = bool(quiet)
         self.history = []  # (time, discharged mass, grains left)
         self.fillLog = []  # (time, kinetic energy)

@@ -85,27 +85,9 @@ class RoughBlock(object):
     def __init__(self, size=3.0, asperities=200, length=0.2, radius=0.05, tilt=10.0, load=400.0, mass=1.0, k=100.0, speed=1e-2, travel=1.0,
                  kn=1e4, ks=5e3, mu=0.0, en=0.5, dt=1e-3, settleTime=0.5, samples=4000, stuckSpeed=0.1, dropThreshold=0.05, seed=1,
                  contactSet='unique', quiet=False):
-        self.size = common.positive(size, 'size')
-        self.asperities = common.count(asperities, 'asperities', minimum=0)
-        self.length = common.positive(length, 'length')
-        self.radius = common.positive(radius, 'radius')
-        self.tilt = common.inRange(tilt, 'tilt', 0, 80)
-        self.load = common.positive(load, 'load')
-        self.mass = common.positive(mass, 'mass')
-        self.k = common.positive(k, 'k')
-        self.speed = common.positive(speed, 'speed')
-        self.travel = common.positive(travel, 'travel')
-        self.kn = common.positive(kn, 'kn')
-        self.ks = common.nonNegative(ks, 'ks')
-        self.mu = common.nonNegative(mu, 'mu')
-        self.en = common.inRange(en, 'en', 0, 1, loOpen=True)
-        self.dt = common.positive(dt, 'dt')
-        self.settleTime = common.nonNegative(settleTime, 'settleTime')
-        self.samples = common.count(samples, 'samples', minimum=10)
-        self.stuckSpeed = common.positive(stuckSpeed, 'stuckSpeed')
-        self.dropThreshold = common.positive(dropThreshold, 'dropThreshold')
-        self.seed = common.count(seed, 'seed', minimum=0)
-        self.contactSet = common.choice(contactSet, 'contactSet', ('unique', 'paper'))
+        common.setParameters(self, locals(), {'>0': 'size length radius load mass k speed travel kn dt stuckSpeed dropThreshold',
+                                              '>=0': 'ks mu settleTime', '[0,80]': 'tilt', '(0,1]': 'en', 'int>=0': 'asperities seed',
+                                              'int>=10': 'samples'}, choices=dict(contactSet=('unique', 'paper')))
         self.quiet = bool(quiet)
         self.built = False
         self.records = []

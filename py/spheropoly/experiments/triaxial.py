@@ -59,6 +59,7 @@ O = Omega()
 
 PATHS = ('compression', 'extension', 'extensionUnloading')
 EXTENSIONS = ('extension', 'extensionUnloading')
+CONTACT_SETS = ('unique', 'paper')
 
 
 class Triaxial(object):
@@ -102,34 +103,11 @@ class Triaxial(object):
     def __init__(self, aspect=0.3, n=64, volume=0.3, pressure=100.0, path='compression', strainRate=0.05, inertialNumber=0.0, maxStrain=0.15, kn=1e4, ks=8e3,
                  mu=0.25, consolidationMu=0.0, en=0.3, kappa=0.0, density=1.0, damping=0.2, gain=0.5, integralGain=0.05, wallSpeed=0.5, tolerance=0.02, consolidationTime=4.0, servoPeriod=5,
                  wallRadius=0.05, safety=0.15, dt=0.0, seed=1, contactSet='unique', loadedFraction=0.05, quiet=False):
-        self.aspect = common.inRange(aspect, 'aspect', 0, 1, loOpen=True)
-        self.n = common.count(n, 'n', minimum=8)
-        self.volume = common.positive(volume, 'volume')
-        self.pressure = common.positive(pressure, 'pressure')
-        self.path = common.choice(path, 'path', PATHS)
-        self.strainRate = common.positive(strainRate, 'strainRate')
-        self.inertialNumber = common.nonNegative(inertialNumber, 'inertialNumber')
-        self.loadedFraction = common.inRange(loadedFraction, 'loadedFraction', 0, 1, hiOpen=True)
-        self.maxStrain = common.inRange(maxStrain, 'maxStrain', 0, 0.9, loOpen=True)
-        self.kn = common.positive(kn, 'kn')
-        self.ks = common.nonNegative(ks, 'ks')
-        self.kappa = common.nonNegative(kappa, 'kappa')
-        self.mu = common.nonNegative(mu, 'mu')
-        self.consolidationMu = common.nonNegative(consolidationMu, 'consolidationMu')
-        self.en = common.inRange(en, 'en', 0, 1, loOpen=True)
-        self.density = common.positive(density, 'density')
-        self.damping = common.inRange(damping, 'damping', 0, 1, hiOpen=True)
-        self.gain = common.inRange(gain, 'gain', 0, 1, loOpen=True)
-        self.integralGainShear = common.inRange(integralGain, 'integralGain', 0, 1)
-        self.wallSpeed = common.positive(wallSpeed, 'wallSpeed')
-        self.tolerance = common.positive(tolerance, 'tolerance')
-        self.consolidationTime = common.positive(consolidationTime, 'consolidationTime')
-        self.servoPeriod = common.count(servoPeriod, 'servoPeriod')
-        self.wallRadius = common.positive(wallRadius, 'wallRadius')
-        self.safety = common.inRange(safety, 'safety', 0, 1, loOpen=True)
-        self.dt = common.nonNegative(dt, 'dt')
-        self.seed = common.count(seed, 'seed', minimum=0)
-        self.contactSet = common.choice(contactSet, 'contactSet', ('unique', 'paper'))
+        common.setParameters(self, locals(), {'>0': 'volume pressure strainRate kn wallSpeed tolerance consolidationTime wallRadius density',
+                                              '>=0': 'inertialNumber ks kappa mu consolidationMu dt', '(0,1]': 'aspect en gain safety',
+                                              '[0,1)': 'damping loadedFraction', '[0,1]': 'integralGain', '(0,0.9]': 'maxStrain',
+                                              'int>=8': 'n', 'int>=1': 'servoPeriod', 'int>=0': 'seed'}, choices=dict(path=PATHS, contactSet=CONTACT_SETS))
+        self.integralGainShear = self.integralGain
         self.quiet = bool(quiet)
         self.built = False
         self.records = []
