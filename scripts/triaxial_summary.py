@@ -65,8 +65,12 @@ def main():
                 ax[k].errorbar([g['n'] for g in sel], y, yerr=[[m - g[key + '_min'] for m, g in zip(y, sel)], [g[key + '_max'] - m for m, g in zip(y, sel)]],
                                fmt=marker, capsize=3, label='%s, I = %.1g' % (path, rate))
                 ax[k].set_ylabel(name + ' [deg]')
+    sizes = sorted(set(g['n'] for g in groups))
     for x in ax:
         x.set_xscale('log')
+        x.set_xticks(sizes)
+        x.set_xticklabels([str(n) for n in sizes])
+        x.minorticks_off()
         x.set_xlabel('grains')
         x.grid(alpha=0.3)
         x.legend(fontsize=7)
