@@ -71,7 +71,8 @@ def main():
         jo = ex.hopper.jammingProbability([r['aspect'] for r in sel], [r['jammed'] for r in sel])
         perOpening.append((o, sel, jo))
         print('hopper_summary: opening %g: %d runs, critical aspect ratio %s (95 %%: %s..%s)' %
-              (o, len(sel), '%.3f' % jo['critical'] if jo['critical'] is not None else 'not crossed', jo['low'], jo['high']))
+              (o, len(sel), '%.3f' % jo['critical'] if jo['critical'] is not None else 'not crossed',
+               '%.3f' % jo['low'] if jo['low'] is not None else 'below the range', '%.3f' % jo['high'] if jo['high'] is not None else 'above the range'))
     runs = perOpening[0][1]  # the figure's first panels and the tables below: the smallest opening
     jp = perOpening[0][2]
     rows = []
