@@ -18,7 +18,7 @@ import sys
 import tempfile
 import time
 
-from yade import spheropoly, utils
+from yade import utils
 from yade.wrapper import (Omega, FrictMat, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator, Bo1_Sphere_Aabb, Bo1_Wall_Aabb,
                           Ig2_Sphere_Sphere_ScGeom, Ig2_Wall_Sphere_ScGeom, Ip2_FrictMat_FrictMat_FrictPhys, Law2_ScGeom_FrictPhys_CundallStrack)
 from yade.minieigenHP import Quaternion
@@ -85,7 +85,16 @@ def quaternion(q):
     return ori
 
 
+def spheropolyModule():
+    """Our plugin, imported where a scene needs it: the scripts of benchmarks/peers/ that run under
+    a YADE without it (Debian's /usr/bin/yade: levelset.py, potential.py) use only the layout, the
+    timing and the output of this module."""
+    from yade import spheropoly
+    return spheropoly
+
+
 def makeBody(shape, center, q):
+    spheropoly = spheropolyModule()
     if shape == 'cube':
         return spheropoly.cube(edge=EDGE, radius=RADIUS, center=center, orientation=quaternion(q))
     if shape == 'tetra':
@@ -114,6 +123,7 @@ def buildPile(shape='cube', dt=1e-3, gamma=20.0, verlet=None, bodies=None, nx=NX
     """The pile in YADE with our bodies; bodies: list of (centre, quaternion) (default: the seeded layout);
     verlet: the collider's verletDist (default: spheropoly.engines' own, 0.1 x the spheroradius);
     balancePeriod: spheropoly.engines' InteractionBalancer period (0: none; it acts on threads only)."""
+    spheropoly = spheropolyModule()
     Lx, Ly = periodicFloor(nx, ny)
     # Floor: a fixed plate (spheroradius RADIUS, top face at z = 0). YADE's infinite utils.wall hangs
     # the periodic collider here (doc/peers.md).
@@ -133,6 +143,7 @@ def buildBox(kind, n, cull=True, margin=1.0):
     radius 0.4 with YADE's own engines; 'one-vertex': our one-vertex bodies of that radius; else
     rounded cubes, core edge 0.5, spheroradius 0.15, with culling `cull` and candidate margin
     `margin`) on a grid of spacing 1 (1.05 in z) in a box of walls, gravity 10, damping 0.3, dt 2e-4."""
+    spheropoly = spheropolyModule()
     O.reset()
     O.materials.append(FrictMat(density=1.0, young=1e6, poisson=0.3, frictionAngle=0.4))
     side = int(round(n**(1.0 / 3.0)))
@@ -292,3 +303,54 @@ def runChild(threads, args):
             return json.load(f)
     finally:
         os.unlink(path)
+
+
+# ---------------------------------------------------------------- YADE's own peers (benchmarks/peers/levelset.py, potential.py)
+def peerArguments(ap, window='2000:2200'):
+    """The options the peer scripts share: the timed window, the time steps, the peer's verletDist, the
+    pile's size, the resting check's steps, the output folder."""
+    ap.add_argument('--window', default=window)
+    ap.add_argument('--dt', type=float, default=1e-3)
+    ap.add_argument('--stability', default='2e-3', help='comma-separated further time steps, each run and timed the same way')
+    ap.add_argument('--verlet', type=float, default=0.05)
+    ap.add_argument('--nx', type=int, default=NX)
+    ap.add_argument('--ny', type=int, default=NY)
+    ap.add_argument('--nz', type=int, default=NZ)
+    ap.add_argument('--rest-steps', type=int, default=3000, help='steps of the resting check (0: none)')
+    ap.add_argument('--skip-pile', action='store_true')
+    ap.add_argument('--out', default=RESULTS)
+
+
+def peerTimeSteps(a):
+    """Set a.w0, a.w1 and a.dts (--dt first, then --stability's) from the parsed options."""
+    a.w0, a.w1 = window(a.window)
+    a.dts = [a.dt] + [float(s) for s in a.stability.split(',') if s.strip() and float(s) != a.dt]
+    return a
+
+
+def peerStability(maxDepth=RADIUS / 2):
+    """The peers' stability criterion at the end of a run: every dynamic body's centre finite, above the
+    floor's top (z > 0) and below the cell's top, and no real interaction's penetrationDepth above maxDepth."""
+    dyn = dynamicBodies()
+    zs = [b.state.pos[2] for b in dyn]
+    finite = all(math.isfinite(b.state.pos[j]) for b in dyn for j in range(3))
+    depth = max([i.geom.penetrationDepth for i in O.interactions if i.isReal] + [0.0])
+    return dict(stable=bool(finite and min(zs) > 0 and max(zs) < H and depth < maxDepth), bodies=len(zs), zmin=min(zs), zmax=max(zs), maxOverlap=depth)
+
+
+def peerRest(bid, kn, lowest, steps, count):
+    """After a resting check of `steps` steps: the force body bid carries (z components of its
+    interactions' phys.normalForce) against its weight (gravity 1), its centre's height against the linear
+    law's prediction for its own surface (lowest: the depth of its surface below its centre; the floor top at
+    z = 0) and for the exact rounded cube (EDGE/2 + RADIUS), less the overlap m g / kn."""
+    from yade.minieigenHP import Vector3
+    b = O.bodies[bid]
+    force = sum(i.phys.normalForce[2] * (1 if i.id2 == bid else -1) for i in O.interactions if i.isReal)
+    weight = b.state.mass * 1.0
+    delta = weight / kn
+    z = b.state.pos[2]
+    reach = EDGE / 2 + RADIUS
+    return dict(steps=steps, mass=b.state.mass, force=force, weight=weight, forceError=force / weight - 1, height=z, overlapLaw=delta,
+                heightOwnPredicted=lowest - delta, heightErrorOwn=z - (lowest - delta), heightExactPredicted=reach - delta,
+                heightErrorExact=z - (reach - delta), tiltDegrees=math.degrees(math.acos(max(-1.0, min(1.0, (b.state.ori * Vector3(0, 0, 1))[2])))),
+                contacts=count(), speed=b.state.vel.norm())

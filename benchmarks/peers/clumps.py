@@ -31,6 +31,7 @@ import numpy
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..'))
 from benchlib import (EDGE, RADIUS, DENSITY, KN, layout, quaternion, periodicFloor, floorHalfWidth, buildPile, contacts, dynamicBodies, timeWindow,
                       window, intList, options, write, pyplot, savefig)
+from shapeerror import roundedCubeSurface
 from yade import utils
 from yade.wrapper import (Omega, FrictMat, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator, Bo1_Sphere_Aabb, Bo1_Facet_Aabb,
                           Ig2_Sphere_Sphere_ScGeom, Ig2_Facet_Sphere_ScGeom, Ip2_FrictMat_FrictMat_FrictPhys, Law2_ScGeom_FrictPhys_CundallStrack)
@@ -59,28 +60,6 @@ def clumpCentres(n, edge=EDGE):
     g = numpy.linspace(-edge / 2, edge / 2, n)
     pts = [(x, y, z) for x in g for y in g for z in g if max(abs(x), abs(y), abs(z)) > edge / 2 - 1e-12]
     return numpy.array(pts)
-
-
-def roundedCubeSurface(samples, faceGrid=121, edge=EDGE, radius=RADIUS):
-    """Points on the surface of the rounded cube (core edge, spheroradius): a faceGrid x faceGrid
-    grid on each flat face, and a Fibonacci sphere of ``samples`` directions, each point x mapped to
-    the closest core point q plus radius along x - q (this covers the rounded edges and corners)."""
-    k = numpy.arange(samples) + 0.5
-    z = 1 - 2 * k / samples
-    phi = math.pi * (1 + 5**0.5) * k
-    r = numpy.sqrt(1 - z * z)
-    x = 4 * edge * numpy.stack([r * numpy.cos(phi), r * numpy.sin(phi), z], axis=1)
-    q = numpy.clip(x, -edge / 2, edge / 2)
-    d = x - q
-    pts = [q + radius * d / numpy.linalg.norm(d, axis=1)[:, None]]
-    u, v = (a.ravel() for a in numpy.meshgrid(*(2 * [numpy.linspace(-edge / 2, edge / 2, faceGrid)])))
-    h = numpy.full_like(u, edge / 2 + radius)
-    for axis in range(3):
-        for sign in (-1, 1):
-            cols = [u, v]
-            cols.insert(axis, sign * h)
-            pts.append(numpy.stack(cols, axis=1))
-    return numpy.concatenate(pts)
 
 
 def shapeError(centres, samples, radius=RADIUS):
