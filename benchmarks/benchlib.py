@@ -339,18 +339,26 @@ def peerStability(maxDepth=RADIUS / 2):
 
 
 def peerRest(bid, kn, lowest, steps, count):
-    """After a resting check of `steps` steps: the force body bid carries (z components of its
-    interactions' phys.normalForce) against its weight (gravity 1), its centre's height against the linear
-    law's prediction for its own surface (lowest: the depth of its surface below its centre; the floor top at
-    z = 0) and for the exact rounded cube (EDGE/2 + RADIUS), less the overlap m g / kn."""
+    """The resting check's run and record: run `steps` steps, the last fifth one at a time, reading the
+    force body bid carries (the z components of its interactions' phys.normalForce) and its centre's height
+    at each; their means (and the largest departure from the mean) against its weight (gravity 1) and against
+    the linear law's height for its own surface (lowest: the depth of its surface below its centre; the floor
+    top at z = 0) and for the exact rounded cube (EDGE/2 + RADIUS), less the overlap m g / kn."""
     from yade.minieigenHP import Vector3
+    tail = max(1, steps // 5)
+    if steps > tail:
+        O.run(steps - tail, True)
     b = O.bodies[bid]
-    force = sum(i.phys.normalForce[2] * (1 if i.id2 == bid else -1) for i in O.interactions if i.isReal)
+    fs, zs = [], []
+    for _ in range(tail):
+        O.step()
+        fs.append(sum(i.phys.normalForce[2] * (1 if i.id2 == bid else -1) for i in O.interactions if i.isReal))
+        zs.append(b.state.pos[2])
+    force, z = sum(fs) / tail, sum(zs) / tail
     weight = b.state.mass * 1.0
     delta = weight / kn
-    z = b.state.pos[2]
     reach = EDGE / 2 + RADIUS
-    return dict(steps=steps, mass=b.state.mass, force=force, weight=weight, forceError=force / weight - 1, height=z, overlapLaw=delta,
-                heightOwnPredicted=lowest - delta, heightErrorOwn=z - (lowest - delta), heightExactPredicted=reach - delta,
-                heightErrorExact=z - (reach - delta), tiltDegrees=math.degrees(math.acos(max(-1.0, min(1.0, (b.state.ori * Vector3(0, 0, 1))[2])))),
-                contacts=count(), speed=b.state.vel.norm())
+    return dict(steps=steps, averagedSteps=tail, mass=b.state.mass, force=force, forceSwing=max(abs(f - force) for f in fs) / weight, weight=weight,
+                forceError=force / weight - 1, height=z, heightSwing=max(abs(x - z) for x in zs), overlapLaw=delta, heightOwnPredicted=lowest - delta,
+                heightErrorOwn=z - (lowest - delta), heightExactPredicted=reach - delta, heightErrorExact=z - (reach - delta),
+                tiltDegrees=math.degrees(math.acos(max(-1.0, min(1.0, (b.state.ori * Vector3(0, 0, 1))[2])))), contacts=count(), speed=b.state.vel.norm())

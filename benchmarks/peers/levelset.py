@@ -31,10 +31,14 @@ touches the floor and the other bodies' fields).
 Stable at a time step: at the end of the run every body's centre is finite, above the floor's top
 (z > 0) and below the cell's top, and no contact's overlap exceeds R/2.
 
-Resting check (the cube only, --rest-steps > 0): one cube on the same floor, a face down, released
-0.01 above it, the contact critically damped (cn = 2 sqrt(m kn)), for --rest-steps steps; the force it carries against its weight
-m g, and its centre's height against the law's prediction, (depth of the lowest surface node below
-the centre) - m g / kn, and against the exact cube's, 0.75 - m g / kn.
+Resting check (the cube only, --rest-steps > 0): one cube, a face down, released 0.01 above the
+floor, the contact critically damped (cn = 2 sqrt(m kn)), on the pile's Box and on a utils.wall
+(aperiodic). Ig2_Wall_LevelSet_ScGeom puts the contact point at the deepest node,
+Ig2_Box_LevelSet_ScGeom at the least deep of the nodes below the face, so on a Box the force acts
+off the deepest point and rocks the cube. Over the last fifth of --rest-steps: the mean force it
+carries against its weight m g, and its centre's mean height against the law's prediction, (depth of
+the lowest surface node below the centre) - m g / kn, and against the exact cube's, 0.75 - m g / kn
+(benchlib.peerRest).
 
 Writes peers_levelset_<shape>.csv/json and peers_levelset_<shape>_rest.csv/json into --out.
 """
@@ -53,7 +57,8 @@ from benchlib import (EDGE, RADIUS, DENSITY, SPACING, H, layout, quaternion, flo
 import shapeerror
 from yade import utils
 from yade.wrapper import (Omega, Body, ViscElMat, LevelSet, RegularGrid, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator,
-                          Bo1_LevelSet_Aabb, Bo1_Box_Aabb, Ig2_LevelSet_LevelSet_ScGeom, Ig2_Box_LevelSet_ScGeom, Ip2_ViscElMat_ViscElMat_ViscElPhys,
+                          Bo1_LevelSet_Aabb, Bo1_Box_Aabb, Bo1_Wall_Aabb, Ig2_LevelSet_LevelSet_ScGeom, Ig2_Box_LevelSet_ScGeom,
+                          Ig2_Wall_LevelSet_ScGeom, Ip2_ViscElMat_ViscElMat_ViscElPhys,
                           Law2_ScGeom_ViscElPhys_Basic)
 from yade.minieigenHP import Vector3, Vector3i, Quaternion
 
@@ -170,17 +175,25 @@ def lsContacts():
     return sum(1 for i in O.interactions if i.isReal and i.geom.penetrationDepth > 0)
 
 
-def rest(a, proto):
-    """One grain at its identity orientation on the floor, settled by a critically damped contact."""
+def rest(a, proto, floor):
+    """One grain at its identity orientation on a floor (box: the pile's; wall: a utils.wall, aperiodic),
+    settled by a critically damped contact."""
     O.reset()
     O.materials.append(material(a, cn=2 * math.sqrt(proto.state.mass * a.kn)))
-    O.bodies.append(utils.box(center=(0, 0, -RADIUS), extents=(3, 3, RADIUS), fixed=True, material=0))
+    if floor == 'box':
+        O.bodies.append(utils.box(center=(0, 0, -RADIUS), extents=(3, 3, RADIUS), fixed=True, material=0))
+    else:
+        O.bodies.append(utils.wall(0, axis=2, sense=1, material=0))
     low = -min(v[2] for v in proto.shape.surfNodes)
     bid = addBody(proto, (0, 0, low + 0.01), Quaternion(1, 0, 0, 0))
     O.engines = engines(a)
+    if floor == 'wall':
+        O.engines[1].boundDispatcher.functors = [Bo1_LevelSet_Aabb(), Bo1_Wall_Aabb()]
+        O.engines[2].geomDispatcher.functors = [Ig2_Wall_LevelSet_ScGeom()]
     O.dt = a.dt
-    O.run(a.rest_steps, True)
-    return peerRest(bid, a.kn, low, a.rest_steps, lsContacts)
+    r = peerRest(bid, a.kn, low, a.rest_steps, lsContacts)
+    r['floor'] = floor
+    return r
 
 
 def main():
@@ -194,11 +207,12 @@ def main():
         print('levelset %s spacing %g, %d grid points a side, %d nodes: shape error %.4f (iso %.4f / %.4f, node gap %.4f), mass %.4f' %
               (a.shape, g, nGP, err['surfNodes'], err['shapeError'], err['isoErrorExactSide'], err['isoErrorNodeSide'], err['nodeGap'], proto.state.mass))
         if a.rest_steps > 0 and a.shape == 'cube':
-            r = rest(a, proto)
-            r.update(base)
-            restRows.append(r)
-            print('  rest: force/weight - 1 = %.3g, height %.5f (own prediction %.5f, exact grain %.5f), tilt %.3g deg' %
-                  (r['forceError'], r['height'], r['heightOwnPredicted'], r['heightExactPredicted'], r['tiltDegrees']))
+            for floor in ('box', 'wall'):
+                r = rest(a, proto, floor)
+                r.update(base)
+                restRows.append(r)
+                print('  rest on a %s: force/weight - 1 = %.3g, height %.5f (own prediction %.5f, exact cube %.5f), tilt %.3g deg, speed %.2g' %
+                      (floor, r['forceError'], r['height'], r['heightOwnPredicted'], r['heightExactPredicted'], r['tiltDegrees'], r['speed']))
         if a.skip_pile:
             continue
         for dt in a.dts:
@@ -217,7 +231,7 @@ def main():
     if rows:
         write(a.out, 'peers_levelset_%s' % a.shape, rows, keys, **meta)
     if restRows:
-        rkeys = ['code', 'shape', 'spacing', 'surfNodes', 'shapeError', 'mass', 'kn', 'steps', 'force', 'weight', 'forceError', 'height', 'overlapLaw',
+        rkeys = ['code', 'shape', 'floor', 'spacing', 'surfNodes', 'shapeError', 'mass', 'kn', 'steps', 'force', 'forceSwing', 'weight', 'forceError', 'height', 'heightSwing', 'overlapLaw',
                  'heightOwnPredicted', 'heightErrorOwn', 'heightExactPredicted', 'heightErrorExact', 'tiltDegrees', 'contacts', 'speed']
         write(a.out, 'peers_levelset_%s_rest' % a.shape, restRows, rkeys, **meta)
 

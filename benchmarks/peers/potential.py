@@ -13,6 +13,9 @@ f = (1 - k) (sum_i <n_i.x - d_i>^2 / r^2 - 1) + k (|x|^2 / R^2 - 1). At k = 0 th
 rounded cube; YADE asks for 0 < k <= 1 (the sphere term makes f strictly convex for the contact
 solver) and k bulges the faces out where |x| < R: k is the resolution here, with its shape error.
 Each body has the mass and inertia of its own surface (f < 0 integrated on a grid, density 1).
+Its bound (PotentialParticle2AABB, AabbMinMax) is the box of its rotated ``vertices``, here 500 points
+of its surface pushed out by 1 %: the 8 corners of its own axis-aligned box, the default, give a
+rotated cube a box up to sqrt(3) times wider, whose neighbours at spacing 2.3 already overlap.
 PotentialParticle is convex: the yermis (non-convex) cannot be one, so this script has no yermis.
 
 Matched with the other peers: centres and orientations of benchlib.layout, periodic cell, gravity 1,
@@ -119,15 +122,20 @@ def shapeData(a, k):
     Ixx = DENSITY * h**3 * (Q[:, 1]**2 + Q[:, 2]**2).sum()
     Iyy = DENSITY * h**3 * (Q[:, 0]**2 + Q[:, 2]**2).sum()
     Izz = DENSITY * h**3 * (Q[:, 0]**2 + Q[:, 1]**2).sum()
+    # bound points: 500 points of the surface pushed out by 1 %: their rotated box bounds the rotated particle
+    hull = 1.01 * surfacePoints(shapeerror.fibonacci(500), d, RADIUS, a.pp_R, k, 2 * a.pp_R)
     return dict(shapeError=float(numpy.abs(hPP - hCube).max()), halfWidth=half, lowest=low, volume=float(vol), mass=float(DENSITY * vol),
-                inertia=(float(Ixx), float(Iyy), float(Izz)))
+                inertia=(float(Ixx), float(Iyy), float(Izz)), boundPoints=[Vector3(*x) for x in hull])
 
 
-def ppShape(d, r, R, k, half, boundary=False, idx=0):
+def ppShape(d, r, R, k, half, boundary=False, idx=0, boundPoints=None):
+    """PotentialParticle2AABB bounds the rotated ``vertices`` (by default the 8 corners of the box
+    of half widths ``half``, as YADE's examples do)."""
     e = Vector3(*half) * 1.001
+    extra = dict(vertices=boundPoints) if boundPoints else {}
     return PotentialParticle(k=k, r=r, R=R, a=PLANES[0], b=PLANES[1], c=PLANES[2], d=list(d), isBoundary=boundary, fixedNormal=boundary,
                              boundaryNormal=Vector3(0, 0, 1) if boundary else Vector3(0, 0, 0), AabbMinMax=True, minAabb=e, maxAabb=e,
-                             minAabbRotated=e, maxAabbRotated=e, id=idx)
+                             minAabbRotated=e, maxAabbRotated=e, id=idx, **extra)
 
 
 def floorBody(cx, cy, W):
@@ -172,7 +180,7 @@ def engines(a, viscous=0.0):
 
 def addParticle(a, k, sd, center, ori, idx):
     b = Body()
-    b.shape = ppShape([EDGE / 2] * 6, RADIUS, a.pp_R, k, [sd['halfWidth']] * 3, idx=idx)
+    b.shape = ppShape([EDGE / 2] * 6, RADIUS, a.pp_R, k, [sd['halfWidth']] * 3, idx=idx, boundPoints=sd['boundPoints'])
     utils._commonBodySetup(b, sd['volume'], Vector3(*sd['inertia']), material=0, pos=center, fixed=False)
     b.state.ori = ori
     b.aspherical = True
@@ -206,7 +214,6 @@ def rest(a, k, sd):
     bid = addParticle(a, k, sd, (0, 0, sd['lowest'] + 0.01), Quaternion(1, 0, 0, 0), 1)
     O.engines = engines(a, viscous=1.0)
     O.dt = a.dt
-    O.run(a.rest_steps, True)
     r = peerRest(bid, a.kn, sd['lowest'], a.rest_steps, ppContacts)
     r['bisectionStep'] = 0.001 * min(a.pp_R, FLOOR_R_FACTOR * 3.0)
     return r
@@ -244,7 +251,7 @@ def main():
     if rows:
         write(a.out, 'peers_potential', rows, keys, **meta)
     if restRows:
-        rkeys = ['code', 'shape', 'k', 'ppR', 'shapeError', 'mass', 'kn', 'steps', 'force', 'weight', 'forceError', 'height', 'overlapLaw', 'heightOwnPredicted',
+        rkeys = ['code', 'shape', 'k', 'ppR', 'shapeError', 'mass', 'kn', 'steps', 'force', 'forceSwing', 'weight', 'forceError', 'height', 'heightSwing', 'overlapLaw', 'heightOwnPredicted',
                  'heightErrorOwn', 'heightExactPredicted', 'heightErrorExact', 'tiltDegrees', 'contacts', 'speed', 'bisectionStep']
         write(a.out, 'peers_potential_rest', restRows, rkeys, **meta)
     print('yermis: not run: PotentialParticle is convex (an intersection of half-spaces, rounded) and cannot represent it')
