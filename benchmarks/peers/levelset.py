@@ -6,6 +6,10 @@ the exact grain, and a resting-contact check. Runs under Debian's YADE (2023.02a
     /usr/bin/yade -j1 -n -x benchmarks/peers/levelset.py [--resolutions=0.1:500,0.05:2000,0.025:8000] [--shape=cube|yermis]
                   [--window=2000:2200] [--dt=1e-3] [--stability=2e-3] [--nx=8 --ny=8 --nz=5] [--out=benchmarks/results]
 
+A smoke run (8 grains, the first contacts; seconds to a minute):
+
+    /usr/bin/yade -j1 -n -x benchmarks/peers/levelset.py --resolutions=0.1:300,0.05:1000 --nx=2 --ny=2 --nz=2 --window=1250:1300 --out=out/peers-smoke
+
 A resolution SPACING:NODES is the grid spacing of the distance field and the number of surface
 nodes (LevelSet.nSurfNodes, nodesPath 2: a Fibonacci spiral of rays). The field is the exact
 signed distance to the grain sampled on the grid (no fast marching): for the rounded cube (core

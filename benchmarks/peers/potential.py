@@ -7,6 +7,10 @@ and a resting-contact check. Runs under Debian's YADE (2023.02a has POTENTIAL_PA
     /usr/bin/yade -j1 -n -x benchmarks/peers/potential.py [--ks=0.05,0.1,0.2,0.4] [--pp-R=1.2]
                   [--window=2000:2200] [--dt=1e-3] [--stability=2e-3] [--nx=8 --ny=8 --nz=5] [--out=benchmarks/results]
 
+A smoke run (8 grains, the first contacts; seconds to a minute):
+
+    /usr/bin/yade -j1 -n -x benchmarks/peers/potential.py --ks=0.05,0.2 --nx=2 --ny=2 --nz=2 --window=1250:1300 --out=out/peers-smoke
+
 The particle: PotentialParticle with the cube's six planes at d = 0.5 (core edge 1), r = R_sphero =
 0.25 and the sphere radius --pp-R; its surface is f = 0 with
 f = (1 - k) (sum_i <n_i.x - d_i>^2 / r^2 - 1) + k (|x|^2 / R^2 - 1). At k = 0 this is the exact
