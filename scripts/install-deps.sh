@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Install the Debian 12 packages the project needs (as root). Skips apt entirely when all are
 # already installed, so a second run costs nothing.
-#   bash scripts/install-deps.sh --benchmarks   also installs the optional benchmark dependency:
-#     lammps (/usr/bin/lmp), the peer of benchmarks/peers/cubes.py (doc/peers.md); nothing else
-#     needs it, and benchmarks/run.py skips that peer when it is missing.
+#   bash scripts/install-deps.sh --benchmarks   also installs the optional benchmark dependencies:
+#     lammps (/usr/bin/lmp), the peer of benchmarks/peers/cubes.py (doc/peers.md), and Debian's
+#     yade 2023.02a (/usr/bin/yade), which runs benchmarks/peers/levelset.py and potential.py;
+#     nothing else needs them, and benchmarks/run.py skips the LAMMPS peer when it is missing.
 set -euo pipefail
 pkgs=(
   # compilers and build tools
@@ -19,7 +20,7 @@ pkgs=(
   python3-vtk9 xvfb xauth
 )
 if [ "${1:-}" = "--benchmarks" ]; then
-  pkgs+=(lammps)
+  pkgs+=(lammps yade)
 elif [ -n "${1:-}" ]; then
   echo "install-deps: unknown option $1 (known: --benchmarks)" >&2; exit 2
 fi
