@@ -16,6 +16,7 @@
 
 #include "spheropoly/kernel/MassAdaptive.hpp"
 #include "spheropoly/kernel/MassMoments.hpp"
+#include "spheropoly/kernel/Polytope.hpp"
 
 #include <Eigen/Eigenvalues>
 
@@ -79,6 +80,14 @@ Core<Real> prepareCore(const std::vector<Vec3<Real>>& vertices, const std::vecto
         lo = lo.cwiseMin(vertices[i]);
         hi = hi.cwiseMax(vertices[i]);
     }
+    // The shape's own validation (Polytope::build: indices, edge lengths, faces, orientation, with
+    // PolytopeTolerances), so that the mass properties accept exactly the cores SpheroPoly accepts.
+    try {
+        (void)Polytope<Real>::build(vertices, edges, faces, radius);
+    } catch (const std::invalid_argument& e) {
+        const std::string what = e.what(), prefix = "SpheroPoly: ";
+        fail(what.compare(0, prefix.size(), prefix) == 0 ? what.substr(prefix.size()) : what);
+    }
     Core<Real> core;
     core.R = radius;
     core.origin = (lo + hi) / Real(2);
@@ -97,24 +106,14 @@ Core<Real> prepareCore(const std::vector<Vec3<Real>>& vertices, const std::vecto
             if (v < 0 || v >= nv) fail("edge " + std::to_string(e) + " has a vertex index out of range");
         addEdge(edges[e][0], edges[e][1]);
     }
+    const Real L = coreLengthScale(vertices, radius);
     for (std::size_t f = 0; f < faces.size(); ++f) {
         const std::vector<int>& loop = faces[f];
-        const std::string name = "face " + std::to_string(f);
-        if (loop.size() < 3) fail(name + " has fewer than 3 vertices");
-        for (int v : loop)
-            if (v < 0 || v >= nv) fail(name + " has a vertex index out of range");
-        const Vec3<Real> n2 = newellNormal(core.p, loop);
-        Real diameter = 0;
-        for (int v : loop) diameter = std::max(diameter, (core.p[v] - core.p[loop[0]]).norm());
-        if (!(n2.norm() > Real(1e-12) * diameter * diameter)) fail(name + " has zero area");
-        const Vec3<Real> n = n2.normalized();
-        for (int v : loop)
-            if (std::abs(n.dot(core.p[v] - core.p[loop[0]])) > Real(1e-7) * diameter) fail(name + " is not planar");
-        for (std::size_t i = 0; i < loop.size(); ++i) {
-            const Vec3<Real> e0 = core.p[loop[i]] - core.p[loop[(i + loop.size() - 1) % loop.size()]];
-            const Vec3<Real> e1 = core.p[loop[(i + 1) % loop.size()]] - core.p[loop[i]];
-            if (e0.cross(e1).dot(n) < -Real(1e-9) * e0.norm() * e1.norm()) fail(name + " is not convex");
-        }
+        // The shape's own face check (Polytope.hpp), on the same (unshifted) vertices with the
+        // same length scale, so that a face SpheroPoly accepts is accepted here, bit for bit.
+        Vec3<Real> n;
+        const std::string why = faceProblem(vertices, loop, L, &n);
+        if (!why.empty()) fail("face " + std::to_string(f) + " " + why);
         core.faces.push_back(loop);
         core.normals.push_back(n);
         for (std::size_t i = 0; i < loop.size(); ++i) addEdge(loop[i], loop[(i + 1) % loop.size()]);

@@ -38,22 +38,7 @@
 
 namespace spheropoly {
 
-// Named relative tolerances of polytope validation; each multiplies a length of the shape.
-struct PolytopeTolerances {
-	// An edge shorter than zeroLength * L is degenerate (L = bounding-box diagonal).
-	static constexpr double zeroLength = 1e-9;
-	// A face vertex farther than planarity * (face diameter) from the face plane: non-planar.
-	static constexpr double planarity = 1e-6;
-	// A face loop turn with sin(turn angle) below -convexity: non-convex (a slightly negative
-	// turn from rounding of nearly collinear vertices is accepted).
-	static constexpr double convexity = 1e-9;
-	// A face whose area is below zeroArea * (face diameter)^2 is degenerate.
-	static constexpr double zeroArea = 1e-12;
-	// Two faces at an edge that are not coplanar (Tolerances::coplanarRel, EdgeKind::Flat) make a
-	// reflex edge when face 1 bends towards face 0's outer side by more than this (the sine of
-	// the bend); below it, the faces lie back to back (a knife edge, normals opposite), convex.
-	static constexpr double flatDihedral = 1e-9;
-};
+// The tolerances of validation: PolytopeTolerances (Tolerances.hpp).
 
 // What the faces at an edge make of it:
 //  * Free: no face (a rice, a yermis arm); Boundary: one face (the rim of a plate or open mesh);
@@ -65,6 +50,76 @@ struct PolytopeTolerances {
 //    terms through which the terms of a vertex against the two faces count one contact.
 // (The values are those of SpheroPoly.topology()'s names; Flat was added last.)
 enum class EdgeKind : std::uint8_t { Free = 0, Boundary = 1, Convex = 2, Reflex = 3, Flat = 4 };
+
+// The one check of a face loop, shared by Polytope::build, the mass properties (prepareCore) and,
+// through SpheroPoly.faceProblem, the Python factories' decision to keep a face whole: "" when
+// `loop` over `vertices` is a valid face of a core of length scale L, else the broken rule (a
+// phrase to follow the face's name: "is not planar: ..."). Rules (PolytopeTolerances): at least 3
+// indices, in range, none repeated; area above zeroArea D^2 and diameter D above zeroLength L;
+// every vertex within planarity D of the plane through the first vertex with Newell's normal;
+// every turn of the loop in the normal's sense within convexity. On success *normal is the unit
+// normal, right-handed with the loop.
+template <class Vec3, class Real>
+std::string faceProblem(const std::vector<Vec3>& vertices, const std::vector<int>& loop, Real L, Vec3* normal = nullptr)
+{
+	using std::abs;
+	using T      = PolytopeTolerances;
+	const auto s = [](const auto& x) {
+		std::ostringstream o;
+		o << x;
+		return o.str();
+	};
+	const int n  = int(loop.size());
+	const int nv = int(vertices.size());
+	if (n < 3) return "has " + s(n) + " vertices, fewer than 3 (a face needs at least 3)";
+	for (int k = 0; k < n; ++k) {
+		if (loop[k] < 0 || loop[k] >= nv) return "refers to vertex " + s(loop[k]) + ", out of range 0.." + s(nv - 1);
+		for (int j = 0; j < k; ++j)
+			if (loop[j] == loop[k]) return "lists vertex " + s(loop[k]) + " twice";
+	}
+	// Newell's normal: robust for any planar polygon, exact for triangles.
+	Vec3 newell = Vec3::Zero();
+	Real diam   = 0;
+	for (int k = 0; k < n; ++k) {
+		const Vec3& a = vertices[loop[k]];
+		const Vec3& b = vertices[loop[(k + 1) % n]];
+		newell += (a - vertices[loop[0]]).cross(b - vertices[loop[0]]);
+		for (int j = 0; j < k; ++j)
+			diam = std::max(diam, Real((vertices[loop[j]] - a).norm()));
+	}
+	const Real area2 = newell.norm();
+	if (!(area2 > 2 * T::zeroArea * diam * diam) || !(diam > T::zeroLength * L)) return "is degenerate (zero area)";
+	const Vec3 nrm = newell / area2;
+	const Vec3 c   = vertices[loop[0]];
+	for (int k = 1; k < n; ++k) {
+		const Real h = abs((vertices[loop[k]] - c).dot(nrm));
+		if (h > T::planarity * diam)
+			return "is not planar: vertex " + s(loop[k]) + " is " + s(double(h)) + " off its plane (tolerance " + s(T::planarity * double(diam))
+			        + "); split it into planar faces";
+	}
+	for (int k = 0; k < n; ++k) {
+		const Vec3 a    = vertices[loop[(k + 1) % n]] - vertices[loop[k]];
+		const Vec3 b    = vertices[loop[(k + 2) % n]] - vertices[loop[(k + 1) % n]];
+		const Real turn = a.cross(b).dot(nrm);
+		if (turn < -T::convexity * a.norm() * b.norm()) return "is not convex at vertex " + s(loop[(k + 1) % n]) + "; split it into convex faces";
+	}
+	if (normal) *normal = nrm;
+	return "";
+}
+
+// The length scale of a core (Polytope::lengthScale): the diagonal of the vertices' bounding box,
+// or the radius for a single point (or coincident points).
+template <class Vec3, class Real> Real coreLengthScale(const std::vector<Vec3>& vertices, Real radius)
+{
+	if (vertices.empty()) return radius;
+	Vec3 lo = vertices[0], hi = vertices[0];
+	for (const Vec3& v : vertices) {
+		lo = lo.cwiseMin(v);
+		hi = hi.cwiseMax(v);
+	}
+	const Real L = (hi - lo).norm();
+	return L > 0 ? L : radius;
+}
 
 template <class Real> struct Polytope {
 	using Vec3 = Eigen::Matrix<Real, 3, 1>;
@@ -126,9 +181,7 @@ private:
 template <class Real>
 Polytope<Real> Polytope<Real>::build(std::vector<Vec3> vertices, std::vector<std::array<int, 2>> edges, std::vector<std::vector<int>> faces, Real radius, bool allowZeroRadius)
 {
-	using std::abs;
 	using std::isfinite;
-	using std::sqrt;
 	using T = PolytopeTolerances;
 	Polytope p;
 	if (!(isfinite(double(radius)) && (radius > 0 || (allowZeroRadius && radius == 0)))) fail("radius must be finite and > 0 (got " + str(double(radius)) + ")");
@@ -138,53 +191,14 @@ Polytope<Real> Polytope<Real>::build(std::vector<Vec3> vertices, std::vector<std
 		for (int c = 0; c < 3; ++c)
 			if (!isfinite(double(vertices[i][c]))) fail("vertex " + str(i) + " has a non-finite coordinate");
 
-	Vec3 lo = vertices[0], hi = vertices[0];
-	for (const Vec3& v : vertices) {
-		lo = lo.cwiseMin(v);
-		hi = hi.cwiseMax(v);
-	}
-	p.lengthScale = (hi - lo).norm();
-	if (!(p.lengthScale > 0)) p.lengthScale = radius;
-	const Real L = p.lengthScale;
+	p.lengthScale = coreLengthScale(vertices, radius);
+	const Real L  = p.lengthScale;
 
-	// ---- faces: indices, planarity, convexity, area ----
+	// ---- faces: indices, planarity, convexity, area (faceProblem) ----
 	for (std::size_t f = 0; f < faces.size(); ++f) {
-		const std::vector<int>& loop = faces[f];
-		const int               n    = int(loop.size());
-		const std::string       name = "face " + str(f);
-		if (n < 3) fail(name + " has " + str(n) + " vertices (a face needs at least 3)");
-		for (int k = 0; k < n; ++k) {
-			if (loop[k] < 0 || loop[k] >= nv) fail(name + " refers to vertex " + str(loop[k]) + ", out of range 0.." + str(nv - 1));
-			for (int j = 0; j < k; ++j)
-				if (loop[j] == loop[k]) fail(name + " lists vertex " + str(loop[k]) + " twice");
-		}
-		// Newell's normal: robust for any planar polygon, exact for triangles.
-		Vec3 newell = Vec3::Zero();
-		Real diam   = 0;
-		for (int k = 0; k < n; ++k) {
-			const Vec3& a = vertices[loop[k]];
-			const Vec3& b = vertices[loop[(k + 1) % n]];
-			newell += (a - vertices[loop[0]]).cross(b - vertices[loop[0]]);
-			for (int j = 0; j < k; ++j)
-				diam = std::max(diam, (vertices[loop[j]] - a).norm());
-		}
-		const Real area2 = newell.norm();
-		if (!(area2 > 2 * T::zeroArea * diam * diam) || !(diam > T::zeroLength * L)) fail(name + " is degenerate (zero area)");
-		const Vec3 nrm = newell / area2;
-		const Vec3 c   = vertices[loop[0]];
-		for (int k = 1; k < n; ++k) {
-			const Real h = abs((vertices[loop[k]] - c).dot(nrm));
-			if (h > T::planarity * diam)
-				fail(name + " is not planar: vertex " + str(loop[k]) + " is " + str(double(h)) + " off its plane (tolerance " + str(T::planarity * double(diam))
-				     + "); split it into planar faces");
-		}
-		for (int k = 0; k < n; ++k) {
-			const Vec3 a    = vertices[loop[(k + 1) % n]] - vertices[loop[k]];
-			const Vec3 b    = vertices[loop[(k + 2) % n]] - vertices[loop[(k + 1) % n]];
-			const Real turn = a.cross(b).dot(nrm);
-			if (turn < -T::convexity * a.norm() * b.norm())
-				fail(name + " is not convex at vertex " + str(loop[(k + 1) % n]) + "; split it into convex faces");
-		}
+		Vec3              nrm;
+		const std::string why = faceProblem(vertices, faces[f], L, &nrm);
+		if (!why.empty()) fail("face " + str(f) + " " + why);
 		p.faceNormals.push_back(nrm);
 	}
 

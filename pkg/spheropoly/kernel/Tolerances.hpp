@@ -66,4 +66,24 @@ struct Tolerances {
     static constexpr Real parallelSq(Real scaleSq) { return parallelRel() * parallelRel() * scaleSq; }
 };
 
+// Named relative tolerances of core validation (Polytope::build, the mass properties'
+// prepareCore, and through SpheroPoly.tolerances() the Python factories): one set, each
+// multiplying a length of the shape, so that a core validates identically in any unit and by
+// every route (a face that SpheroPoly accepts is one the mass properties accept).
+struct PolytopeTolerances {
+    // An edge shorter than zeroLength * L is degenerate (L = bounding-box diagonal).
+    static constexpr double zeroLength = 1e-9;
+    // A face vertex farther than planarity * (face diameter) from the face plane: non-planar.
+    static constexpr double planarity = 1e-6;
+    // A face loop turn with sin(turn angle) below -convexity: non-convex (a slightly negative
+    // turn from rounding of nearly collinear vertices is accepted).
+    static constexpr double convexity = 1e-9;
+    // A face whose area is below zeroArea * (face diameter)^2 is degenerate.
+    static constexpr double zeroArea = 1e-12;
+    // Two faces at an edge that are not coplanar (Tolerances::coplanarRel, EdgeKind::Flat) make a
+    // reflex edge when face 1 bends towards face 0's outer side by more than this (the sine of
+    // the bend); below it, the faces lie back to back (a knife edge, normals opposite), convex.
+    static constexpr double flatDihedral = 1e-9;
+};
+
 }  // namespace spheropoly
