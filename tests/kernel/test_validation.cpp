@@ -1,7 +1,10 @@
-// One validation: Polytope::build (the shape) and massProperties (the mass) accept and reject the
-// same cores, on both sides of each named tolerance of PolytopeTolerances (Tolerances.hpp):
-// faces just off planar, edges just too short, face vertices just coincident, faces of just no
-// area, faces just not convex. Each case is generated at factors of its threshold.
+// One validation: Polytope::build (the shape) and massProperties (the mass) check faces with one
+// routine (faceProblem) and one set of tolerances (PolytopeTolerances, Tolerances.hpp), so that the
+// mass properties accept every core the shape accepts, and on the face rules refuse what it
+// refuses; tested on both sides of each tolerance: faces just off planar, just not convex, of just
+// no area, edges just too short, face vertices just coincident (the mass properties take
+// zero-length edges and coincident points as the points they are). Each case is generated at
+// factors of its threshold.
 #include <spheropoly/kernel/MassProperties.hpp>
 #include <spheropoly/kernel/Polytope.hpp>
 
@@ -61,14 +64,17 @@ std::vector<Family> families()
 		             const double h = k * T::planarity * std::sqrt(2.0) / 2;
 		             return Core { "twisted quad", { { 0, 0, h }, { 1, 0, -h }, { 1, 1, h }, { 0, 1, -h } }, {}, { { 0, 1, 2, 3 } } };
 	             } });
-	// A polyline whose last edge is k x zeroLength x L long (L: the box diagonal, 1 + that).
+	// A polyline whose last edge is k x zeroLength x L long (L, the length scale of validation, of
+	// the core with that edge of length 0: it moves by a relative 1e-9 with it).
 	f.push_back({ "zero length", false, [](double k) {
-		             const double d = k * T::zeroLength / (1 - k * T::zeroLength);
+		             const double L = spheropoly::coreLengthScale(std::vector<Vec> { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 0, 0 } }, 0.1);
+		             const double d = k * T::zeroLength * L;
 		             return Core { "short edge", { { 0, 0, 0 }, { 1, 0, 0 }, { 1 + d, 0, 0 } }, { { 0, 1 }, { 1, 2 } }, {} };
 	             } });
-	// A plate whose vertices 1 and 2 are k x zeroLength x L apart (L about sqrt(2)).
+	// A plate whose vertices 1 and 2 are k x zeroLength x L apart.
 	f.push_back({ "zero length", false, [](double k) {
-		             const double d = k * T::zeroLength * std::sqrt(2.0);
+		             const double L = spheropoly::coreLengthScale(std::vector<Vec> { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }, 0.1);
+		             const double d = k * T::zeroLength * L;
 		             return Core { "coincident face vertices", { { 0, 0, 0 }, { 1, 0, 0 }, { 1, d, 0 }, { 0, 1, 0 } }, {}, { { 0, 1, 2, 3 } } };
 	             } });
 	// A sliver triangle of area k x zeroArea x D^2 (D = 1).
@@ -95,26 +101,44 @@ TEST(Validation, ShapeAndMassAgreeOnBothSidesOfEveryTolerance)
 			const std::string shape = buildError(c), mass = massError(c);
 			SCOPED_TRACE(c.name + " at " + std::to_string(k) + " x its tolerance: shape '" + shape + "', mass '" + mass + "'");
 			EXPECT_EQ(shape.empty(), valid);
-			EXPECT_EQ(mass.empty(), shape.empty());
-			if (!valid) {
-				EXPECT_NE(shape.find(fam.rule), std::string::npos);
-				EXPECT_NE(mass.find(fam.rule), std::string::npos);
-				EXPECT_EQ(mass.rfind("massProperties: ", 0), 0u);
+			if (shape.empty()) { // what the shape accepts, the mass accepts
+				EXPECT_TRUE(mass.empty());
+			}
+			if (fam.rule != "zero length") { // a face rule: the same verdict, the same words
+				EXPECT_EQ(mass.empty(), shape.empty());
+				if (!valid) {
+					EXPECT_NE(shape.find(fam.rule), std::string::npos);
+					EXPECT_NE(mass.find(fam.rule), std::string::npos);
+					EXPECT_EQ(mass.rfind("massProperties: ", 0), 0u);
+				}
 			}
 		}
 }
 
-// The rules beyond the faces (orientation, more than two faces at an edge) hold for the mass too.
-TEST(Validation, MassRefusesWhatTheShapeRefuses)
+// A core validates alike when it is turned: the factories validate the design, then the same core
+// in its principal frame. (With the box diagonal as the length scale, a square plate with an edge
+// 1.1 x zeroLength x L long passed, and failed once turned by 45 degrees: its box grew by sqrt 2.)
+TEST(Validation, TurningTheCoreChangesNothing)
 {
-	const std::vector<Vec>              tetra { { 1, 1, 1 }, { 1, -1, -1 }, { -1, 1, -1 }, { -1, -1, 1 } };
-	const std::vector<std::vector<int>> out { { 0, 1, 2 }, { 0, 3, 1 }, { 0, 2, 3 }, { 1, 3, 2 } };
-	std::vector<std::vector<int>>       in;
-	for (auto f : out)
-		in.push_back({ f[2], f[1], f[0] });
-	EXPECT_TRUE(massError({ "tetra", tetra, {}, out }).empty());
-	EXPECT_NE(massError({ "inverted tetra", tetra, {}, in }).find("inwards"), std::string::npos);
-	EXPECT_NE(massError({ "loop edge", tetra, { { 1, 1 } }, {} }).find("itself"), std::string::npos);
+	std::vector<Core> cores;
+	for (const Family& fam : families())
+		for (double k : { 0.9, 1.1 })
+			cores.push_back(fam.make(k));
+	// Between the zero length of the square's box diagonal (sqrt 2) and that of its box turned by
+	// 45 degrees about z (2): the case the box diagonal got wrong.
+	cores.push_back({ "square with a short side", { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1.7e-9, 0 }, { 0, 1, 0 } }, {}, { { 0, 1, 2, 3 } } });
+	const Vec axes[2] = { Vec(0, 0, 1), Vec(0.2, 0.3, 1).normalized() };
+	for (const Core& c : cores)
+		for (const Vec& axis : axes)
+			for (double angle : { 0.3, 0.7853981633974483, 1.2 }) {
+				const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+				Core                  turned = c;
+				for (Vec& v : turned.vertices)
+					v = R * v;
+				SCOPED_TRACE(c.name + ", turned by " + std::to_string(angle));
+				EXPECT_EQ(buildError(turned).empty(), buildError(c).empty());
+				EXPECT_EQ(massError(turned).empty(), massError(c).empty());
+			}
 }
 
 // faceProblem is the face check of build: the same verdict on the face rules, "" for a valid face.

@@ -80,14 +80,6 @@ Core<Real> prepareCore(const std::vector<Vec3<Real>>& vertices, const std::vecto
         lo = lo.cwiseMin(vertices[i]);
         hi = hi.cwiseMax(vertices[i]);
     }
-    // The shape's own validation (Polytope::build: indices, edge lengths, faces, orientation, with
-    // PolytopeTolerances), so that the mass properties accept exactly the cores SpheroPoly accepts.
-    try {
-        (void)Polytope<Real>::build(vertices, edges, faces, radius);
-    } catch (const std::invalid_argument& e) {
-        const std::string what = e.what(), prefix = "SpheroPoly: ";
-        fail(what.compare(0, prefix.size(), prefix) == 0 ? what.substr(prefix.size()) : what);
-    }
     Core<Real> core;
     core.R = radius;
     core.origin = (lo + hi) / Real(2);

@@ -8,7 +8,7 @@
 //
 // Contract of `Polytope<Real>::build` (throws std::invalid_argument naming the problem):
 //   * at least one vertex; every coordinate finite; radius finite and > 0;
-//   * edges: indices in range, two distinct vertices, length > zeroLength (scale-aware), no
+//   * edges: indices in range, two distinct vertices, length > zeroLength L, no
 //     duplicates (an edge listed twice, in either direction, is kept once);
 //   * faces: >= 3 indices in range, no repeated vertex, planar within `planarity` times the face
 //     size, convex (every turn of the loop in the same sense, within `convexity`), area > 0;
@@ -16,8 +16,10 @@
 //   * an edge borders at most two faces, and two faces sharing an edge traverse it in opposite
 //     directions (consistent orientation); a closed mesh must be oriented outwards (positive
 //     signed volume): normals point out of the solid.
-// Tolerances are relative and scaled by the polytope's length scale L (the diagonal of its
-// bounding box, or R for a single vertex), so the same shape validates identically in any unit.
+// Tolerances are relative (PolytopeTolerances, Tolerances.hpp): a face's by its diameter, an
+// edge's by the core's length scale L of validation (coreLengthScale: twice the largest distance
+// of a vertex from the vertices' mean, or R for a single vertex), so the same shape validates
+// identically in any unit, position and orientation.
 #pragma once
 
 #include "Tolerances.hpp"
@@ -56,7 +58,8 @@ enum class EdgeKind : std::uint8_t { Free = 0, Boundary = 1, Convex = 2, Reflex 
 // `loop` over `vertices` is a valid face of a core of length scale L, else the broken rule (a
 // phrase to follow the face's name: "is not planar: ..."). Rules (PolytopeTolerances): at least 3
 // indices, in range, none repeated; area above zeroArea D^2 and diameter D above zeroLength L;
-// every vertex within planarity D of the plane through the first vertex with Newell's normal;
+// every vertex within planarity D of the plane through the first vertex with Newell's normal
+// (from 4 vertices on);
 // every turn of the loop in the normal's sense within convexity. On success *normal is the unit
 // normal, right-handed with the loop.
 template <class Vec3, class Real>
@@ -91,7 +94,9 @@ std::string faceProblem(const std::vector<Vec3>& vertices, const std::vector<int
 	if (!(area2 > 2 * T::zeroArea * diam * diam) || !(diam > T::zeroLength * L)) return "is degenerate (zero area)";
 	const Vec3 nrm = newell / area2;
 	const Vec3 c   = vertices[loop[0]];
-	for (int k = 1; k < n; ++k) {
+	// (A triangle is planar: its computed normal is off by the rounding over its area, and a
+	// thin one's vertices would seem off the plane through vertex 0.)
+	for (int k = 1; k < n && n > 3; ++k) {
 		const Real h = abs((vertices[loop[k]] - c).dot(nrm));
 		if (h > T::planarity * diam)
 			return "is not planar: vertex " + s(loop[k]) + " is " + s(double(h)) + " off its plane (tolerance " + s(T::planarity * double(diam))
@@ -107,18 +112,22 @@ std::string faceProblem(const std::vector<Vec3>& vertices, const std::vector<int
 	return "";
 }
 
-// The length scale of a core (Polytope::lengthScale): the diagonal of the vertices' bounding box,
-// or the radius for a single point (or coincident points).
+// The length scale L of validation (zeroLength x L): twice the largest distance of a vertex from
+// the vertices' mean, or the radius for a single point (or coincident points). Unlike the box
+// diagonal it does not change when the core is turned, so that a core validates alike in every
+// frame (the factories validate the design, then the same core turned into its principal frame);
+// it equals the box diagonal for a segment, a square or a box.
 template <class Vec3, class Real> Real coreLengthScale(const std::vector<Vec3>& vertices, Real radius)
 {
 	if (vertices.empty()) return radius;
-	Vec3 lo = vertices[0], hi = vertices[0];
-	for (const Vec3& v : vertices) {
-		lo = lo.cwiseMin(v);
-		hi = hi.cwiseMax(v);
-	}
-	const Real L = (hi - lo).norm();
-	return L > 0 ? L : radius;
+	Vec3 mean = Vec3::Zero();
+	for (const Vec3& v : vertices)
+		mean += v;
+	mean /= Real(vertices.size());
+	Real r = 0;
+	for (const Vec3& v : vertices)
+		r = std::max(r, Real((v - mean).norm()));
+	return r > 0 ? 2 * r : radius;
 }
 
 template <class Real> struct Polytope {
@@ -191,8 +200,14 @@ Polytope<Real> Polytope<Real>::build(std::vector<Vec3> vertices, std::vector<std
 		for (int c = 0; c < 3; ++c)
 			if (!isfinite(double(vertices[i][c]))) fail("vertex " + str(i) + " has a non-finite coordinate");
 
-	p.lengthScale = coreLengthScale(vertices, radius);
-	const Real L  = p.lengthScale;
+	Vec3 lo = vertices[0], hi = vertices[0];
+	for (const Vec3& v : vertices) {
+		lo = lo.cwiseMin(v);
+		hi = hi.cwiseMax(v);
+	}
+	p.lengthScale = (hi - lo).norm();
+	if (!(p.lengthScale > 0)) p.lengthScale = radius;
+	const Real L = coreLengthScale(vertices, radius); // of validation (turning the core leaves it)
 
 	// ---- faces: indices, planarity, convexity, area (faceProblem) ----
 	for (std::size_t f = 0; f < faces.size(); ++f) {

@@ -71,7 +71,8 @@ struct Tolerances {
 // multiplying a length of the shape, so that a core validates identically in any unit and by
 // every route (a face that SpheroPoly accepts is one the mass properties accept).
 struct PolytopeTolerances {
-    // An edge shorter than zeroLength * L is degenerate (L = bounding-box diagonal).
+    // An edge shorter than zeroLength * L is degenerate (L: coreLengthScale in Polytope.hpp, twice
+    // the largest distance of a vertex from the vertices' mean; the box diagonal of a box).
     static constexpr double zeroLength = 1e-9;
     // A face vertex farther than planarity * (face diameter) from the face plane: non-planar.
     static constexpr double planarity = 1e-6;
