@@ -3,6 +3,7 @@
 # plugin directory, so that YADE loads it like a built-in package.
 add_library(spheropoly SHARED
   SpheroPoly.cpp
+  BodyChecks.cpp
   ConvexHull.cpp
   PeriodicBounds.cpp
   SpheroPolyGeom.cpp

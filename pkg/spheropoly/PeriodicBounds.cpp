@@ -9,6 +9,7 @@
 namespace yade {
 
 YADE_PLUGIN((Bo1_Wall_PeriodicAabb));
+CREATE_LOGGER(Bo1_Wall_PeriodicAabb);
 
 void spanWholePeriods(const Scene& scene, Vector3r& lo, Vector3r& hi)
 {
@@ -32,7 +33,7 @@ void spanWholePeriods(const Scene& scene, Vector3r& lo, Vector3r& hi)
 	}
 }
 
-void Bo1_Wall_PeriodicAabb::go(const shared_ptr<Shape>& shape, shared_ptr<Bound>& bound, const Se3r& se3, const Body*)
+void Bo1_Wall_PeriodicAabb::go(const shared_ptr<Shape>& shape, shared_ptr<Bound>& bound, const Se3r& se3, const Body* body)
 {
 	const Wall& w = static_cast<const Wall&>(*shape);
 	if (!bound) bound = shared_ptr<Bound>(new Aabb);
@@ -42,7 +43,11 @@ void Bo1_Wall_PeriodicAabb::go(const shared_ptr<Shape>& shape, shared_ptr<Bound>
 	box.max        = Vector3r::Constant(inf);
 	box.min[w.axis] = box.max[w.axis] = se3.position[w.axis];
 	if (!scene->isPeriodic) return;
-	if (scene->cell->hasShear()) throw std::logic_error("Bo1_Wall_PeriodicAabb: walls are not supported in a sheared cell.");
+	if (scene->cell->hasShear()) { // (inside YADE's parallel loop: no exception may leave it)
+		bound.reset();
+		if (skips.add()) LOG_WARN(unboundWarning("Bo1_Wall_PeriodicAabb", body, "is a Wall in a sheared periodic cell, which this functor does not support"));
+		return;
+	}
 	// Centred on the cell, one and a bit periods wide along the wall's plane.
 	const Vector3r size = scene->cell->getSize();
 	for (int ax = 0; ax < 3; ++ax) {

@@ -5,6 +5,7 @@
 #include <core/Scene.hpp>
 #include <core/Shape.hpp>
 #include <pkg/common/Wall.hpp>
+#include <pkg/spheropoly/BodyChecks.hpp>
 
 namespace yade {
 
@@ -24,10 +25,18 @@ void spanWholePeriods(const Scene& scene, Vector3r& lo, Vector3r& hi);
 class Bo1_Wall_PeriodicAabb : public BoundFunctor {
 public:
 	void go(const shared_ptr<Shape>& shape, shared_ptr<Bound>& bound, const Se3r& se3, const Body*) override;
+	SkipCounter skips; // walls met in a sheared cell
+	long        getSkipped() const { return skips.get(); }
 	FUNCTOR1D(Wall);
 	// clang-format off
-	YADE_CLASS_BASE_DOC(Bo1_Wall_PeriodicAabb,BoundFunctor,"Creates/updates the :yref:`Aabb` of a :yref:`Wall`: infinite as :yref:`Bo1_Wall_Aabb` in an aperiodic scene; in a periodic cell, finite and covering every period along the wall's plane, as YADE's periodic :yref:`InsertionSortCollider` needs (with :yref:`allowBiggerThanPeriod<InsertionSortCollider.allowBiggerThanPeriod>`; on :yref:`Bo1_Wall_Aabb`'s infinite bounds it never returns). Not in a sheared cell.");
+	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(Bo1_Wall_PeriodicAabb,BoundFunctor,"Creates/updates the :yref:`Aabb` of a :yref:`Wall`: infinite as :yref:`Bo1_Wall_Aabb` in an aperiodic scene; in a periodic cell, finite and covering every period along the wall's plane, as YADE's periodic :yref:`InsertionSortCollider` needs (with :yref:`allowBiggerThanPeriod<InsertionSortCollider.allowBiggerThanPeriod>`; on :yref:`Bo1_Wall_Aabb`'s infinite bounds it never returns). "
+		"Not in a sheared cell: :yref:`SpheroPolyCollider` and :yref:`SpheroPolyInteractionLoop` refuse a wall there before the loop (ValueError naming the body); under another collider the wall gets no bound (it touches nothing), the first case is logged and :yref:`skipped<Bo1_Wall_PeriodicAabb.skipped>` counts them.",
+		/*attrs*/,
+		/*ctor*/,
+		/*py*/ .add_property("skipped",&Bo1_Wall_PeriodicAabb::getSkipped,"Calls that met a wall in a sheared periodic cell: it got no bound, the first one was logged as a warning, and the run went on.")
+	);
 	// clang-format on
+	DECLARE_LOGGER;
 };
 REGISTER_SERIALIZABLE(Bo1_Wall_PeriodicAabb);
 

@@ -14,6 +14,7 @@ namespace yade {
 
 YADE_PLUGIN((SpheroPoly)(SpheroPolyAabb)(Bo1_SpheroPoly_Aabb));
 CREATE_LOGGER(SpheroPoly);
+CREATE_LOGGER(Bo1_SpheroPoly_Aabb);
 
 SpheroPoly::~SpheroPoly() { }
 
@@ -138,7 +139,12 @@ boost::python::dict SpheroPoly::pyTopology() const
 void Bo1_SpheroPoly_Aabb::go(const shared_ptr<Shape>& shape, shared_ptr<Bound>& bound, const Se3r& se3, const Body* body)
 {
 	const SpheroPoly& s = static_cast<const SpheroPoly&>(*shape);
-	const auto&       p = s.poly();
+	if (!s.core) { // no geometry yet (SpheroPoly() with no keywords): no bound, so no contact
+		bound.reset();
+		if (skips.add()) LOG_WARN(unboundWarning("Bo1_SpheroPoly_Aabb", body, "has a SpheroPoly without geometry (SpheroPoly() made with no keywords)"));
+		return;
+	}
+	const auto& p = *s.core;
 	// A bound of another class (none yet, or a plain Aabb of a state saved before) is replaced.
 	SpheroPolyAabb* sb = bound ? dynamic_cast<SpheroPolyAabb*>(bound.get()) : nullptr;
 	if (!sb) bound = shared_ptr<Bound>(sb = new SpheroPolyAabb);

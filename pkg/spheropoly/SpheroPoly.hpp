@@ -8,6 +8,7 @@
 #include <core/Shape.hpp>
 #include <core/Aabb.hpp>
 
+#include <pkg/spheropoly/BodyChecks.hpp>
 #include <spheropoly/kernel/Polytope.hpp>
 
 #include <memory>
@@ -17,8 +18,10 @@ namespace yade {
 class SpheroPoly : public Shape {
 public:
 	using Core = spheropoly::Polytope<Real>;
-	// Validated topology and derived data; shared, immutable. Never null after construction
-	// from Python or loading (postLoad builds it).
+	// Validated topology and derived data; shared, immutable. Built by postLoad (construction from
+	// Python with keywords, loading, every change of an attribute); null for a shape made with
+	// SpheroPoly() and no keywords until its attributes are set: the functors then skip the body
+	// (BodyChecks.hpp), and poly() throws (for the Python methods).
 	std::shared_ptr<const Core> core;
 
 	virtual ~SpheroPoly();
@@ -40,7 +43,8 @@ public:
 		"Vertices are in the body frame; for a body built by :yref:`yade.spheropoly` factories that frame is the principal frame, with the body placed at the centroid. "
 		"Edges are vertex index pairs, faces vertex index loops (counter-clockwise seen from outside for closed meshes). The sides of every face are added to :yref:`edges<SpheroPoly.edges>` if missing.\n\n"
 		"Construction validates: indices in range, no zero-length edge, faces planar and convex within a tolerance scaled by the shape's size, at most two faces per edge, consistent outward orientation, radius > 0, all values finite. "
-		"A violation raises ValueError naming the problem, and an existing shape keeps its previous, valid geometry. Several bodies may share one SpheroPoly (no per-body copy).",
+		"A violation raises ValueError naming the problem, and an existing shape keeps its previous, valid geometry. "
+		"``SpheroPoly()`` with no keywords makes a shape without geometry until its attributes are set: a body holding it is refused by :func:`yade.spheropoly.engines`, :yref:`SpheroPolyCollider` and :yref:`SpheroPolyInteractionLoop` (ValueError naming the body) and skipped by the functors. Several bodies may share one SpheroPoly (no per-body copy).",
 		((vector<Vector3r>,vertices,,Attr::triggerPostLoad,"Core vertices, in the body frame [m]."))
 		((vector<Vector2i>,edges,,Attr::triggerPostLoad,"Core edges as pairs of vertex indices. Completed with the sides of :yref:`faces<SpheroPoly.faces>`."))
 		((vector<vector<int>>,faces,,Attr::triggerPostLoad,"Core faces as loops of vertex indices; each planar and convex."))
@@ -84,17 +88,22 @@ public:
 	// A box covering a rotation theta asks for a new run once the body has turned by
 	// theta (1 - spinTrigger): a relative margin far above the rounding of the quaternions' product.
 	static constexpr double spinTrigger = 1e-6;
+	SkipCounter             skips; // bodies whose SpheroPoly had no geometry
+	long                    getSkipped() const { return skips.get(); }
 	FUNCTOR1D(SpheroPoly);
 	// clang-format off
-	YADE_CLASS_BASE_DOC_ATTRS(Bo1_SpheroPoly_Aabb,BoundFunctor,
+	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(Bo1_SpheroPoly_Aabb,BoundFunctor,
 		"Axis-aligned bounding box of a :yref:`SpheroPoly` (a :yref:`SpheroPolyAabb`), valid in every orientation the body can reach before the next collision check. "
 		"YADE's collider re-runs on translation only, so under it the box of a body that can rotate is the cube around its bounding sphere "
 		"(:yref:`SpheroPoly.boundingRadius`); under :yref:`SpheroPolyCollider`, which also re-runs on rotation, it is the box of the rotated vertices widened for the rotation the body may make meanwhile (and never wider than the sphere's). "
 		"A body that cannot rotate (not dynamic or with all rotations blocked, and no angular velocity) gets the tight box of its rotated vertices under either collider, "
 		"which matters for large static bodies (walls, hoppers, rough plates). In periodic cells the box is widened for the cell's shear, as for spheres.",
-		((Real,aabbEnlargeFactor,((void)"deactivated",-1),,"Relative enlargement of the box about its centre; deactivated if negative."))
+		((Real,aabbEnlargeFactor,((void)"deactivated",-1),,"Relative enlargement of the box about its centre; deactivated if negative.")),
+		/*ctor*/,
+		/*py*/ .add_property("skipped",&Bo1_SpheroPoly_Aabb::getSkipped,"Calls that found a :yref:`SpheroPoly` without geometry (``SpheroPoly()`` made with no keywords): the body got no bound (so no contact), the first one was logged as a warning, and the run went on. :yref:`SpheroPolyCollider` and :yref:`SpheroPolyInteractionLoop` refuse such bodies before the loop (ValueError naming the body); this counts what another collider let through.")
 	);
 	// clang-format on
+	DECLARE_LOGGER;
 };
 REGISTER_SERIALIZABLE(Bo1_SpheroPoly_Aabb);
 

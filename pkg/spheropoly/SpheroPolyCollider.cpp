@@ -1,4 +1,5 @@
 #include <pkg/spheropoly/SpheroPolyCollider.hpp>
+#include <pkg/spheropoly/BodyChecks.hpp>
 #include <pkg/spheropoly/SpheroPoly.hpp>
 
 #include <core/Body.hpp>
@@ -64,6 +65,13 @@ bool SpheroPolyCollider::isActivated()
 
 void SpheroPolyCollider::action()
 {
+	// Serially, before the bound dispatcher's parallel loop: a body no functor can handle stops the
+	// step here with a ValueError naming it (the functors would skip it: BodyChecks.hpp), checked
+	// at the first run and when bodies, the cell's shear or the functors' skips changed.
+	if (checks.due(*scene)) {
+		checkBodies(*scene, periodicWallBounds(*scene), "SpheroPolyCollider");
+		checks.passed(*scene);
+	}
 	// The spheropolytope functors of this collider make rotation-checked boxes during this run
 	// only (another collider calling them later gets the bounding sphere's boxes).
 	// Those of its dispatcher, and those cached on the bodies' shapes (YADE's BoundDispatcher calls

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <pkg/common/InsertionSortCollider.hpp>
+#include <pkg/spheropoly/BodyChecks.hpp>
 
 namespace yade {
 
@@ -29,7 +30,8 @@ public:
 	bool spun() const;
 
 private:
-	Real lastSpinSteps = 50, lastMinSpin = 0.01; // the last valid values
+	Real              lastSpinSteps = 50, lastMinSpin = 0.01; // the last valid values
+	BodyCheckSchedule checks;                                 // when the bodies are checked again
 
 public:
 	// clang-format off

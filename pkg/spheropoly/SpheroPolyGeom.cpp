@@ -237,7 +237,17 @@ void Ig2_SpheroPoly_Base::reportDeep(const SpheroPolyGeom& g)
 	}
 }
 
+bool Ig2_SpheroPoly_Base::skip(const Interaction& I, const std::string& why)
+{
+	if (skips.add())
+		LOG_WARN(getClassName() << ": bodies " << I.getId1() << " and " << I.getId2() << ": " << why
+		                        << "; the pair is skipped (no contact) and the run goes on. Further cases are counted in " << getClassName() << ".skipped.");
+	return false;
+}
+
 namespace {
+	const char* const noGeometry = "a SpheroPoly without geometry (SpheroPoly() made with no keywords)";
+
 	// Neither body can move under forces: their overlap cannot grow by integration, so it is no
 	// time-step warning (two fixed plates of a container may well overlap by design).
 	bool bothFixed(const State& a, const State& b) { return a.blockedDOFs == State::DOF_ALL && b.blockedDOFs == State::DOF_ALL; }
@@ -258,8 +268,11 @@ bool Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom::go(
         const bool&                    force,
         const shared_ptr<Interaction>& I)
 {
-	const auto& A = static_cast<const SpheroPoly&>(*s1).poly();
-	const auto& B = static_cast<const SpheroPoly&>(*s2).poly();
+	const auto& a = static_cast<const SpheroPoly&>(*s1);
+	const auto& b = static_cast<const SpheroPoly&>(*s2);
+	if (!a.core || !b.core) return skip(*I, noGeometry);
+	const auto& A = *a.core;
+	const auto& B = *b.core;
 	if (!twoSpheres(A, B)) { // (the fast path reads little: nothing to prefetch)
 		if (I->geom) prefetchGeom(static_cast<const SpheroPolyGeom*>(I->geom.get()));
 		if (I->phys) prefetchLines(I->phys.get(), sizeof(SpheroPolyPhys));
@@ -279,12 +292,15 @@ bool Ig2_Sphere_SpheroPoly_SpheroPolyGeom::go(
         const shared_ptr<Interaction>& I)
 {
 	const Real  r    = static_cast<const Sphere&>(*s1).radius;
-	const auto& B    = static_cast<const SpheroPoly&>(*s2).poly();
+	const auto& b    = static_cast<const SpheroPoly&>(*s2);
+	if (!b.core) return skip(*I, noGeometry);
+	const auto&    B    = *b.core;
 	const Vector3r pos2 = state2.pos + shift2;
+	if (!(r > 0 && math::isfinite(r))) return skip(*I, "a Sphere whose radius is not finite and > 0");
 	if (!I->geom && (pos2 - state1.pos).norm() > r + B.boundingRadius + B.radius) return force;
 	SpheroPolyGeom& g = geomOf(I);
 	if (!g.proxy || g.proxyRadius != r) {
-		g.proxy       = std::make_shared<const SpheroPoly::Core>(SpheroPoly::Core::build({ Vector3r::Zero() }, {}, {}, r));
+		g.proxy       = std::make_shared<const SpheroPoly::Core>(SpheroPoly::Core::build({ Vector3r::Zero() }, {}, {}, r)); // (valid: r checked)
 		g.proxyRadius = r;
 	}
 	return collide(*g.proxy, B, state1.pos, state1.ori, pos2, state2.ori, g, force || I->isReal(), !bothFixed(state1, state2)); // a real interaction is ended by the Law2
@@ -300,7 +316,9 @@ bool Ig2_Wall_SpheroPoly_SpheroPolyGeom::go(
         const shared_ptr<Interaction>& I)
 {
 	const Wall& w    = static_cast<const Wall&>(*s1);
-	const auto& B    = static_cast<const SpheroPoly&>(*s2).poly();
+	const auto& b    = static_cast<const SpheroPoly&>(*s2);
+	if (!b.core) return skip(*I, noGeometry);
+	const auto& B    = *b.core;
 	const int   ax   = w.axis;
 	const Vector3r pos2 = state2.pos + shift2;
 	const Real  off  = pos2[ax] - state1.pos[ax];
@@ -343,13 +361,23 @@ bool Ig2_Facet_SpheroPoly_SpheroPolyGeom::go(
         const shared_ptr<Interaction>& I)
 {
 	const Facet& f    = static_cast<const Facet&>(*s1);
-	const auto&  B    = static_cast<const SpheroPoly&>(*s2).poly();
+	const auto&  b    = static_cast<const SpheroPoly&>(*s2);
+	if (!b.core) return skip(*I, noGeometry);
+	const auto&    B    = *b.core;
 	const Vector3r pos2 = state2.pos + shift2;
-	SpheroPolyGeom& g = geomOf(I);
-	if (!g.proxy) {
+	if (!I->geom || !static_cast<const SpheroPolyGeom&>(*I->geom).proxy) {
+		// A zero-area facet (STL files hold them) has no proxy: the pair is skipped. The exception
+		// of the validation is caught here, inside the loop's body, and never leaves it.
 		std::vector<Vector3r> v(f.vertices.begin(), f.vertices.end());
-		g.proxy = std::make_shared<const SpheroPoly::Core>(SpheroPoly::Core::build(v, {}, { { 0, 1, 2 } }, 0, /*allowZeroRadius=*/true));
+		try {
+			auto proxy = std::make_shared<const SpheroPoly::Core>(SpheroPoly::Core::build(v, {}, { { 0, 1, 2 } }, 0, /*allowZeroRadius=*/true));
+			geomOf(I).proxy = std::move(proxy);
+		} catch (const std::exception& e) {
+			const std::string what = e.what(), prefix = "SpheroPoly: ";
+			return skip(*I, "the Facet " + (what.compare(0, prefix.size(), prefix) == 0 ? what.substr(prefix.size()) : what));
+		}
 	}
+	SpheroPolyGeom& g = geomOf(I);
 	return collide(*g.proxy, B, state1.pos, state1.ori, pos2, state2.ori, g, force || I->isReal(), !bothFixed(state1, state2)); // a real interaction is ended by the Law2
 }
 

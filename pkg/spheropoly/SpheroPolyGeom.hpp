@@ -97,6 +97,8 @@ public:
 	void                   resetDeep() { deepCount.reset(); }
 	OpenMPAccumulator<int> deepCount;
 	std::atomic<bool>      warned { false }; // the deep-overlap warning was given
+	SkipCounter            skips;             // pairs skipped: a body in a state no functor handles
+	long                   getSkipped() const { return skips.get(); }
 	// Non-symmetric functors: put the interaction in the functor's order, then dispatch.
 	bool goReverse(
 	        const shared_ptr<Shape>&       s1,
@@ -124,6 +126,9 @@ protected:
 	        const IPhys*            law = nullptr); // the pair's physics, whose Law2 data is prefetched
 	// Count this step's deep contacts of g; warn once per functor.
 	void reportDeep(const SpheroPolyGeom& g);
+	// Skip the pair of I (no exception may leave YADE's parallel loop): count it, warn for the
+	// first one naming the bodies and `why`; returns false (no geometry).
+	bool skip(const Interaction& I, const std::string& why);
 
 public:
 	// clang-format off
@@ -139,6 +144,7 @@ public:
 		/*ctor*/,
 		/*py*/ .add_property("deepOverlaps",&Ig2_SpheroPoly_Base::getDeep,"Number of contacts, summed over steps, whose depth reached the smaller spheroradius (risk of tunnelling).")
 		.def("resetDeepOverlaps",&Ig2_SpheroPoly_Base::resetDeep,"Set :yref:`deepOverlaps<Ig2_SpheroPoly_Base.deepOverlaps>` to 0.")
+		.add_property("skipped",&Ig2_SpheroPoly_Base::getSkipped,"Pairs this functor skipped (made no contact for), one per pair and step: a :yref:`SpheroPoly` without geometry (``SpheroPoly()`` made with no keywords), a :yref:`Facet` of zero area, a :yref:`Sphere` whose radius is not finite and > 0. The first one is logged as a warning naming the bodies; the run goes on. :yref:`SpheroPolyCollider`, :yref:`SpheroPolyInteractionLoop` and :func:`yade.spheropoly.engines` refuse such bodies before the loop (ValueError naming the body); this counts what got past them (another engine list, a shape changed between checks).")
 	);
 	// clang-format on
 	DECLARE_LOGGER;

@@ -1,8 +1,10 @@
 #include <pkg/spheropoly/SpheroPolyInteractionLoop.hpp>
 #include <pkg/spheropoly/Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.hpp>
+#include <pkg/spheropoly/BodyChecks.hpp>
 
 #include <core/BodyContainer.hpp>
 #include <core/ForceContainer.hpp>
+#include <core/Omega.hpp>
 #include <core/Scene.hpp>
 
 #include <algorithm>
@@ -65,8 +67,18 @@ void ThreadForces::flush(ForceContainer& forces)
 	++round;
 }
 
+void SpheroPolyInteractionLoop::pyCheckBodies(const std::string& who) { checkBodies(*Omega::instance().getScene(), true, who); }
+
 void SpheroPolyInteractionLoop::action()
 {
+	// Serially, before YADE's parallel loop (which no exception may leave): bodies that no functor
+	// handles stop the step here with a ValueError naming them. Checked when bodies were added or
+	// removed, the cell's shear changed, or a functor skipped something (a shape replaced, a
+	// collider that does not check).
+	if (checks.due(*scene)) {
+		checkBodies(*scene, periodicWallBounds(*scene), "SpheroPolyInteractionLoop");
+		checks.passed(*scene);
+	}
 #ifdef YADE_OPENMP
 	if (!threadForces) {
 		InteractionLoop::action();

@@ -24,6 +24,7 @@
 #pragma once
 
 #include <core/InteractionLoop.hpp>
+#include <pkg/spheropoly/BodyChecks.hpp>
 
 #include <vector>
 
@@ -71,9 +72,12 @@ private:
 class SpheroPolyInteractionLoop : public InteractionLoop {
 public:
 	void action() override;
+	// spheropoly.engines() checks the scene it is given (BodyChecks.hpp); `who` starts the message.
+	static void pyCheckBodies(const std::string& who);
 
 private:
 	ThreadForces sums;
+	BodyCheckSchedule checks; // when the bodies are checked again (checkBodies)
 
 public:
 	// clang-format off
@@ -82,12 +86,13 @@ public:
 		"after the loop each body's sums go into ``O.forces`` (which is synced then, as NewtonIntegrator would sync it). "
 		"YADE's container stores a flag and a per-thread maximum that all threads share at every call, and NewtonIntegrator's sync sums every body's per-thread arrays; here NewtonIntegrator finds the container synced (on two threads the step was 2-3 % faster in ten interleaved runs of the 320-cube pile and in three of 1280 cubes, within the noise in another five). "
 		"The results are those of :yref:`InteractionLoop`, bit for bit on one thread. "
+		"Before YADE's parallel loop, at the first step and whenever the number of bodies or the cell's shear changed or one of the scene's spheropolytope functors skipped something, it checks the bodies serially (:yref:`checkBodies<SpheroPolyInteractionLoop.checkBodies>`) and stops the step with a ValueError naming an invalid body. "
 		"Constructed like InteractionLoop, from the lists of Ig2, Ip2 and Law2 functors; :func:`yade.spheropoly.engines` uses it. Other laws in the loop add through ``O.forces`` as usual. "
 		"See doc/benchmarks.md, section 4, 'Session 10'.",
 		((bool,threadForces,true,,"Sum the multi-contact law's forces per thread (False: the law calls ``O.forces`` at every pair, as under :yref:`InteractionLoop`; for comparisons)."))
 		((long,flushes,0,(Attr::readonly | Attr::noSave),"Steps whose per-thread sums went into ``O.forces``.")),
 		/*ctor*/,
-		/*py*/
+		/*py*/ .def("checkBodies",&SpheroPolyInteractionLoop::pyCheckBodies,(boost::python::arg("who")="checkBodies"),"Raise ValueError naming the first body of ``O.bodies`` that the spheropolytope functors cannot handle and the rule it breaks (a :yref:`SpheroPoly` without geometry, a :yref:`Facet` of zero area, a :yref:`Sphere` whose radius is not finite and > 0, a :yref:`Wall` in a sheared periodic cell); ``who`` starts the message. The loop (and :yref:`SpheroPolyCollider`) makes the same check, serially, before YADE's parallel loops, at the first step and whenever the number of bodies or the cell's shear changed or a functor skipped a pair or a bound. A static method.").staticmethod("checkBodies")
 	);
 	// clang-format on
 	DECLARE_LOGGER;

@@ -61,6 +61,10 @@ def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks
     ``O.engines[1].allowBiggerThanPeriod = True``; the bodies on it must stay within its extent in
     unwrapped coordinates (doc/peers.md).
 
+    A body that no functor can handle (a SpheroPoly without geometry, a Facet of zero area, a
+    Sphere of radius <= 0, a Wall in a sheared periodic cell) raises ValueError naming it (see
+    :yref:`SpheroPolyInteractionLoop.checkBodies`); so does the first step that meets one added later.
+
     The engines do not know the time step: set ``O.dt = spheropoly.timeStep()`` and, for a
     time step chosen by hand, call :func:`checkTimeStep` (it warns above the stable estimate).
     """
@@ -76,6 +80,7 @@ def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks
         raise ValueError('verletDist must be a finite length >= 0 (got %r)' % (verletDist, ))
     if isinstance(balancePeriod, bool) or not isinstance(balancePeriod, int) or balancePeriod < 0:
         raise ValueError('balancePeriod must be an integer number of steps >= 0 (got %r)' % (balancePeriod, ))
+    SpheroPolyInteractionLoop.checkBodies('spheropoly.engines()')
     ip2 = Ip2_FrictMat_FrictMat_SpheroPolyPhys()
     for name, value in (('kn', kn), ('ks', ks), ('mu', mu), ('en', en), ('gammaN', gammaN)):
         if value is not None:
