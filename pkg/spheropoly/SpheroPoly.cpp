@@ -115,6 +115,24 @@ boost::python::dict SpheroPoly::pyMassProperties(Real density, Real relTol) cons
 	return d;
 }
 
+std::string SpheroPoly::pyFaceProblem(const vector<Vector3r>& vertices, const vector<int>& loop)
+{
+	const std::vector<Vector3r> v(vertices.begin(), vertices.end());
+	return spheropoly::faceProblem(v, loop, spheropoly::coreLengthScale(v, Real(0)));
+}
+
+boost::python::dict SpheroPoly::pyTolerances()
+{
+	using T = spheropoly::PolytopeTolerances;
+	boost::python::dict d;
+	d["zeroLength"] = T::zeroLength;
+	d["planarity"]  = T::planarity;
+	d["convexity"]  = T::convexity;
+	d["zeroArea"]   = T::zeroArea;
+	d["coplanar"]   = double(spheropoly::Tolerances<double>::coplanarRel());
+	return d;
+}
+
 boost::python::dict SpheroPoly::pyTopology() const
 {
 	const Core&            p = poly();

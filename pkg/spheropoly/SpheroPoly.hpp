@@ -34,6 +34,8 @@ public:
 	boost::python::dict     pyMassProperties(Real density, Real relTol) const;
 	boost::python::dict     pyTopology() const;
 	static boost::python::tuple pyConvexHull(const vector<Vector3r>& points);
+	static std::string          pyFaceProblem(const vector<Vector3r>& vertices, const vector<int>& loop);
+	static boost::python::dict  pyTolerances();
 	int                     nVertices() const { return int(vertices.size()); }
 
 	// clang-format off
@@ -57,6 +59,8 @@ public:
 			"Convex cores use the closed-form decomposition (core, face prisms, edge wedges, vertex sectors); non-convex cores an adaptive integration held below ``relTol``.")
 		.def("topology",&SpheroPoly::pyTopology,"Derived topology as a dict: ``edgeKinds`` (free, boundary, convex, reflex, flat: between coplanar faces, makes no edge-edge contacts), ``edgeFaces``, ``faceNormals``, ``boundingRadius``, ``lengthScale``, ``closed``.")
 		.def("convexHull",&SpheroPoly::pyConvexHull,(boost::python::arg("points")),"Convex hull of ``points`` (CGAL): ``(vertices, faces)``, with coplanar hull triangles merged into convex polygon faces (counter-clockwise seen from outside). A static method.").staticmethod("convexHull")
+		.def("faceProblem",&SpheroPoly::pyFaceProblem,(boost::python::arg("vertices"),boost::python::arg("loop")),"Why the index loop ``loop`` over ``vertices`` is no valid face (the phrase that follows ``face N`` in the ValueError of construction), or ``''`` if it is one: the check of construction and of :yref:`massProperties<SpheroPoly.massProperties>`, with the length scale of ``vertices`` (the diagonal of their box); the Python factories call it to decide whether a face stays whole. A static method.").staticmethod("faceProblem")
+		.def("tolerances",&SpheroPoly::pyTolerances,"The named relative tolerances of validation (kernel/Tolerances.hpp, PolytopeTolerances, and the coplanarity of a flat edge), as a dict: ``zeroLength`` (an edge shorter than this x the shape's length scale, the diagonal of its box), ``planarity`` (a face vertex off the face's plane by more than this x the face's diameter), ``convexity``, ``zeroArea`` (x the face's diameter squared), ``coplanar`` (faces whose unit normals differ by at most this are one plane). A static method.").staticmethod("tolerances")
 		.add_property("boundingRadius",&SpheroPoly::boundingRadius,"Radius of the sphere about the body origin containing the whole body (core + spheroradius) [m].")
 	);
 	// clang-format on

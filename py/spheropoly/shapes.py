@@ -242,22 +242,14 @@ def _newell(P, loop):
     return n
 
 
-def _isPlanarConvex(P, loop, tol=1e-9):
-    n = _newell(P, loop)
-    if n.norm() == 0:
-        return False
-    n = n / n.norm()
-    diam = max((P[i] - P[j]).norm() for i in loop for j in loop)
-    c = P[loop[0]]
-    if any(abs((P[i] - c).dot(n)) > 1e-6 * diam for i in loop):
-        return False
-    m = len(loop)
-    for k in range(m):
-        a = P[loop[(k + 1) % m]] - P[loop[k]]
-        b = P[loop[(k + 2) % m]] - P[loop[(k + 1) % m]]
-        if a.cross(b).dot(n) < -tol * a.norm() * b.norm():
-            return False
-    return True
+# The named tolerances of validation, those of the C++ shape (kernel/Tolerances.hpp).
+TOLERANCES = SpheroPoly.tolerances()
+
+
+def _isPlanarConvex(P, loop):
+    """Whether ``loop`` is a face that SpheroPoly keeps whole: the shape's own face check
+    (SpheroPoly.faceProblem: area, planarity, convexity), on the loop's vertices."""
+    return SpheroPoly.faceProblem([P[i] for i in loop], list(range(len(loop)))) == ''
 
 
 def _earClip(P, loop):
@@ -307,7 +299,7 @@ def _splitFaces(P, faces):
 # Two faces sharing an edge are coplanar when their unit normals differ by at most this: the
 # kernel's Tolerances::coplanarRel (its EdgeKind::Flat), so that what is merged here is what the
 # kernel would class flat.
-COPLANAR_REL = 1e-5
+COPLANAR_REL = TOLERANCES['coplanar']
 
 
 def _unitNormal(P, loop):
@@ -367,8 +359,9 @@ def _mergePairs(P, faces):
 
 
 def _isPlanarRegion(P, loop, verts):
-    """Every vertex of ``verts`` within 1e-6 of the bounding-box diagonal of the plane of the
-    boundary ``loop`` (Newell): pieces joined by nearly coplanar edges may still bend as a whole."""
+    """Every vertex of ``verts`` within the shape's planarity tolerance (``TOLERANCES['planarity']``)
+    times the bounding-box diagonal of the plane of the boundary ``loop`` (Newell): pieces joined
+    by nearly coplanar edges may still bend as a whole."""
     n = _newell(P, loop)
     if n.norm() == 0:
         return False
@@ -377,7 +370,7 @@ def _isPlanarRegion(P, loop, verts):
     hi = [max(P[v][c] for v in verts) for c in range(3)]
     diag = math.sqrt(sum((hi[c] - lo[c])**2 for c in range(3)))
     c = P[loop[0]]
-    return all(abs((P[v] - c).dot(n)) <= 1e-6 * diag for v in verts)
+    return all(abs((P[v] - c).dot(n)) <= TOLERANCES['planarity'] * diag for v in verts)
 
 
 def _boundaryLoop(faces):
@@ -480,7 +473,7 @@ def polygon(points, radius, **kw):
 # Coincident vertices are welded when closer than WELD_REL times the diagonal of the mesh's
 # bounding box: above float32's rounding of coordinates (6e-8 relative), so that copies of a vertex
 # computed separately in single precision weld, and above the kernel's zero edge length
-# (PolytopeTolerances::zeroLength, 1e-9 of the diagonal), so that a welded mesh has no degenerate
+# (TOLERANCES['zeroLength'], 1e-9 of the diagonal), so that a welded mesh has no degenerate
 # edge; far below any feature of a grain (a vertex pair this close is one vertex at any overlap).
 WELD_REL = 1e-7
 
