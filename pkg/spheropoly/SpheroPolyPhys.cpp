@@ -6,6 +6,8 @@
 #include <core/State.hpp>
 #include <lib/high-precision/Constants.hpp>
 #include <pkg/common/Sphere.hpp>
+#include <pkg/dem/ScGeom.hpp>
+#include <pkg/dem/ViscoelasticPM.hpp>
 #include <pkg/spheropoly/SpheroPoly.hpp>
 
 
@@ -60,25 +62,45 @@ void Ip2_FrictMat_FrictMat_SpheroPolyPhys::go(const shared_ptr<Material>& m1, co
 	if (math::isnan(l1)) l1 = l2;
 	if (math::isnan(l2)) l2 = l1;
 
-	auto phys = shared_ptr<SpheroPolyPhys>(new SpheroPolyPhys);
 	const Real kn1 = a.young * l1, kn2 = b.young * l2;
-	phys->kn       = math::isnan(kn) ? harmonic(kn1, kn2) : kn;
-	if (!math::isnan(ks)) phys->ks = ks;
+	const Real k   = math::isnan(kn) ? harmonic(kn1, kn2) : kn;
+	Real       kt;
+	if (!math::isnan(ks)) kt = ks;
 	else if (math::isnan(kn))
-		phys->ks = harmonic(kn1 * a.poisson, kn2 * b.poisson);
+		kt = harmonic(kn1 * a.poisson, kn2 * b.poisson);
 	else
-		phys->ks = phys->kn * harmonic(a.poisson, b.poisson);
-	phys->tangensOfFrictionAngle = math::isnan(mu) ? math::tan(math::min(a.frictionAngle, b.frictionAngle)) : mu;
-	phys->gammaT                 = gammaT;
-	if (!math::isnan(gammaN)) phys->gammaN = gammaN;
+		kt = k * harmonic(a.poisson, b.poisson);
+	const Real tanPhi = math::isnan(mu) ? math::tan(math::min(a.frictionAngle, b.frictionAngle)) : mu;
+	Real       gamma  = 0;
+	if (!math::isnan(gammaN)) gamma = gammaN;
 	else if (!math::isnan(en) && en < 1) {
 		const Real m1e = b1->isDynamic() ? b1->state->mass : Real(0), m2e = b2->isDynamic() ? b2->state->mass : Real(0);
 		const Real me  = (m1e > 0 && m2e > 0) ? m1e * m2e / (m1e + m2e) : math::max(m1e, m2e);
 		const Real le  = math::log(en);
 		const Real zeta = -le / math::sqrt(Mathr::PI * Mathr::PI + le * le);
-		phys->gammaN   = 2 * zeta * math::sqrt(phys->kn * me);
+		gamma          = 2 * zeta * math::sqrt(k * me);
 	}
-	I->phys = phys;
+	// A pair of YADE's sphere geometry (a YADE sphere against a sphere, a wall, a facet, a box)
+	// with damping: YADE's linear spring-dashpot, Law2_ScGeom_ViscElPhys_Basic, with the same
+	// stiffnesses, friction and dashpots (Law2_ScGeom_FrictPhys_CundallStrack has no dashpot).
+	const auto fill = [&](FrictPhys& p) {
+		p.kn                     = k;
+		p.ks                     = kt;
+		p.tangensOfFrictionAngle = tanPhi;
+	};
+	if ((gamma > 0 || gammaT > 0) && dynamic_cast<const ScGeom*>(I->geom.get())) {
+		auto v = shared_ptr<ViscElPhys>(new ViscElPhys);
+		fill(*v);
+		v->cn   = gamma;
+		v->cs   = gammaT;
+		I->phys = v;
+		return;
+	}
+	auto phys = shared_ptr<SpheroPolyPhys>(new SpheroPolyPhys);
+	fill(*phys);
+	phys->gammaT = gammaT;
+	phys->gammaN = gamma;
+	I->phys      = phys;
 }
 
 } // namespace yade

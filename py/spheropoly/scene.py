@@ -6,7 +6,7 @@ import warnings
 from yade.minieigenHP import Vector3
 
 from yade.wrapper import (Omega, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator,
-                          Bo1_SpheroPoly_Aabb, Bo1_Sphere_Aabb, Bo1_Wall_PeriodicAabb, Bo1_Facet_Aabb,
+                          Bo1_SpheroPoly_Aabb, Bo1_Sphere_Aabb, Bo1_Wall_PeriodicAabb, Bo1_Facet_Aabb, Bo1_Box_Aabb,
                           Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom, Ig2_Sphere_SpheroPoly_SpheroPolyGeom,
                           Ig2_Wall_SpheroPoly_SpheroPolyGeom, Ig2_Facet_SpheroPoly_SpheroPolyGeom,
                           Ip2_FrictMat_FrictMat_SpheroPolyPhys, Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack,
@@ -22,16 +22,80 @@ def _smallestRadius():
     return min(radii) if radii else None
 
 
+# The pairs of body kinds that engines() makes contacts for, and with which functors: a
+# spheropolytope against every kind (the functors of this plugin); YADE's spheres against each
+# other and the boundaries (YADE's ScGeom functors, withSpheres). Static boundaries (Wall, Facet,
+# Box) need no functor between themselves as long as neither body of the pair is dynamic.
+_KINDS = ('SpheroPoly', 'Sphere', 'Wall', 'Facet', 'Box')
+
+
+def _pair(a, b):
+    return tuple(sorted((a, b), key=_KINDS.index))
+
+
+def _covered(withSpheres):
+    pairs = {_pair('SpheroPoly', k) for k in ('SpheroPoly', 'Sphere', 'Wall', 'Facet')}
+    if withSpheres:
+        pairs |= {_pair('Sphere', k) for k in ('Sphere', 'Wall', 'Facet', 'Box')}
+    return pairs
+
+
+def _uncoveredPairs(withSpheres):
+    """The pairs of body kinds in O.bodies that can meet (two bodies, one of them dynamic) and that
+    no functor of engines(withSpheres=...) covers: [(kind, kind, body id, body id)]."""
+    first, firstDynamic = {}, {}  # kind -> a body id; a dynamic body id
+    count, dynamic = {}, {}
+    for b in O.bodies:
+        if b is None or b.shape is None or b.isClump:
+            continue
+        k = type(b.shape).__name__
+        count[k] = count.get(k, 0) + 1
+        first.setdefault(k, b.id)
+        if b.dynamic:
+            dynamic[k] = dynamic.get(k, 0) + 1
+            firstDynamic.setdefault(k, b.id)
+    covered = _covered(withSpheres)
+    kinds = sorted(count, key=lambda k: _KINDS.index(k) if k in _KINDS else len(_KINDS))
+    out = []
+    for i, a in enumerate(kinds):
+        for b in kinds[i:]:
+            if a == b:
+                meet = count[a] >= 2 and dynamic.get(a, 0) >= 1
+            else:
+                meet = dynamic.get(a, 0) >= 1 or dynamic.get(b, 0) >= 1
+            if not meet or (a in _KINDS and b in _KINDS and _pair(a, b) in covered):
+                continue
+            ida = firstDynamic.get(a, first[a])
+            idb = firstDynamic.get(b, first[b]) if a != b else next(x.id for x in O.bodies if x is not None and x.shape is not None
+                                                                    and type(x.shape).__name__ == a and x.id != ida)
+            out.append((a, b, ida, idb))
+    return out
+
+
 def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks=None, mu=None, en=None, gammaN=None,
             resetSprings=True, verletDist=None, withSpheres=True, balancePeriod=200, spinSteps=50):
-    """The engine list of a spheropolytope scene, to assign to ``O.engines``::
+    """The engine list of a spheropolytope scene, to assign to ``O.engines``; every engine and
+    the law functors carry a label (``O.labeledEngine(label)``, or the label as a name in scripts)::
 
-        ForceResetter, SpheroPolyCollider (SpheroPoly, Sphere, Wall, Facet bounds),
-        SpheroPolyInteractionLoop (YADE's InteractionLoop, the law's forces summed per thread;
+        ForceResetter ('forceResetter'),
+        SpheroPolyCollider ('collider'; SpheroPoly, Sphere, Wall, Facet, Box bounds),
+        SpheroPolyInteractionLoop ('interactionLoop'; YADE's InteractionLoop, the law's forces
+                         summed per thread;
                          Ig2 for SpheroPoly against SpheroPoly, Sphere, Wall and Facet;
-                         Ip2_FrictMat_FrictMat_SpheroPolyPhys; the multi-contact Law2),
-        InteractionBalancer (OpenMP threads only; absent if balancePeriod is 0),
-        NewtonIntegrator(exactAsphericalRot=True)
+                         Ip2_FrictMat_FrictMat_SpheroPolyPhys ('spheroPolyIp2');
+                         the multi-contact Law2 ('spheroPolyLaw');
+                         with withSpheres, YADE's ScGeom functors for Sphere against Sphere, Wall,
+                         Facet and Box, with Law2_ScGeom_FrictPhys_CundallStrack ('sphereLaw')
+                         and, for damped contacts, Law2_ScGeom_ViscElPhys_Basic ('sphereDampedLaw')),
+        InteractionBalancer ('balancer'; OpenMP threads only; absent if balancePeriod is 0),
+        NewtonIntegrator ('newton'; exactAsphericalRot=True)
+
+    The pairs of body kinds now in ``O.bodies`` that can meet (two bodies, one of them dynamic)
+    must all be covered: a pair that no functor handles (a Box against a SpheroPoly, YADE spheres
+    with ``withSpheres=False``, a shape of another kind) raises ValueError naming the pair and two
+    of its bodies, as does a body that no functor can handle (a SpheroPoly without geometry, a
+    Facet of zero area, a Sphere of radius <= 0, a Wall in a sheared periodic cell; see
+    :yref:`SpheroPolyInteractionLoop.checkBodies`).
 
     :param gravity: gravity vector.
     :param damping: YADE's non-viscous damping of NewtonIntegrator (0: none).
@@ -41,12 +105,15 @@ def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks
         kept for comparison: its terms appear at finite depth and elastic collisions gain energy).
         See doc/contact-model.md.
     :param kn, ks, mu, en, gammaN: contact parameters (see
-        :yref:`Ip2_FrictMat_FrictMat_SpheroPolyPhys`); None: from the materials.
+        :yref:`Ip2_FrictMat_FrictMat_SpheroPolyPhys`); None: from the materials. They hold for
+        every pair, YADE's spheres included: a damped pair of spheres (``en`` < 1 or ``gammaN``
+        given) gets YADE's linear spring-dashpot, :yref:`Law2_ScGeom_ViscElPhys_Basic`, with the
+        same kn, ks, mu and normal dashpot (from ``en`` with the pair's reduced mass).
     :param resetSprings: Cundall reset of a separated contact's spring (False: the paper's code).
     :param verletDist: how far bounds are enlarged [m]; default: 0.1 x the smallest spheroradius of
         the bodies already in the scene (so add bodies first, or give it).
-    :param withSpheres: also dispatch YADE's own spheres against each other (Ig2_Sphere_Sphere_ScGeom
-        with the FrictPhys law) when True.
+    :param withSpheres: also dispatch YADE's own spheres against each other and against walls,
+        facets and boxes (YADE's Ig2_*_Sphere_ScGeom functors) when True.
     :param spinSteps: a spinning body's box covers the rotation of this many steps at its present
         angular velocity (:yref:`SpheroPolyCollider`, which runs again when a body has turned
         further); None: YADE's :yref:`InsertionSortCollider`, with the boxes of the bodies'
@@ -58,12 +125,8 @@ def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks
 
     In a periodic cell, a floor bigger than the period (a plate, ``utils.wall``; the Wall bounds
     come from :yref:`Bo1_Wall_PeriodicAabb`, finite there) needs
-    ``O.engines[1].allowBiggerThanPeriod = True``; the bodies on it must stay within its extent in
+    ``O.labeledEngine('collider').allowBiggerThanPeriod = True``; the bodies on it must stay within its extent in
     unwrapped coordinates (doc/peers.md).
-
-    A body that no functor can handle (a SpheroPoly without geometry, a Facet of zero area, a
-    Sphere of radius <= 0, a Wall in a sheared periodic cell) raises ValueError naming it (see
-    :yref:`SpheroPolyInteractionLoop.checkBodies`); so does the first step that meets one added later.
 
     The engines do not know the time step: set ``O.dt = spheropoly.timeStep()`` and, for a
     time step chosen by hand, call :func:`checkTimeStep` (it warns above the stable estimate).
@@ -81,28 +144,36 @@ def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks
     if isinstance(balancePeriod, bool) or not isinstance(balancePeriod, int) or balancePeriod < 0:
         raise ValueError('balancePeriod must be an integer number of steps >= 0 (got %r)' % (balancePeriod, ))
     SpheroPolyInteractionLoop.checkBodies('spheropoly.engines()')
-    ip2 = Ip2_FrictMat_FrictMat_SpheroPolyPhys()
+    uncovered = _uncoveredPairs(withSpheres)
+    if uncovered:
+        a, b, ida, idb = uncovered[0]
+        hint = (' (withSpheres=True covers YADE spheres)' if 'Sphere' in (a, b) and not withSpheres else '')
+        raise ValueError('spheropoly.engines(): no contact functor for %s-%s pairs (e.g. bodies %d and %d): they would pass '
+                         'through each other%s%s' % (a, b, ida, idb, hint, '; also uncovered: ' + ', '.join('%s-%s' % p[:2] for p in uncovered[1:])
+                                                                        if len(uncovered) > 1 else ''))
+    ip2 = Ip2_FrictMat_FrictMat_SpheroPolyPhys(label='spheroPolyIp2')
     for name, value in (('kn', kn), ('ks', ks), ('mu', mu), ('en', en), ('gammaN', gammaN)):
         if value is not None:
             setattr(ip2, name, float(value))
     ig2 = [Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom(contactSet=contactSet), Ig2_Sphere_SpheroPoly_SpheroPolyGeom(contactSet=contactSet),
            Ig2_Wall_SpheroPoly_SpheroPolyGeom(), Ig2_Facet_SpheroPoly_SpheroPolyGeom(contactSet=contactSet)]
     ip2s = [ip2]
-    law2 = [Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack(resetSprings=resetSprings)]
+    law2 = [Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack(resetSprings=resetSprings, label='spheroPolyLaw')]
     if withSpheres:
-        from yade.wrapper import Ig2_Sphere_Sphere_ScGeom, Ip2_FrictMat_FrictMat_FrictPhys, Law2_ScGeom_FrictPhys_CundallStrack
-        ig2.append(Ig2_Sphere_Sphere_ScGeom())
-        law2.append(Law2_ScGeom_FrictPhys_CundallStrack())
-    balancer = [InteractionBalancer(iterPeriod=balancePeriod)] if balancePeriod > 0 else []
-    bo1s = [Bo1_SpheroPoly_Aabb(), Bo1_Sphere_Aabb(), Bo1_Wall_PeriodicAabb(), Bo1_Facet_Aabb()]
+        from yade.wrapper import (Ig2_Sphere_Sphere_ScGeom, Ig2_Wall_Sphere_ScGeom, Ig2_Facet_Sphere_ScGeom, Ig2_Box_Sphere_ScGeom,
+                                  Law2_ScGeom_FrictPhys_CundallStrack, Law2_ScGeom_ViscElPhys_Basic)
+        ig2 += [Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom(), Ig2_Facet_Sphere_ScGeom(), Ig2_Box_Sphere_ScGeom()]
+        law2 += [Law2_ScGeom_FrictPhys_CundallStrack(label='sphereLaw'), Law2_ScGeom_ViscElPhys_Basic(label='sphereDampedLaw')]
+    balancer = [InteractionBalancer(iterPeriod=balancePeriod, label='balancer')] if balancePeriod > 0 else []
+    bo1s = [Bo1_SpheroPoly_Aabb(), Bo1_Sphere_Aabb(), Bo1_Wall_PeriodicAabb(), Bo1_Facet_Aabb(), Bo1_Box_Aabb()]
     if spinSteps is None:
-        collider = InsertionSortCollider(bo1s, verletDist=verletDist)
+        collider = InsertionSortCollider(bo1s, verletDist=verletDist, label='collider')
     else:
-        collider = SpheroPolyCollider(bo1s, verletDist=verletDist, spinSteps=spinSteps)
+        collider = SpheroPolyCollider(bo1s, verletDist=verletDist, spinSteps=spinSteps, label='collider')
     return [
-        ForceResetter(),
+        ForceResetter(label='forceResetter'),
         collider,
-        SpheroPolyInteractionLoop(ig2, ip2s, law2),
+        SpheroPolyInteractionLoop(ig2, ip2s, law2, label='interactionLoop'),
     ] + balancer + [
         NewtonIntegrator(gravity=gravity, damping=damping, exactAsphericalRot=True, label='newton'),
     ]

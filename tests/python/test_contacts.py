@@ -133,7 +133,7 @@ class TestRestitution(unittest.TestCase):
             ball.state.vel = Vector3(0, 0, v0)
             O.engines = spheropoly.engines(gravity=(0, 0, 0), kn=1e4, en=en)
             # The formula assumes the damped force may pull at the end of the contact.
-            O.engines[2].lawDispatcher.functors[0].allowAttraction = True
+            O.labeledEngine('spheroPolyLaw').allowAttraction = True
             O.dt = 0.01 * math.sqrt(ball.state.mass / 1e4)
             O.run(int(0.6 / abs(v0) / O.dt), True)
             self.assertEqual(len([i for i in O.interactions if i.isReal]), 0)
@@ -312,7 +312,7 @@ class TestLawShortcuts(unittest.TestCase):
 
     def simulate(self, fast):
         poses = runTumbling(lambda engines: setattr(engines[2].lawDispatcher.functors[0], 'fastPaths', fast))
-        law = O.engines[2].lawDispatcher.functors[0]
+        law = O.labeledEngine('spheroPolyLaw')
         return poses, (law.singlePairs, law.inPlacePairs)
 
     def test_same_trajectories(self):

@@ -313,7 +313,7 @@ class TestTimeStepCountsShearAndDamping(unittest.TestCase):
         kn = 1e4
         gamma = 2 * 2 * math.sqrt(kn * b.state.mass)  # zeta = 2 against the fixed plate
         O.engines = spheropoly.engines(gravity=(0, 0, -G), kn=kn, gammaN=gamma)
-        O.engines[2].lawDispatcher.functors[0].allowAttraction = True
+        O.labeledEngine('spheroPolyLaw').allowAttraction = True
         b.state.pos = Vector3(0, 0, 0.25 - b.state.mass * G / kn)  # at rest under its weight
         old = self.knOnlyEstimate(b, kn, 1)
         O.dt = dt if dt is not None else old
