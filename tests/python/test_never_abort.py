@@ -161,8 +161,9 @@ class TestShapeWithoutGeometry(Base):
 class TestZeroAreaFacet(Base):
 
     def scene(self, bad):
-        for f in facetFloor():
-            O.bodies.append(f)
+        # One facet under the whole cube: each body's force comes from one interaction, so that
+        # the runs with and without the bad facet sum it alike, to the last bit, on any thread.
+        O.bodies.append(utils.facet([(-3, -2, 0), (3, -2, 0), (0, 4, 0)], fixed=True))
         O.bodies.append(spheropoly.cube(edge=0.5, radius=0.05, center=(0.1, 0.05, 0.4)))
         if bad:
             return O.bodies.append(flatFacet())
@@ -184,9 +185,9 @@ class TestZeroAreaFacet(Base):
             ig2 = Ig2_Facet_SpheroPoly_SpheroPolyGeom()
             return plainEngines([Bo1_SpheroPoly_Aabb(), Bo1_Facet_Aabb()], [ig2]), ig2
 
-        self.skippedRun(self.scene, engines, [2])
-        self.assertGreater(O.bodies[2].state.pos[2], 0.0)  # on the floor
-        self.assertLess(O.bodies[2].state.pos[2], 0.4 - 0.01)
+        self.skippedRun(self.scene, engines, [1])
+        self.assertGreater(O.bodies[1].state.pos[2], 0.0)  # on the floor
+        self.assertLess(O.bodies[1].state.pos[2], 0.4 - 0.01)
 
 
 class TestWallInShearedCell(Base):
