@@ -192,6 +192,23 @@ class TestTriaxial(unittest.TestCase):
         t = ex.Triaxial(integralGain=0.1)
         self.assertEqual(t.integralGainShear, 0.1)
 
+    def test_extension_by_unloading(self):
+        r, c = self.shear('extensionUnloading')
+        # the lateral walls keep the confining pressure while the top wall moves up and unloads
+        self.assertLess(r['meanServoError'], 0.10)
+        self.assertLess(r['servoError'], 0.30)
+        self.assertLess(c['eps'][-1, 2], -0.5 * TRIAXIAL['maxStrain'])
+        # sigma_z falls below the lateral stress: q < 0, |q|/p up from about 0, below the
+        # tension-free 1.5
+        self.assertLess(c['q'][-1], 0)
+        self.assertLess(c['sigma'][-1, 2], 0.9 * c['sigma'][-1, :2].mean())
+        self.assertLess(c['eta'][0], 0.1)
+        self.assertGreater(r['peakEta'], 0.3)
+        self.assertLess(r['peakEta'], 1.5)
+        # the angles come from states with every wall loaded, which the summary counts
+        self.assertGreater(r['loadedShare'], 0.5)
+        self.assertGreaterEqual(r['minWallStress'], 0.0)
+
     def test_loaded_walls_only(self):
         # analysis() takes the peak and critical-state q/p from states in which every wall carries
         # loadedFraction of the pressure: a synthetic record whose largest q/p comes with an
