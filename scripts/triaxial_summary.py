@@ -82,8 +82,7 @@ def main():
     big = [r for r in rows if r['n'] == nMax]
     runs = []
     for r in big:
-        tag = '%s_a%.2f_p%g_n%d_s%d' % (r['path'], r['aspect'], r['pressure'], r['n'], r['seed'])
-        csvPath = os.path.join(r['folder'], 'triaxial_%s.csv' % tag)
+        csvPath = os.path.join(r['folder'], 'triaxial_%s.csv' % ex.triaxial.runTag(r['path'], r['aspect'], r['pressure'], r['n'], r['seed']))
         if os.path.exists(csvPath):
             runs.append((r, ex.triaxial.readRun(csvPath)))
     aspect = a.aspect if any(abs(r['aspect'] - a.aspect) < 1e-9 for r in big) else big[0]['aspect']

@@ -421,7 +421,7 @@ class Triaxial(object):
                     shearSteps=self.cost['shearSteps'], wallTime=wall, msPerStep=1e3 * wall / max(steps, 1))
 
     def tag(self):
-        return '%s_a%.2f_p%g_n%d_s%d' % (self.path, self.aspect, self.pressure, len(self.grainIds), self.seed)
+        return runTag(self.path, self.aspect, self.pressure, len(self.grainIds), self.seed)
 
     def write(self, folder):
         """Write <folder>/triaxial_<tag>.csv (the shear-phase curves) and return its path."""
@@ -434,6 +434,11 @@ class Triaxial(object):
         common.writeCSV(path, ['time', 'eps_x', 'eps_y', 'eps_z', 'eps_v', 'eps_d', 'sigma_x', 'sigma_y', 'sigma_z', 'p', 'q', 'q_over_p', 'wall_contacts', 'min_wall_stress'],
                         rows)
         return path
+
+
+def runTag(path, aspect, pressure, n, seed):
+    """The name of a test's files (triaxial_<tag>.csv, triaxial_<tag>_bodies.png)."""
+    return '%s_a%.2f_p%g_n%d_s%d' % (path, aspect, pressure, n, seed)
 
 
 def setFriction(mu, ids):
