@@ -226,8 +226,12 @@ def timeStep(safety=0.1, contacts=None):
     over the body's modes: translation, omega^2 = N k / m, and rotation about each principal axis
     i, omega^2 = N k r_i^2 / I_i, each with its damping ratio zeta = N gamma / (2 sqrt(N k M))
     (M = m, or I_i / r_i^2). m is the mass, I_i the principal moments, r_i the largest lever arm
-    about axis i (farthest surface point from the axis), N the number of simultaneous feature
-    contacts the body can carry, k = max(k_n, k_s) per contact (the tangential springs stiffen
+    about axis i (farthest surface point from the axis), N the contact count of the body: the sum
+    over its feature contacts of their positive weights (SpheroPolyGeom.weights; term i pushes with
+    w_i k delta_i, so its stiffness is w_i k, and the negative-weight corrections of the count-once
+    set only soften the body: the sum of the positive ones bounds its stiffness, where counting
+    every term would count a crossing of two edges, with its two terms and their shared
+    correction, twice), k = max(k_n, k_s) per contact (the tangential springs stiffen
     rotation as much as the normal ones, and more when k_s > k_n) and gamma the larger of the
     contact's normal and tangential dashpots (from ``en`` with the body's mass as the pair's
     reduced mass, its upper bound). The paper's rule, dt = 0.1 sqrt(m/k_n), ignores N, rotation,
@@ -238,7 +242,7 @@ def timeStep(safety=0.1, contacts=None):
     compares against (:func:`checkTimeStep`).
 
     :param safety: fraction of that step (0.1 keeps the energy error of a collision well below 1 %).
-    :param contacts: N; default: the largest current feature-contact count of the body, and at
+    :param contacts: N; default: the contact count of the body above, and at
         least the number of its core vertices (capped at 8), so that a cube about to land flat is
         counted with its 4 vertices.
     """
@@ -250,8 +254,10 @@ def timeStep(safety=0.1, contacts=None):
     counts = {}
     for i in O.interactions:
         if i.isReal and hasattr(i.geom, 'nContacts'):
+            w = i.geom.weights
+            n = sum(x for x in w if x > 0) if len(w) == i.geom.nContacts else i.geom.nContacts
             for bid in (i.id1, i.id2):
-                counts[bid] = counts.get(bid, 0) + i.geom.nContacts
+                counts[bid] = counts.get(bid, 0) + n
     best = math.inf
     for b in O.bodies:
         if b is None or not b.dynamic or not isinstance(b.shape, (SpheroPoly, Sphere)):
