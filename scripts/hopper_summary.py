@@ -6,8 +6,7 @@ from the runs of a hopper sweep.
     yade -n -x scripts/hopper_summary.py --dir=out/hopper-sweep
 
 Reads every hopper_<shape>*_summary.csv under --dir (one per run of scripts/hopper.py; several
-seeds per aspect ratio allowed; a summary without a seed column is of seed 1, the default of the
-earlier versions) and writes into --dir:
+seeds per aspect ratio allowed) and writes into --dir:
 
 * hopper_sweep.csv: one line per run (aspect, seed, flow rate, discharged fraction, jammed);
 * hopper_jamming.csv: per aspect ratio the runs, the jammed runs, the jamming probability and its
@@ -23,12 +22,10 @@ hopper's size.
 
 The critical aspect ratio is where the jamming probability (non-increasing least-squares fit)
 falls to 1/2, with a 95 % interval from posterior draws of each aspect ratio's probability
-(:func:`yade.spheropoly.experiments.hopper.jammingProbability`). The bracket of the older
-estimate (midpoint between the largest jammed and the smallest flowing aspect ratio, seed 1 only)
-is printed next to it.
+(:func:`yade.spheropoly.experiments.hopper.jammingProbability`). A simpler estimate, the midpoint
+between the largest jammed and the smallest flowing aspect ratio of seed 1, is printed next to it.
 """
 import argparse
-import glob
 import os
 import sys
 
@@ -38,24 +35,17 @@ from yade import spheropoly
 # This tree's experiments (they may be newer than the installed copy).
 ex = spheropoly.experimentsFromTree(os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..'))
 
+RUN = ('aspect', 'seed', 'flowRate', 'dischargedFraction', 'jammed', 'n', 'openingOverSpan', 'opening', 'wallTime')
+
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.strip().splitlines()[0])
     ap.add_argument('--dir', default='out/hopper-sweep', help='folder holding the runs (searched recursively)')
     ap.add_argument('--shape', default='yermis', help='shape whose runs are collected')
     a = ap.parse_args([x for x in sys.argv[1:] if x.startswith('--')])
-    files = sorted(glob.glob(os.path.join(a.dir, '**', 'hopper_%s*_summary.csv' % a.shape), recursive=True))
-    if not files:
-        print('hopper_summary: no hopper_%s*_summary.csv under %s' % (a.shape, a.dir))
-        sys.exit(1)
-    runs = []
-    for f in files:
-        c = ex.common.readCSV(f)
-        for k in range(len(c['aspect'])):
-            runs.append(dict(aspect=c['aspect'][k], seed=int(c['seed'][k]) if 'seed' in c else 1, flowRate=c['flowRate'][k],
-                             dischargedFraction=c['dischargedFraction'][k], jammed=str(c['jammed'][k]) == 'True', n=c['n'][k],
-                             openingOverSpan=c['openingOverSpan'][k], opening=c['opening'][k] if 'opening' in c else float('nan'),
-                             wallTime=c['wallTime'][k] if 'wallTime' in c else float('nan'), file=f))
+    runs = ex.common.readSummaries(a.dir, 'hopper_%s*_summary.csv' % a.shape, RUN, who='hopper_summary')
+    for r in runs:
+        r['seed'], r['jammed'] = int(r['seed']), str(r['jammed']) == 'True'
     runs.sort(key=lambda r: (r['opening'], r['aspect'], r['seed']))
     ex.common.writeCSV(os.path.join(a.dir, 'hopper_sweep.csv'),
                        ['opening', 'aspect', 'seed', 'flowRate', 'dischargedFraction', 'jammed', 'openingOverSpan', 'n', 'wallTime'],
@@ -64,10 +54,10 @@ def main():
     for r in runs:
         print('hopper_summary: opening %g aspect %.3f seed %d: flow rate %.4g, discharged %.1f %%, %s' %
               (r['opening'], r['aspect'], r['seed'], r['flowRate'], 100 * r['dischargedFraction'], 'JAMMED' if r['jammed'] else 'flowing'))
-    openings = sorted(set(r['opening'] for r in runs), key=lambda o: (o != o, o))
+    openings = sorted(set(r['opening'] for r in runs))
     perOpening = []
     for o in openings:
-        sel = [r for r in runs if r['opening'] == o or (o != o and r['opening'] != r['opening'])]
+        sel = [r for r in runs if r['opening'] == o]
         jo = ex.hopper.jammingProbability([r['aspect'] for r in sel], [r['jammed'] for r in sel])
         perOpening.append((o, sel, jo))
         print('hopper_summary: opening %g: %d runs, critical aspect ratio %s (95 %%: %s..%s)' %
