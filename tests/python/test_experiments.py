@@ -243,12 +243,15 @@ class TestTriaxial(unittest.TestCase):
         self.assertIn('inertialNumber', str(c.exception))
 
     def test_group_runs(self):
-        rows = [dict(path='compression', aspect=0.3, n=125, inertialNumber=1e-3, phi=p, phiCritical=p - 5, psi=float('nan'), peakEta=1.0, criticalEta=0.9)
+        rows = [dict(path='compression', aspect=0.3, n=125, inertialNumber=1e-3, safety=0.5, phi=p, phiCritical=p - 5, psi=float('nan'), peakEta=1.0, criticalEta=0.9)
                 for p in (30.0, 32.0, 34.0)]
-        rows.append(dict(path='compression', aspect=0.3, n=250, inertialNumber=1e-3, phi=31.0, phiCritical=float('nan'), psi=10.0, peakEta=1.0,
+        rows.append(dict(path='compression', aspect=0.3, n=250, inertialNumber=1e-3, safety=0.5, phi=31.0, phiCritical=float('nan'), psi=10.0, peakEta=1.0,
                          criticalEta=0.9))
+        # the same set-up at a smaller time step is a group of its own
+        rows.append(dict(rows[0], safety=0.25, phi=40.0))
         g = ex.triaxial.groupRuns(rows)
-        self.assertEqual([(x['n'], x['runs']) for x in g], [(125, 3), (250, 1)])
+        self.assertEqual([(x['n'], x['safety'], x['runs']) for x in g], [(125, 0.25, 1), (125, 0.5, 3), (250, 0.5, 1)])
+        g = [x for x in g if x['safety'] == 0.5]
         self.assertAlmostEqual(g[0]['phi'], 32.0)
         self.assertAlmostEqual(g[0]['phi_sd'], 2.0)
         self.assertEqual((g[0]['phi_min'], g[0]['phi_max']), (30.0, 34.0))

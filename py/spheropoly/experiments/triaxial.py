@@ -94,30 +94,35 @@ class Triaxial(object):
     :param wallSpeed: largest wall speed of the servo.
     :param tolerance: relative stress error accepted at the end of the consolidation.
     :param consolidationTime: longest consolidation.
-    :param servoPeriod: steps between servo updates (and records).
+    :param servoPeriod: steps between servo updates.
+    :param samples: records of the shear (one about every ``maxStrain / samples`` of strain, on a
+        servo update).
     :param wallRadius: spheroradius of the wall plates.
-    :param safety: time-step safety factor (:func:`spheropoly.timeStep`); ``dt`` > 0 overrides.
+    :param safety: time-step safety factor (:func:`spheropoly.timeStep`; 0.5: a quarter of the
+        leap-frog's bound counting every contact of the most loaded grain in parallel, and halving
+        it moves the friction angle less than the seeds do: doc/experiments/triaxial.md, Time
+        step); ``dt`` > 0 overrides.
     :param seed: seed of the random grain orientations.
     """
 
     def __init__(self, aspect=0.3, n=64, volume=0.3, pressure=100.0, path='compression', strainRate=0.05, inertialNumber=0.0, maxStrain=0.15, kn=1e4, ks=8e3,
-                 mu=0.25, consolidationMu=0.0, en=0.3, kappa=0.0, density=1.0, damping=0.2, gain=0.5, integralGain=0.05, wallSpeed=0.5, tolerance=0.02, consolidationTime=4.0, servoPeriod=5,
-                 wallRadius=0.05, safety=0.15, dt=0.0, seed=1, contactSet='unique', loadedFraction=0.05, quiet=False):
+                 mu=0.25, consolidationMu=0.0, en=0.3, kappa=0.0, density=1.0, damping=0.2, gain=0.5, integralGain=0.05, wallSpeed=0.5, tolerance=0.02, consolidationTime=4.0, servoPeriod=5, samples=3000,
+                 wallRadius=0.05, safety=0.5, dt=0.0, seed=1, contactSet='unique', loadedFraction=0.05, quiet=False):
         common.setParameters(self, locals(), {'>0': 'volume pressure strainRate kn wallSpeed tolerance consolidationTime wallRadius density',
                                               '>=0': 'inertialNumber ks kappa mu consolidationMu dt', '(0,1]': 'aspect en gain safety',
                                               '[0,1)': 'damping loadedFraction', '[0,1]': 'integralGain', '(0,0.9]': 'maxStrain',
-                                              'int>=8': 'n', 'int>=1': 'servoPeriod', 'int>=0': 'seed'}, choices=dict(path=PATHS, contactSet=CONTACT_SETS))
+                                              'int>=8': 'n', 'int>=1': 'servoPeriod', 'int>=10': 'samples', 'int>=0': 'seed'}, choices=dict(path=PATHS, contactSet=CONTACT_SETS))
         self.integralGainShear = self.integralGain
         self.quiet = bool(quiet)
         self.built = False
-        self.records = []
+        self.records, self.nextRecord = [], 0.0
 
     # ------------------------------------------------------------ scene
     def build(self):
         """Reset the scene; grains on a loose grid with random orientations, six wall plates
         around it; engines, servo and time step."""
         O.reset()
-        self.records = []
+        self.records, self.nextRecord = [], 0.0
         # grains get the friction of the phase; the walls are frictionless (lubricated platens), so
         # that they carry normal stress only: mu comes from the materials, tan(min(phi1, phi2))
         mat = FrictMat(density=self.density, frictionAngle=math.atan(self.consolidationMu), label='grain')
@@ -256,13 +261,14 @@ class Triaxial(object):
             v = Vector3(0, 0, 0)
             v[a] = -s * speed  # positive speed: inwards
             b.state.vel = v
-        if self.recording:
+        if self.recording and O.time >= self.nextRecord:
             self._record(w)
 
     def _record(self, w):
         L = self.dimensions()
         sig = [0.5 * (w[2 * a][0] + w[2 * a + 1][0]) for a in range(3)]
         self.records.append([O.time] + L + sig + [sum(x[1] for x in w), min(x[0] for x in w)])
+        self.nextRecord = O.time + self.maxStrain / (self.strainRate * self.samples)
 
     # ------------------------------------------------------------ phases
     def _quiet(self):
@@ -352,11 +358,12 @@ class Triaxial(object):
         prog(1, 'done', force=True)
 
     # ------------------------------------------------------------ analysis
-    def curves(self):
+    def curves(self, last=False):
         """numpy arrays of the shear phase: time, eps (3 axes, compression positive), eps_v
-        (dilation positive), eps_d, sigma (3 axes), p, q, eta = |q|/p, wall contacts."""
+        (dilation positive), eps_d, sigma (3 axes), p, q, eta = |q|/p, wall contacts (with
+        ``last``: of the latest record only)."""
         import numpy as np
-        r = np.array(self.records)
+        r = np.array(self.records[-1:] if last else self.records)
         t, L, sig = r[:, 0], r[:, 1:4], r[:, 4:7]
         eps = -np.log(L / np.array(self.L0))
         epsV = -eps.sum(axis=1)
@@ -376,7 +383,7 @@ class Triaxial(object):
         ``loadedFraction`` of the confining pressure (``loadedShare``: the share of such states
         after the first 10 % of the shear); with none, phi and phiCritical are nan."""
         import numpy as np
-        c = self.curves()
+        c = self.curves(last)
         if last:
             return dict(eta=float(c['eta'][-1]), epsV=float(c['epsV'][-1]), epsD=float(c['epsD'][-1]), p=float(c['p'][-1]))
         eta, epsD, epsV = c['eta'], c['epsD'], c['epsV']
@@ -414,7 +421,7 @@ class Triaxial(object):
         return dict(aspect=self.aspect, pressure=self.pressure, path=self.path, n=len(self.grainIds), porosity0=self.porosity0, peakEta=M,
                     epsDAtPeak=float(epsD[k]), phi=phi, criticalEta=etaCrit, phiCritical=phiCrit, dilatancy=D, psi=psi, epsVMin=float(epsV[m]),
                     epsVEnd=float(epsV[-1]), servoError=float(dev.max()), meanServoError=float(dev.mean()), sigmaZMin=float(sz.min()),
-                    sigmaZMax=float(sz.max()), consolidationError=self.consolidationError, dt=O.dt, strainRate=self.strainRate, kn=self.knUsed,
+                    sigmaZMax=float(sz.max()), consolidationError=self.consolidationError, dt=O.dt, safety=self.safety if self.dt <= 0 else 0.0, strainRate=self.strainRate, kn=self.knUsed,
                     kappa=self.knUsed / (self.pressure * self.span), span=self.span, maxOverlap=self.maxOverlap, seed=self.seed,
                     inertialNumber=self.strainRate * self.span * math.sqrt(self.density / self.pressure), loadedShare=float(loaded[after:].mean()),
                     minWallStress=float(c['minWall'][after:].min() / self.pressure), bodies=len(O.bodies), threads=O.numThreads, steps=steps,
@@ -554,7 +561,7 @@ def readRun(path):
                 minWall=f['min_wall_stress'])
 
 
-def groupRuns(rows, keys=('path', 'aspect', 'n', 'inertialNumber'), fields=('phi', 'phiCritical', 'psi', 'peakEta', 'criticalEta')):
+def groupRuns(rows, keys=('path', 'aspect', 'n', 'inertialNumber', 'safety'), fields=('phi', 'phiCritical', 'psi', 'peakEta', 'criticalEta')):
     """Group summary rows (dicts of :meth:`Triaxial.analysis`) by ``keys`` and give, per group and
     field, the runs, mean, sample standard deviation, min and max over the runs whose value is a
     number (seeds and pressures of one group are its spread). Returns a list of dicts sorted by the
