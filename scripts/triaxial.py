@@ -28,7 +28,7 @@ from yade import spheropoly
 # This tree's experiments (they may be newer than the installed copy).
 ex = spheropoly.experimentsFromTree(os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..'))
 SMALL = dict(aspects=(0.3, ), pressures=(100.0, ), paths=('compression', 'extension'), n=27, volume=0.3, strainRate=0.1, inertialNumber=0.0, maxStrain=0.1, kn=1e4,
-             ks=8e3, kappa=1000.0, mu=0.25, consolidationMu=0.0, en=0.3, density=1.0, damping=0.2, gain=0.5, integralGain=0.05, wallSpeed=0.5, consolidationTime=4.0, safety=0.15, dt=0.0, seed=1,
+             ks=8e3, kappa=1000.0, mu=0.25, consolidationMu=0.0, en=0.3, density=1.0, damping=0.2, gain=0.5, integralGain=0.05, wallSpeed=0.5, consolidationTime=4.0, safety=0.5, dt=0.0, seed=1,
              contactSet='unique', loadedFraction=0.05, picture=False)
 PAPER = dict(aspects=(0.3, 0.4, 0.5, 0.6), pressures=(50.0, 100.0, 200.0), paths=('compression', 'extensionUnloading'), n=1000, inertialNumber=1e-3,
              maxStrain=0.15, consolidationTime=10.0)
