@@ -5,6 +5,8 @@
 #include <core/Scene.hpp>
 #include <core/State.hpp>
 
+#include <cstdint>
+
 namespace yade {
 
 YADE_PLUGIN((SpheroPolyGeom)(Ig2_SpheroPoly_Base)(Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom)(Ig2_Sphere_SpheroPoly_SpheroPolyGeom)(
@@ -108,24 +110,33 @@ namespace {
 	// Ig2 asks for them ahead: the objects when the pair's call starts, the Law2's per-contact lists
 	// once the physics object has arrived, so that the loads overlap the narrow phase. (Prefetches
 	// change no result.)
+	constexpr std::uintptr_t cacheLine = 64;
+	// Every line that holds a byte of [p, p + bytes).
 	void prefetchLines(const void* p, std::size_t bytes)
 	{
-		const char* c = static_cast<const char*>(p);
-		for (std::size_t o = 0; o < bytes; o += 64)
-			__builtin_prefetch(c + o);
+		if (bytes == 0) return;
+		const std::uintptr_t last = reinterpret_cast<std::uintptr_t>(p) + bytes - 1;
+		for (std::uintptr_t a = reinterpret_cast<std::uintptr_t>(p) & ~(cacheLine - 1); a <= last; a += cacheLine)
+			__builtin_prefetch(reinterpret_cast<const void*>(a));
 	}
 	template <class V> void prefetchData(const V& v)
 	{
 		if (!v.empty()) prefetchLines(v.data(), std::min<std::size_t>(v.size() * sizeof(v[0]), 128));
 	}
-	// What a call reads of the geometry: its first line, the cache's per-call fields (those before
-	// the candidate lists), the contact lists' headers. (Addresses only: nothing is read here.)
+	template <class T> void prefetchObject(const T& x) { prefetchLines(&x, sizeof(T)); }
+	static_assert(sizeof(spheropoly::CandidateCacheHot<Real>) <= 8 * cacheLine, "CandidateCacheHot outgrew 8 cache lines, all of which prefetchGeom asks for");
+	// What a call reads of the geometry: its first line, the cache's per-call fields (its
+	// CandidateCacheHot base), the contact lists' headers. (Addresses only: nothing is read here.)
 	void prefetchGeom(const SpheroPolyGeom* g)
 	{
-		const auto* hot = reinterpret_cast<const char*>(&g->cache);
 		__builtin_prefetch(g);
-		prefetchLines(hot, std::size_t(reinterpret_cast<const char*>(&g->cache.aVertices) - hot));
-		prefetchLines(&g->points, std::size_t(reinterpret_cast<const char*>(&g->potential) - reinterpret_cast<const char*>(&g->points)));
+		prefetchObject(static_cast<const spheropoly::CandidateCacheHot<Real>&>(g->cache));
+		prefetchObject(g->points);
+		prefetchObject(g->normals);
+		prefetchObject(g->depths);
+		prefetchObject(g->keys);
+		prefetchObject(g->weights);
+		prefetchObject(g->components);
 	}
 	void prefetchLawData(const IPhys* ip)
 	{

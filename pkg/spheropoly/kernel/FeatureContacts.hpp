@@ -173,7 +173,10 @@ template <class Real> struct FeatureBox {
 // With keepCandidates false the object is only a workspace: its buffers are reused from one call
 // to the next (no allocation once grown), the candidates are selected anew at every call with no
 // margin, and the counters are not touched.
-template <class Real> struct CandidateCache {
+// What every call of a pair reads or writes, first in a CandidateCache (its base), in this order,
+// on as few cache lines as it takes: a pile's pair caches are read mostly from memory, one miss
+// per line; a caller may prefetch sizeof(CandidateCacheHot) bytes of it.
+template <class Real> struct CandidateCacheHot {
 	// Kept terms (keepTerms): the feature pairs of every family that were closer than R_A + R_B +
 	// termSlack at the pose (termRot, termPos), in the order they were visited. While B has moved,
 	// relative to A, by at most termSlack since, no other pair can touch (a distance changes by at
@@ -196,8 +199,6 @@ template <class Real> struct CandidateCache {
 		int           first() const { return FeatureId::index(familyFirst); }
 	};
 
-	// What every call of a pair reads or writes comes first, in this order, on as few cache lines
-	// as it takes: a pile's pair caches are read mostly from memory, one miss per line.
 	bool                      keepTerms      = false;
 	bool                      termsValid     = false;
 	std::uint8_t              termSet        = 0;
@@ -231,7 +232,9 @@ template <class Real> struct CandidateCache {
 	long                      rejected        = 0; // calls ended by the support-gap test (no contact possible; counted in either mode)
 	long                      refresh         = 0; // how many times the candidates were selected
 	long                      reuse           = 0; // how many times they were reused
+};
 
+template <class Real> struct CandidateCache : CandidateCacheHot<Real> {
 	// The candidates (keepCandidates) and the pose of B they were selected at.
 	std::vector<int>          aVertices, aEdges, aFaces, bVertices, bEdges, bFaces;
 	Eigen::Matrix<Real, 3, 3> rotB      = Eigen::Matrix<Real, 3, 3>::Identity();
