@@ -1,6 +1,7 @@
 """Periodic cells (shift2, bounds across the boundary) and 1 against 2 OpenMP threads."""
 import os
 import subprocess
+import time
 import unittest
 
 from common import O, reset, tmpfile, spheropoly, utils, Vector3, Quaternion, Matrix3
@@ -402,6 +403,38 @@ class TestBalancer(unittest.TestCase):
                     self.skipTest('one OpenMP thread: the balancer is inactive (run the tests with yade -j2)')
                 self.assertEqual(bal.reorders, O.iter - 1)  # every step but the first (a PeriodicEngine's first period ends at step 1)
         self.assertEqual(runs[0], runs[1])
+
+    def test_python_reads_the_container_during_a_background_run(self):
+        # YADE's Python access to O.interactions takes no lock: the reorder holds the GIL (and the
+        # container's lock), so that a script reading the container while O.run() goes on in the
+        # background sees every slot filled, at every step's reorder. The bodies hold still (all
+        # their degrees of freedom blocked): the pairs stay what they are, only their order moves.
+        if O.numThreads < 2:
+            self.skipTest('one OpenMP thread: the balancer is inactive (run the tests with yade -j2)')
+        pairsScene(1)
+        for b in O.bodies:
+            b.state.vel = b.state.angVel = Vector3(0, 0, 0)
+            b.state.blockedDOFs = 'xyzXYZ'
+        bal = next(e for e in O.engines if isinstance(e, InteractionBalancer))
+        pairs = sorted((i.id1, i.id2) for i in inOrder())
+        self.assertEqual(len(pairs), 24)
+        reorders, reads, empty, miscounted = bal.reorders, 0, 0, 0
+        O.run()  # in the background
+        try:
+            start = time.time()
+            while time.time() - start < 3 and bal.reorders - reorders < 300:
+                slots = inOrder()
+                empty += sum(1 for I in slots if I is None)
+                miscounted += len(slots) != 24 or len(O.interactions) != 24
+                reads += 1
+        finally:
+            O.pause()
+        print('\n  %d reads of O.interactions during %d reorders: %d empty slots, %d wrong counts' %
+              (reads, bal.reorders - reorders, empty, miscounted))
+        self.assertGreater(bal.reorders - reorders, 20)
+        self.assertGreater(reads, 20)
+        self.assertEqual((empty, miscounted), (0, 0))
+        self.assertEqual(sorted((i.id1, i.id2) for i in inOrder()), pairs)
 
     def test_threads_only(self):
         # One thread: the balancer does nothing, and the run is the run without it, bit for bit.
