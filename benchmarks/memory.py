@@ -1,6 +1,6 @@
 # encoding: utf-8
-"""Peak memory against body count: our bodies (one shape shared by all bodies of one geometry, and
-the same cubes each with its own shape) against YADE spheres, in one run.
+"""Peak memory against body count: our bodies (a shape each, one core shared by all bodies of one
+geometry, and the same cubes each with a core of its own) against YADE spheres, in one run.
 
     build/bin/yade -j1 -n -x benchmarks/memory.py [--counts=1000,10000,100000] [--kinds=yade-sphere,one-vertex,cube,cube-distinct]
                    [--out=benchmarks/results]
@@ -11,9 +11,9 @@ allocates its bounds) and reports its peak resident set (getrusage ru_maxrss); a
 body gives the baseline, subtracted before dividing by the count. Kinds:
   yade-sphere    utils.sphere (the peer) with YADE's sphere engines;
   one-vertex     spheropoly.sphere (a one-vertex spheropolytope);
-  cube           spheropoly.cube, one geometry: the factories share one SpheroPoly between bodies;
-  cube-distinct  the same cubes, each with its own shape (core vertices scaled by 1 + 1e-9 k).
-Sharing is also checked directly: the first and last bodies' shapes are one C++ object (same repr address).
+  cube           rounded cubes of one geometry (spheropoly.convexHull): a SpheroPoly each, one shared core;
+  cube-distinct  the same cubes, each with its own core (core vertices scaled by 1 + 1e-9 k).
+Sharing is also checked directly: the first and last bodies' shapes share their core (SpheroPoly.sharesCore).
 Writes memory.csv/json/png into --out.
 """
 import argparse
@@ -56,7 +56,7 @@ def body(kind, k, c):
         return spheropoly.sphere(0.5, center=c)
     if kind == 'cube':
         return spheropoly.convexHull(CUBE, 0.25, center=c)
-    s = 1 + 1e-9 * k  # a different core per body: the factory's shape cache cannot share it
+    s = 1 + 1e-9 * k  # a different geometry per body: no core to share
     return spheropoly.convexHull([(x * s, y * s, z * s) for x, y, z in CUBE], 0.25, center=c)
 
 
@@ -69,8 +69,8 @@ def child(kind, n, path):
         O.bodies.append(body(kind, k, (3.0 * i, 3.0 * j, 3.0 * l)))
         k += 1
     shared = None
-    if n >= 2:  # one C++ object: the repr shows its address (as in tests/python/test_shapes.py)
-        shared = repr(O.bodies[0].shape) == repr(O.bodies[n - 1].shape)
+    if n >= 2 and kind != 'yade-sphere':  # the first and last bodies' shapes hold one core
+        shared = O.bodies[0].shape.sharesCore(O.bodies[n - 1].shape)
     if kind == 'yade-sphere':
         O.engines = [
             ForceResetter(),
@@ -84,7 +84,7 @@ def child(kind, n, path):
     O.run(2, True)
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss  # KiB on Linux
     with open(path, 'w') as f:
-        json.dump(dict(kind=kind, count=n, peakRssKiB=rss, sharedShape=shared, bodies=len(O.bodies), interactions=len(O.interactions)), f)
+        json.dump(dict(kind=kind, count=n, peakRssKiB=rss, sharedCore=shared, bodies=len(O.bodies), interactions=len(O.interactions)), f)
 
 
 def spawn(kind, n):
@@ -106,14 +106,14 @@ def main():
             r['baselineKiB'] = base[kind]
             r['bytesPerBody'] = 1024.0 * (r['peakRssKiB'] - base[kind]) / n
             rows.append(r)
-            print('%-13s %7d bodies: peak RSS %8.1f MiB (baseline %.1f), %7.0f bytes per body, shape shared: %s' %
-                  (kind, n, r['peakRssKiB'] / 1024.0, base[kind] / 1024.0, r['bytesPerBody'], r['sharedShape']))
+            print('%-13s %7d bodies: peak RSS %8.1f MiB (baseline %.1f), %7.0f bytes per body, core shared: %s' %
+                  (kind, n, r['peakRssKiB'] / 1024.0, base[kind] / 1024.0, r['bytesPerBody'], r['sharedCore']))
             sys.stdout.flush()
     peer = {r['count']: r['bytesPerBody'] for r in rows if r['kind'] == 'yade-sphere'}
     for r in rows:
         if r['count'] in peer and peer[r['count']] > 0:
             r['ratioToYadeSpheres'] = r['bytesPerBody'] / peer[r['count']]
-    keys = ['kind', 'count', 'peakRssKiB', 'baselineKiB', 'bytesPerBody', 'ratioToYadeSpheres', 'sharedShape', 'interactions']
+    keys = ['kind', 'count', 'peakRssKiB', 'baselineKiB', 'bytesPerBody', 'ratioToYadeSpheres', 'sharedCore', 'interactions']
     stem = write(a.out, 'memory', rows, keys)
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(5.5, 3.8))

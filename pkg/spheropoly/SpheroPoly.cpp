@@ -10,6 +10,10 @@
 
 #include <boost/python.hpp>
 
+#include <functional>
+#include <mutex>
+#include <unordered_map>
+
 namespace yade {
 
 YADE_PLUGIN((SpheroPoly)(SpheroPolyAabb)(Bo1_SpheroPoly_Aabb));
@@ -61,17 +65,121 @@ namespace {
 	const FaceLoopsFromPython registerFaceLoops;
 }
 
+namespace {
+	// The live cores by geometry (weak: a core lives as long as a shape holds it), so that shapes
+	// of one geometry built or loaded one by one share one core, as those made by sharedCopy do:
+	// a saved scene of 1e5 shared cubes loads into one core, not 1e5.
+	class CoreRegistry {
+	public:
+		using Core = SpheroPoly::Core;
+		// The live core whose geometry is exactly (v, e, f, r), or null.
+		std::shared_ptr<const Core>
+		find(const vector<Vector3r>& v, const vector<Vector2i>& e, const vector<vector<int>>& f, Real r)
+		{
+			const std::lock_guard<std::mutex> lock(mutex);
+			const auto                        range = cores.equal_range(hash(v, e, f, r));
+			for (auto it = range.first; it != range.second; ++it) {
+				std::shared_ptr<const Core> c = it->second.lock();
+				if (c && same(*c, v, e, f, r)) return c;
+			}
+			return nullptr;
+		}
+		// c, or the live core of c's geometry registered before it.
+		std::shared_ptr<const Core> intern(std::shared_ptr<const Core> c)
+		{
+			const std::size_t h = hash(c->vertices, c->edges, c->faces, c->radius);
+			const std::lock_guard<std::mutex> lock(mutex);
+			auto range = cores.equal_range(h);
+			for (auto it = range.first; it != range.second;) {
+				std::shared_ptr<const Core> o = it->second.lock();
+				if (!o) {
+					it = cores.erase(it);
+					continue;
+				}
+				if (same(*o, c->vertices, c->edges, c->faces, c->radius)) return o;
+				++it;
+			}
+			cores.emplace(h, c);
+			if (cores.size() > 2 * swept + 64) { // drop the entries of cores that are gone
+				for (auto it = cores.begin(); it != cores.end();)
+					it = it->second.expired() ? cores.erase(it) : std::next(it);
+				swept = cores.size();
+			}
+			return c;
+		}
+
+	private:
+		std::mutex                                                    mutex;
+		std::unordered_multimap<std::size_t, std::weak_ptr<const Core>> cores;
+		std::size_t                                                   swept = 0;
+
+		static void mix(std::size_t& h, std::size_t x) { h ^= x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2); }
+		static void mix(std::size_t& h, Real x) { mix(h, std::hash<double>()(double(x))); }
+		template <class V, class E>
+		static std::size_t hash(const std::vector<V>& v, const std::vector<E>& e, const vector<vector<int>>& f, Real r)
+		{
+			std::size_t h = v.size();
+			mix(h, r);
+			for (const auto& x : v)
+				for (int k = 0; k < 3; ++k)
+					mix(h, Real(x[k]));
+			for (const auto& x : e)
+				mix(h, std::size_t(x[0]) << 32 | std::size_t(std::uint32_t(x[1])));
+			for (const auto& loop : f) {
+				mix(h, loop.size());
+				for (int i : loop)
+					mix(h, std::size_t(i));
+			}
+			return h;
+		}
+		template <class V, class E>
+		static bool same(const Core& c, const std::vector<V>& v, const std::vector<E>& e, const vector<vector<int>>& f, Real r)
+		{
+			if (c.radius != r || c.vertices.size() != v.size() || c.edges.size() != e.size() || c.faces != f) return false;
+			for (std::size_t i = 0; i < v.size(); ++i)
+				if (c.vertices[i] != v[i]) return false;
+			for (std::size_t i = 0; i < e.size(); ++i)
+				if (c.edges[i][0] != e[i][0] || c.edges[i][1] != e[i][1]) return false;
+			return true;
+		}
+	};
+	CoreRegistry& coreRegistry()
+	{
+		static CoreRegistry r;
+		return r;
+	}
+}
+
 void SpheroPoly::postLoad(SpheroPoly&) { rebuild(); }
+
+shared_ptr<SpheroPoly> SpheroPoly::sharedCopy() const
+{
+	poly(); // a shape without geometry has nothing to share
+	shared_ptr<SpheroPoly> s(new SpheroPoly);
+	s->vertices  = vertices;
+	s->edges     = edges;
+	s->faces     = faces;
+	s->radius    = radius;
+	s->core      = core;
+	s->color     = color;
+	s->wire      = wire;
+	s->highlight = highlight;
+	return s;
+}
 
 void SpheroPoly::rebuild()
 {
+	if (auto live = coreRegistry().find(vertices, edges, faces, radius)) { // this geometry exactly, validated
+		core = std::move(live);
+		return;
+	}
 	std::vector<Core::Vec3>         v(vertices.begin(), vertices.end());
 	std::vector<std::array<int, 2>> e;
 	e.reserve(edges.size());
 	for (const Vector2i& x : edges)
 		e.push_back({ x[0], x[1] });
 	try {
-		core = std::make_shared<const Core>(Core::build(std::move(v), std::move(e), faces, radius));
+		core = coreRegistry().intern(std::make_shared<const Core>(Core::build(std::move(v), std::move(e), faces, radius)));
 	} catch (const std::invalid_argument&) {
 		// Leave the shape as it was: restore the last valid geometry, then report.
 		if (core) {
@@ -166,9 +274,9 @@ void Bo1_SpheroPoly_Aabb::go(const shared_ptr<Shape>& shape, shared_ptr<Bound>& 
 	// A bound of another class (none yet, or a plain Aabb of a saved state) is replaced.
 	SpheroPolyAabb* sb = bound ? dynamic_cast<SpheroPolyAabb*>(bound.get()) : nullptr;
 	if (!sb) bound = shared_ptr<Bound>(sb = new SpheroPolyAabb);
-	// Not this->scene: YADE caches the functor on the Shape (Shape::boundFunctor), and the Python
-	// factories share one Shape between bodies, also across O.reset(); a functor cached in an
-	// earlier scene keeps that scene's pointer, dangling once it is gone.
+	// Not this->scene: YADE caches the functor on the Shape (Shape::boundFunctor), and a script
+	// may give one Shape object to bodies of several scenes, also across O.reset(); a functor
+	// cached in an earlier scene keeps that scene's pointer, dangling once it is gone.
 	const Scene* sc = Omega::instance().getScene().get();
 	Aabb& box = *sb;
 	sb->refOri  = se3.orientation;

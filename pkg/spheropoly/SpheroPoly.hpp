@@ -18,7 +18,8 @@ namespace yade {
 class SpheroPoly : public Shape {
 public:
 	using Core = spheropoly::Polytope<Real>;
-	// Validated topology and derived data; shared, immutable. Built by postLoad (construction from
+	// Validated topology and derived data; immutable, shared by every shape of the same geometry
+	// (sharedCopy, and rebuild's registry of live cores). Set by postLoad (construction from
 	// Python with keywords, loading, every change of an attribute); null for a shape made with
 	// SpheroPoly() and no keywords until its attributes are set: the functors then skip the body
 	// (BodyChecks.hpp), and poly() throws (for the Python methods).
@@ -26,9 +27,16 @@ public:
 
 	virtual ~SpheroPoly();
 	void postLoad(SpheroPoly&);
-	// Build `core` from the attributes; on invalid input restore the last valid attributes and
-	// throw std::invalid_argument (ValueError in Python) naming the problem.
+	// Set `core` from the attributes: a live core of the same geometry if there is one (no
+	// validation: it was validated when built), else a new one, validated and registered. On
+	// invalid input restore the last valid attributes and throw std::invalid_argument (ValueError
+	// in Python) naming the problem.
 	void                    rebuild();
+	// A new shape with this one's attributes and colour, holding the same core (not rebuilt); its
+	// colour, wire, highlight and attributes are its own from then on.
+	shared_ptr<SpheroPoly>  sharedCopy() const;
+	bool                    sharesCore(const SpheroPoly& other) const { return core && core == other.core; }
+	std::size_t             coreId() const { return reinterpret_cast<std::size_t>(core.get()); }
 	const Core&             poly() const;
 	Real                    boundingRadius() const { return poly().boundingRadius + radius; }
 	boost::python::dict     pyMassProperties(Real density, Real relTol) const;
@@ -42,11 +50,14 @@ public:
 	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(SpheroPoly,Shape,
 		"Spheropolytope: a core polytope $P$ (vertices, edges, planar convex faces) swept by a sphere of radius :yref:`radius<SpheroPoly.radius>`, $P\\oplus B_R$ [GalindoTorres2009]_. "
 		"One class covers a sphere (one vertex), a spherocylinder (\"rice\": two vertices, one edge), polylines (\"yermis\"), plates (one face) and polyhedra, convex or not.\n\n"
-		"Vertices are in the body frame; for a body built by :yref:`yade.spheropoly` factories that frame is the principal frame, with the body placed at the centroid. "
+		"Vertices are in the body frame; for a body built by :yref:`yade.spheropoly` factories that frame is the principal frame (but for a fixed body made with ``principalFrame=False``: its design axes), with the body placed at the centroid; a dynamic body made with ``principalFrame=False`` has its principal vertices turned into its design axes by its orientation. "
 		"Edges are vertex index pairs, faces vertex index loops (counter-clockwise seen from outside for closed meshes). The sides of every face are added to :yref:`edges<SpheroPoly.edges>` if missing.\n\n"
 		"Construction validates: indices in range, no zero-length edge, faces planar and convex within a tolerance scaled by the shape's size, at most two faces per edge, consistent outward orientation, radius > 0, all values finite. "
 		"A violation raises ValueError naming the problem, and an existing shape keeps its previous, valid geometry. "
-		"``SpheroPoly()`` with no keywords makes a shape without geometry until its attributes are set: a body holding it is refused by :func:`yade.spheropoly.engines`, :yref:`SpheroPolyCollider` and :yref:`SpheroPolyInteractionLoop` (ValueError naming the body) and skipped by the functors. Several bodies may share one SpheroPoly (no per-body copy).",
+		"``SpheroPoly()`` with no keywords makes a shape without geometry until its attributes are set: a body holding it is refused by :func:`yade.spheropoly.engines`, :yref:`SpheroPolyCollider` and :yref:`SpheroPolyInteractionLoop` (ValueError naming the body) and skipped by the functors. "
+		"Each body should own its SpheroPoly (colour, wire, highlight and the attributes are per shape); shapes of the same geometry share one validated, immutable core of derived topology: "
+		":yref:`sharedCopy<SpheroPoly.sharedCopy>` makes such a shape (the factories of :yref:`yade.spheropoly` give every body one), and a shape built or loaded with the geometry of a live core takes that core (so a loaded scene shares as the saved one did). "
+		"Changing an attribute rebuilds this shape's core only; the body's mass and inertia are not updated (set :yref:`State.mass` and :yref:`State.inertia` from :yref:`massProperties<SpheroPoly.massProperties>`).",
 		((vector<Vector3r>,vertices,,Attr::triggerPostLoad,"Core vertices, in the body frame [m]."))
 		((vector<Vector2i>,edges,,Attr::triggerPostLoad,"Core edges as pairs of vertex indices. Completed with the sides of :yref:`faces<SpheroPoly.faces>`."))
 		((vector<vector<int>>,faces,,Attr::triggerPostLoad,"Core faces as loops of vertex indices; each planar and convex."))
@@ -61,6 +72,9 @@ public:
 		.def("convexHull",&SpheroPoly::pyConvexHull,(boost::python::arg("points")),"Convex hull of ``points`` (CGAL): ``(vertices, faces)``, with coplanar hull triangles merged into convex polygon faces (counter-clockwise seen from outside). A static method.").staticmethod("convexHull")
 		.def("faceProblem",&SpheroPoly::pyFaceProblem,(boost::python::arg("vertices"),boost::python::arg("loop")),"Why the index loop ``loop`` over ``vertices`` is no valid face (the phrase that follows ``face N`` in the ValueError of construction), or ``''`` if it is one: the check of construction and of :yref:`massProperties<SpheroPoly.massProperties>`, with the length scale of ``vertices`` (the diagonal of their box); the Python factories call it to decide whether a face stays whole. A static method.").staticmethod("faceProblem")
 		.def("tolerances",&SpheroPoly::pyTolerances,"The named relative tolerances of validation (kernel/Tolerances.hpp, PolytopeTolerances, and the coplanarity of a flat edge), as a dict: ``zeroLength`` (an edge shorter than this x the shape's length scale, the diagonal of its box), ``planarity`` (a face vertex off the face's plane by more than this x the face's diameter), ``convexity``, ``zeroArea`` (x the face's diameter squared), ``coplanar`` (faces whose unit normals differ by at most this are one plane). A static method.").staticmethod("tolerances")
+		.def("sharedCopy",&SpheroPoly::sharedCopy,"A new SpheroPoly with this one's vertices, edges, faces, radius and colour, holding the same core (not validated again): for another body of the same geometry. Its colour and attributes are its own; changing them leaves this shape alone.")
+		.def("sharesCore",&SpheroPoly::sharesCore,(boost::python::arg("other")),"Whether ``other`` holds the same core as this shape (False if either has no geometry).")
+		.add_property("coreId",&SpheroPoly::coreId,"An integer naming the core: equal for shapes that share it, 0 for a shape without geometry; another core may get the number of one that is gone.")
 		.add_property("boundingRadius",&SpheroPoly::boundingRadius,"Radius of the sphere about the body origin containing the whole body (core + spheroradius) [m].")
 	);
 	// clang-format on

@@ -12,6 +12,8 @@ The C++ classes (:yref:`SpheroPoly`, :yref:`Bo1_SpheroPoly_Aabb`, :yref:`SpheroP
   :func:`cube`, :func:`box`, :func:`yermis`, :func:`riceFromAspect`, :func:`yermisFromAspect`,
   :func:`polyline`, :func:`polygon`, :func:`polyhedron`, :func:`convexHull`; each computes the
   exact mass properties (:func:`massProperties`) and stores the vertices in the principal frame;
+  each body gets its own shape, and bodies of one geometry share its core (:func:`clearShapeCache`
+  empties the factories' cache of geometries);
 * :func:`engines`, the engine list of a spheropolytope scene;
 * :func:`timeStep`, a stable time step that counts simultaneous contacts, and
   :func:`checkTimeStep`, which warns when ``O.dt`` exceeds the stable estimate;
@@ -29,12 +31,14 @@ Example::
     O.run(1000, True)
 """
 from .shapes import (sphere, rice, tetra, cube, box, yermis, riceFromAspect, yermisFromAspect, polyline, polygon,
-                     polyhedron, convexHull, massProperties, fromCore, aspectRatio)
+                     polyhedron, convexHull, massProperties, fromCore, aspectRatio, clearShapeCache, shapeCacheInfo,
+                     setShapeCacheLimit)
 from .scene import engines, timeStep, checkTimeStep, TimeStepWarning, contactsOf, load, LoadError
 
 __all__ = [
     'sphere', 'rice', 'tetra', 'cube', 'box', 'yermis', 'riceFromAspect', 'yermisFromAspect', 'polyline', 'polygon',
-    'polyhedron', 'convexHull', 'massProperties', 'fromCore', 'aspectRatio', 'engines', 'timeStep', 'checkTimeStep', 'TimeStepWarning', 'contactsOf', 'load', 'LoadError'
+    'polyhedron', 'convexHull', 'massProperties', 'fromCore', 'aspectRatio', 'clearShapeCache', 'shapeCacheInfo',
+    'setShapeCacheLimit', 'engines', 'timeStep', 'checkTimeStep', 'TimeStepWarning', 'contactsOf', 'load', 'LoadError'
 ]
 
 # The paper's three experiments as scene builders (hopper, true triaxial test, rough block).

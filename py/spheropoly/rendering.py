@@ -7,8 +7,8 @@ runs it as a separate process::
                          [--view iso|front|side|top|x|-x|y|-y|z|-z] [--size 800x600] [--title TEXT]
 
 Without a display (no ``DISPLAY``) it runs itself again under ``xvfb-run -a`` (Debian: xvfb,
-xauth). Bodies are coloured by their YADE colour (``--color body``, the default), by shared shape
-(``shape``: one colour per shape), by body id (``id``: neighbours differ), or by speed (``velocity``, with a colour bar); fixed bodies
+xauth). Bodies are coloured by their YADE colour (``--color body``, the default), by geometry
+(``shape``: one colour per geometry), by body id (``id``: neighbours differ), or by speed (``velocity``, with a colour bar); fixed bodies
 (walls, plates, the hopper) keep their own colour and are drawn translucent (``--fixed-opacity``)
 so that the grains inside show; contacts are small red spheres (then the grains are translucent too, ``--opacity``).
 """
@@ -177,7 +177,7 @@ def render(bodies, out, contacts=None, size=(800, 600), color='body', view='iso'
     """Render the bodies file ``bodies`` (``.vtp`` or ``.pvd``: its last step), and the contacts file
     ``contacts`` if given, to the PNG ``out``. Returns ``out``.
 
-    :param color: 'body' (the bodies' own colours), 'shape' (one colour per shared shape), 'id'
+    :param color: 'body' (the bodies' own colours), 'shape' (one colour per geometry), 'id'
         (a colour per body, neighbours differ) or 'velocity' (speed, with a colour bar).
     :param view: a direction from the scene to the camera: one of VIEWS, or a sequence of 3 numbers.
     :param opacity: of the moving bodies (default 1, or 0.35 when contacts are drawn).

@@ -12,9 +12,14 @@ bound for the others), and returns a :yref:`Body` whose
   axes, the smallest moment along x),
 * mass and inertia are those of the material's density.
 
-Bodies of the same geometry share one :yref:`SpheroPoly` (no per-body copy of vertices, edges,
-faces). Unknown keyword arguments are errors (TypeError).
+Every body owns its :yref:`SpheroPoly` (its colour, and attributes that can be changed for that
+body alone); bodies of the same geometry share its validated, immutable core
+(:yref:`SpheroPoly.sharesCore`), so that a body costs no copy of the derived topology. A cache
+(:func:`shapeCacheInfo`) keeps the last geometries made, so that the next body of one of them
+is neither validated nor integrated again; :func:`clearShapeCache` empties it. Unknown keyword
+arguments are errors (TypeError).
 """
+import collections
 import math
 
 from yade.wrapper import Body, SpheroPoly
@@ -24,7 +29,40 @@ from yade import utils
 from .checks import number, positive
 
 _IDENTITY = Quaternion.Identity
-_shapeCache = {}
+# Geometry key -> (prototype SpheroPoly, mass properties at density 1, stored moments), least
+# recently used first. The prototypes are never given to a body: each body gets a sharedCopy.
+_shapeCache = collections.OrderedDict()
+_shapeCacheLimit = 256
+
+
+def clearShapeCache():
+    """Empty the factories' cache of geometries (their prototype shapes and mass properties). The
+    bodies made so far keep their shapes and share their cores as before; the next body of a
+    geometry is validated and integrated again (and shares the core of live bodies of that
+    geometry all the same)."""
+    _shapeCache.clear()
+
+
+def shapeCacheInfo():
+    """The factories' cache of geometries: a dict with ``entries`` (geometries held) and
+    ``limit`` (the most it holds; the least recently used one goes first)."""
+    return dict(entries=len(_shapeCache), limit=_shapeCacheLimit)
+
+
+def setShapeCacheLimit(limit):
+    """Let the factories' cache hold at most ``limit`` geometries (an integer >= 0; 0: no cache;
+    the default is 256). Returns the previous limit."""
+    global _shapeCacheLimit
+    if isinstance(limit, bool) or not isinstance(limit, int) or limit < 0:
+        raise ValueError('limit must be an integer >= 0 (got %r)' % (limit, ))
+    previous, _shapeCacheLimit = _shapeCacheLimit, limit
+    _trimShapeCache()
+    return previous
+
+
+def _trimShapeCache():
+    while len(_shapeCache) > _shapeCacheLimit:
+        _shapeCache.popitem(last=False)
 
 
 _finite = number
@@ -88,18 +126,28 @@ def fromCore(vertices, edges=(), faces=(), radius=None, center=(0, 0, 0), orient
     ``faces`` (index loops, planar and convex, counter-clockwise seen from outside) and the
     spheroradius ``radius``. The factories below all end here.
 
+    The body gets a shape of its own (:yref:`SpheroPoly.sharedCopy` of the cached geometry): its
+    colour, and any attribute changed from Python, are this body's alone, while bodies of the same
+    geometry share one core. Changing the shape's vertices, edges, faces or radius afterwards does
+    not update the body's mass and inertia.
+
     :param center: where the centroid of the body goes.
-    :param orientation: orientation of the principal frame (default: the world axes).
+    :param orientation: orientation of the principal frame (default: the world axes); with
+        ``principalFrame=False``, of the design frame.
     :param material: as in ``utils.sphere`` (index, label, Material, or callable; -1: the last
         defined material, or YADE's default one).
     :param fixed: all degrees of freedom blocked.
     :param color: (r, g, b) or None for a random color.
     :param mask: :yref:`Body.groupMask`.
     :param relTol: relative tolerance of the mass properties of non-convex cores.
-    :param principalFrame: store the vertices in the principal frame (default: True for dynamic
-        bodies, False for fixed ones). False keeps the design axes (only shifted to the centroid),
-        so that a fixed wall or hopper stands exactly as designed; its ``state.inertia`` is then
-        the diagonal of the inertia tensor (irrelevant for a fixed body).
+    :param principalFrame: whether the body's axes are its principal axes (default: True for
+        dynamic bodies, False for fixed ones). False keeps the body where its design axes say
+        (shifted to the centroid): a dynamic body then has its vertices in the principal frame
+        all the same (``state.inertia`` the principal moments) and the orientation ``orientation``
+        times the rotation of its principal axes, so that it stands exactly as designed; a fixed
+        body (a wall, a hopper) has its vertices in the design axes and the identity rotation, and
+        its ``state.inertia`` is then the diagonal of the inertia tensor (irrelevant for a fixed
+        body).
     """
     if radius is None:
         raise TypeError('radius is required')
@@ -111,24 +159,30 @@ def fromCore(vertices, edges=(), faces=(), radius=None, center=(0, 0, 0), orient
     faceList = [tuple(int(i) for i in f) for f in faces]
     if principalFrame is None:
         principalFrame = not fixed
-    key = (tuple(tuple(v) for v in verts), tuple(edgeList), tuple(faceList), float(radius), float(relTol), bool(principalFrame))
+    principal = bool(principalFrame or not fixed)  # the frame of the stored vertices
+    key = (tuple(tuple(v) for v in verts), tuple(edgeList), tuple(faceList), float(radius), float(relTol), principal)
     cached = _shapeCache.get(key)
     if cached is None:
         design = SpheroPoly(vertices=verts, edges=[list(e) for e in edgeList], faces=[list(f) for f in faceList],
                             radius=float(radius))
         mp = design.massProperties(1.0, float(relTol))
-        axes, c = (mp['principalAxes'], mp['centroid']) if principalFrame else (Matrix3.Identity, mp['centroid'])
+        axes, c = (mp['principalAxes'], mp['centroid']) if principal else (Matrix3.Identity, mp['centroid'])
         shape = SpheroPoly(vertices=[axes.transpose() * (v - c) for v in design.vertices], edges=design.edges,
                            faces=design.faces, radius=float(radius))
-        moments = mp['principalMoments'] if principalFrame else Vector3(*[mp['inertia'][i, i] for i in range(3)])
+        moments = mp['principalMoments'] if principal else Vector3(*[mp['inertia'][i, i] for i in range(3)])
         cached = (shape, mp, moments)
-        _shapeCache[key] = cached
+        if _shapeCacheLimit > 0:
+            _shapeCache[key] = cached
+            _trimShapeCache()
+    else:
+        _shapeCache.move_to_end(key)
     shape, mp, moments = cached
     b = Body()
-    b.shape = shape
+    b.shape = shape.sharedCopy()
     utils._commonBodySetup(b, mp['volume'], moments, material, pos=center, fixed=fixed)
     _checkMaterial(b.mat)
-    b.state.ori = orientation
+    # Principal vertices placed in the design axes: the rotation from the principal frame to them.
+    b.state.ori = orientation * Quaternion(mp['principalAxes']) if principal and not principalFrame else orientation
     # Isotropic inertia (sphere, cube, regular tetrahedron) needs no gyroscopic integration.
     b.aspherical = max(moments) - min(moments) > 1e-12 * max(moments)
     b.shape.color = Vector3(*color) if color is not None else utils.randomColor()

@@ -8,10 +8,10 @@
 Each output step writes
 
 * ``<fileName>bodies.<iter>.vtp``: the bodies' dilated surfaces as triangles (the mesh of
-  :mod:`spheropoly.surface`, made once per shared shape in the body frame and moved per body), with
+  :mod:`spheropoly.surface`, made once per shared core in the body frame and moved per body), with
   the cell fields ``id``, ``velocity``, ``angularVelocity``, ``contacts`` (feature contacts of the
   body's real interactions), ``neighbours`` (its real interactions), ``fixed`` (1: not dynamic),
-  ``shape`` (index of the shared shape), ``color`` (the body's colour, RGB 0-255), and the point
+  ``shape`` (index of the geometry), ``color`` (the body's colour, RGB 0-255), and the point
   field ``Normals``;
 * ``<fileName>contacts.<iter>.vtp``: one point per feature contact (:yref:`SpheroPolyGeom.points`)
   with ``normal``, ``force`` (:yref:`SpheroPolyPhys.forces`, on body 2), ``weight``
@@ -27,8 +27,8 @@ bodies) are exported too; clumps are represented by their members; other shapes 
 number is the field ``skippedBodies``). Contacts are those of :yref:`SpheroPolyGeom`; other
 interactions count as one contact in ``contacts``, with no point in the contacts file.
 
-Each shape object's mesh is made once (bodies made by the factories share their shape); after
-changing a shape's vertices or radius in place, call :func:`clearCache`. Files are compressed with
+Each geometry's mesh is made once (bodies made by the factories share their shape's core); after
+changing a YADE shape (a Sphere's radius, a Box's extents) in place, call :func:`clearCache`. Files are compressed with
 LZ4 (ParaView 5.5 and later read it; ``compression='zlib'`` for older readers). Cost, measured on
 10 000 cubes (3e6 triangles, 12 segments): 0.9-2.4 s per bodies file (0.4 s of it the arrays),
 94 MB; a picture of them (:func:`picture`, 640 x 480 under Xvfb) 4.4 s.
@@ -82,21 +82,31 @@ def _shapeKey(shape):
     return None
 
 
-_keys = {}  # id(shape) -> (shape, key): bodies share their shape object, whose key is made once
+# Identity -> (a shape, its key), so that a key is made once per core (bodies of one geometry share
+# their SpheroPoly's core) or per shape object (YADE's shapes). The shape kept holds the core, so its
+# number cannot go to another core while the entry lives; an entry whose shape has changed its core
+# since is made again.
+_keys = {}
+
+
+def _identity(shape):
+    core = getattr(shape, 'coreId', None)
+    return ('core', core) if core else ('object', id(shape))
 
 
 def _sharedShapeKey(shape):
-    k = _keys.get(id(shape))
-    if k is not None and k[0] is shape:
+    ident = _identity(shape)
+    k = _keys.get(ident)
+    if k is not None and (k[0].sharesCore(shape) if ident[0] == 'core' else k[0] is shape):
         return k[1]
     key = _shapeKey(shape)
-    _keys[id(shape)] = (shape, key)
+    _keys[ident] = (shape, key)
     return key
 
 
 def clearCache():
-    """Forget the shapes' meshes: needed only after changing a shape's vertices, edges, faces or
-    radius in place (a new shape object is seen anyway)."""
+    """Forget the shapes' meshes (a SpheroPoly whose vertices, edges, faces or radius change gets a
+    new core, whose mesh is made anew anyway; YADE's shapes changed in place need this)."""
     _keys.clear()
     _caches.clear()
 

@@ -76,9 +76,9 @@ class TestFoundation(unittest.TestCase):
 
     def test_save_load_exact(self):
         b = ballisticScene()
-        other = spheropoly.tetra(edge=1.0, radius=0.1, center=(5, 0, 10))  # shares b's shape
+        other = spheropoly.tetra(edge=1.0, radius=0.1, center=(5, 0, 10))  # shares b's core
         O.bodies.append(other)
-        self.assertEqual(repr(other.shape), repr(b.shape))  # one C++ object (the repr shows its address)
+        self.assertTrue(other.shape.sharesCore(b.shape))
         O.run(100, True)
         path = tmpfile('.yade.gz')
         O.save(path)
@@ -94,7 +94,7 @@ class TestFoundation(unittest.TestCase):
             self.assertEqual(x.state.ori, q)
         s = O.bodies[0].shape
         self.assertEqual((list(s.vertices), list(s.edges), [list(f) for f in s.faces], s.radius), shape)
-        self.assertEqual(repr(O.bodies[0].shape), repr(O.bodies[1].shape))  # still shared after loading
+        self.assertTrue(O.bodies[0].shape.sharesCore(O.bodies[1].shape))  # still shared after loading
         O.run(50, True)
         for x, (p, q) in zip(O.bodies, after):
             self.assertEqual(x.state.pos, p)

@@ -133,7 +133,8 @@ class TestMass(MassCase):
     def test_shared_shapes_and_timing(self):
         a = spheropoly.tetra(edge=1.0, radius=0.1)
         b = spheropoly.tetra(edge=1.0, radius=0.1, center=(3, 0, 0))
-        self.assertEqual(repr(a.shape), repr(b.shape))  # one C++ object (the repr shows its address)
+        self.assertTrue(a.shape.sharesCore(b.shape))  # one core
+        self.assertNotEqual(repr(a.shape), repr(b.shape))  # in two shapes (the repr shows the address)
         # Timing of each factory (reported, not asserted: speed is measured in benchmarks).
         rnd = random.Random(1)
         sphere = [Vector3(rnd.gauss(0, 1), rnd.gauss(0, 1), rnd.gauss(0, 1)).normalized() for _ in range(160)]
@@ -148,6 +149,85 @@ class TestMass(MassCase):
         faces = len(body.shape.faces)
         self.assertGreater(faces, 250)
         print('\n  factory times [s]: ' + ', '.join('%s %.4f' % kv for kv in times.items()) + ' (hull: %d faces)' % faces)
+
+
+
+class TestOwnShapes(MassCase):
+    """Every body owns its SpheroPoly (colour, attributes); bodies of one geometry share its core."""
+
+    def test_recolouring_one_body(self):
+        a = spheropoly.cube(1.0, 0.1, color=(1, 0, 0))
+        b = spheropoly.cube(1.0, 0.1, center=(3, 0, 0), color=(0, 1, 0))
+        self.assertTrue(a.shape.sharesCore(b.shape))
+        self.assertEqual(a.shape.coreId, b.shape.coreId)
+        self.assertNotEqual(a.shape.coreId, 0)
+        self.assertEqual(a.shape.color, Vector3(1, 0, 0))  # b's colour went to b only
+        a.shape.color = Vector3(0, 0, 1)
+        self.assertEqual(b.shape.color, Vector3(0, 1, 0))
+        self.assertEqual(spheropoly.cube(1.0, 0.1, color=(1, 1, 0)).shape.color, Vector3(1, 1, 0))
+        self.assertEqual((a.shape.color, b.shape.color), (Vector3(0, 0, 1), Vector3(0, 1, 0)))
+
+    def test_editing_one_body_s_vertices(self):
+        a = spheropoly.tetra(1.0, 0.1)
+        b = spheropoly.tetra(1.0, 0.1, center=(3, 0, 0))
+        design = [Vector3(v) for v in b.shape.vertices]
+        a.shape.vertices = [1.5 * v for v in a.shape.vertices]
+        self.assertEqual(list(a.shape.vertices), [1.5 * v for v in design])
+        self.assertEqual(list(b.shape.vertices), design)
+        self.assertFalse(a.shape.sharesCore(b.shape))
+        self.assertAlmostEqual(a.shape.boundingRadius - 0.1, 1.5 * (b.shape.boundingRadius - 0.1), 12)
+        c = spheropoly.tetra(1.0, 0.1)  # a later body of the first geometry
+        self.assertEqual(list(c.shape.vertices), design)
+        self.assertTrue(c.shape.sharesCore(b.shape))
+        self.assertEqual(c.shape.massProperties()['volume'], b.shape.massProperties()['volume'])
+        self.assertEqual(a.state.mass, b.state.mass)  # (the edit does not update the mass: documented)
+
+    def test_dynamic_body_in_its_design_axes(self):
+        rnd = random.Random(7)
+        pts = [Vector3(rnd.uniform(-1, 1), rnd.uniform(-0.5, 0.5), rnd.uniform(-0.2, 0.3)) for _ in range(10)]
+        verts, faces = SpheroPoly.convexHull(pts)
+        mp = SpheroPoly(vertices=verts, faces=faces, radius=0.1).massProperties()
+        I = mp['inertia']
+        self.assertGreater(max(abs(I[i, j]) for i in range(3) for j in range(3) if i != j), 1e-3 * max(mp['principalMoments']))
+        center, q = Vector3(1, 2, 3), Quaternion(Vector3(1, -2, 0.5).normalized(), 0.7)
+        for ori in (None, q):
+            b = spheropoly.fromCore(verts, faces=faces, radius=0.1, center=center, orientation=ori, principalFrame=False)
+            self.assertTrue(b.dynamic)
+            for k in range(3):
+                self.assertRel(b.state.inertia[k], mp['principalMoments'][k], 1e-10)
+            R = Quaternion.Identity if ori is None else ori
+            for w, v in zip(b.shape.vertices, verts):
+                self.assertLess((b.state.pos + b.state.ori * w - (center + R * (v - mp['centroid']))).norm(), 1e-12)
+            self.assertTrue(b.shape.sharesCore(spheropoly.fromCore(verts, faces=faces, radius=0.1).shape))  # the principal one
+        # A fixed body keeps its design axes in its vertices, at the identity rotation.
+        f = spheropoly.fromCore(verts, faces=faces, radius=0.1, center=center, fixed=True, principalFrame=False)
+        self.assertEqual(f.state.ori, Quaternion.Identity)
+        for w, v in zip(f.shape.vertices, verts):
+            self.assertLess((w - (v - mp['centroid'])).norm(), 1e-12)
+        for k in range(3):
+            self.assertRel(f.state.inertia[k], I[k, k], 1e-12)
+
+    def test_cache_bound_and_emptying(self):
+        previous = spheropoly.setShapeCacheLimit(3)
+        try:
+            spheropoly.clearShapeCache()
+            self.assertEqual(spheropoly.shapeCacheInfo(), dict(entries=0, limit=3))
+            bodies = [spheropoly.cube(1.0 + 0.1 * k, 0.1) for k in range(5)]
+            self.assertEqual(spheropoly.shapeCacheInfo()['entries'], 3)
+            # The first geometry left the cache: made again, it still finds its live core.
+            self.assertTrue(spheropoly.cube(1.0, 0.1).shape.sharesCore(bodies[0].shape))
+            spheropoly.clearShapeCache()
+            self.assertEqual(spheropoly.shapeCacheInfo()['entries'], 0)
+            again = spheropoly.cube(1.4, 0.1)
+            self.assertTrue(again.shape.sharesCore(bodies[4].shape))
+            self.assertEqual(again.state.mass, bodies[4].state.mass)
+            self.assertEqual(spheropoly.setShapeCacheLimit(0), 3)
+            spheropoly.cube(2.0, 0.1)
+            self.assertEqual(spheropoly.shapeCacheInfo(), dict(entries=0, limit=0))
+            with self.assertRaises(ValueError):
+                spheropoly.setShapeCacheLimit(-1)
+        finally:
+            spheropoly.setShapeCacheLimit(previous)
 
 
 

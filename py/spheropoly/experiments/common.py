@@ -310,8 +310,8 @@ def vec(x):
 
 
 def atDesign(body, points):
-    """Put a fixed body built with ``principalFrame=False`` (vertices in the design axes, shifted to
-    the centroid) where its design ``points`` say: position = design point 0 - stored vertex 0."""
-    body.state.pos = vec(points[0]) - body.shape.vertices[0]
+    """Put a body built with ``principalFrame=False`` (it stands in its design axes, shifted to the
+    centroid) where its design ``points`` say: position = design point 0 - vertex 0 in the world axes."""
+    body.state.pos = vec(points[0]) - body.state.ori * body.shape.vertices[0]
     body.state.refPos = body.state.pos
     return body

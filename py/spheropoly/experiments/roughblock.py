@@ -109,7 +109,7 @@ class RoughBlock(object):
         self.baseId = O.bodies.append(common.atDesign(base, [Vector3(*bv[0]) + shift]))
         block, kv = roughSurface(self.size, self.asperities, self.length, self.radius, self.tilt, -1, rnd, material=mat, color=(0.2, 0.5, 0.8))
         gap = 2 * self.length + 2 * self.radius + 0.02
-        block.state.pos = Vector3(kv[0][0], kv[0][1], kv[0][2] + gap) - block.shape.vertices[0]
+        common.atDesign(block, [Vector3(kv[0][0], kv[0][1], kv[0][2] + gap)])  # (dynamic: principal vertices, rotated)
         f = self.mass / block.state.mass
         block.state.mass = self.mass
         block.state.inertia = block.state.inertia * f
