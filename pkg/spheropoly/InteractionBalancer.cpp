@@ -6,8 +6,6 @@
 #include <core/Omega.hpp>
 #include <core/Scene.hpp>
 
-#include <boost/python/detail/wrap_python.hpp> // (YADE's way to Python.h: lib/pyutil/gil.hpp)
-
 #include <algorithm>
 #include <functional>
 #include <numeric>
@@ -85,40 +83,14 @@ void InteractionBalancer::postLoad(InteractionBalancer&)
 	lastBlocks = blocks;
 }
 
-namespace {
-	// Python's GIL, held while reordering when Python runs: YADE's Python access to the container
-	// (iterating O.interactions, O.interactions.all(), indexing) runs under the GIL and takes no
-	// lock of the container, so that a script or the GUI's Python shell reading it while O.run()
-	// goes on in the background never meets a slot the reorder has emptied. (PyRunner takes the
-	// GIL alike in the simulation thread; Python releases it while waiting in O.run(n, True) and
-	// O.pause(), not in O.reset(): reset a running scene after O.pause(), as with a PyRunner.)
-	class PythonLock {
-	public:
-		PythonLock()
-		        : held(Py_IsInitialized())
-		{
-			if (held) state = PyGILState_Ensure();
-		}
-		~PythonLock()
-		{
-			if (held) PyGILState_Release(state);
-		}
-		PythonLock(const PythonLock&) = delete;
-		PythonLock& operator=(const PythonLock&) = delete;
-
-	private:
-		bool             held;
-		PyGILState_STATE state {};
-	};
-}
-
 void InteractionBalancer::reorder(Scene& sc)
 {
 	InteractionContainer& ic = *sc.interactions;
-	// Nothing may see the container while its slots are moved: Python, and YADE's own users of the
-	// container's lock (insert, erase, clear, OpenGLRenderer). The GIL first, as Python's
-	// O.interactions.clear() takes both.
-	const PythonLock                  python;
+	// YADE's own users of the container's lock (insert, erase, clear, the OpenGL renderer) wait
+	// while the slots are rewritten, and no slot is ever empty: the new order is built from copies
+	// and written back one slot at a time. (Not the GIL: Python holds it while O.reset() or
+	// O.stop() waits for the simulation thread, which would then wait for it; YADE's Python access
+	// to the container takes no lock.)
 	const std::lock_guard<std::mutex> lock(ic.drawloopmutex);
 	const std::size_t                 n = ic.size();
 	if (n < 2) return;
@@ -170,7 +142,7 @@ void InteractionBalancer::reorder(Scene& sc)
 	std::vector<Real>                    cNew(n);
 	for (std::size_t i = 0; i < n; ++i) {
 		const std::size_t at = start[sliceOf[i]]++;
-		order[at]            = std::move(ic[i]); // every slot is filled again below
+		order[at]            = ic[i]; // a copy: the slot stays filled until rewritten
 		cNew[at]             = c[i];
 	}
 	// The container finds an interaction's slot by its linIx (erase moves the last one there).

@@ -1,6 +1,8 @@
 """Periodic cells (shift2, bounds across the boundary) and 1 against 2 OpenMP threads."""
 import os
 import subprocess
+import sys
+import threading
 import time
 import unittest
 
@@ -405,10 +407,12 @@ class TestBalancer(unittest.TestCase):
         self.assertEqual(runs[0], runs[1])
 
     def test_python_reads_the_container_during_a_background_run(self):
-        # YADE's Python access to O.interactions takes no lock: the reorder holds the GIL (and the
-        # container's lock), so that a script reading the container while O.run() goes on in the
-        # background sees every slot filled, at every step's reorder. The bodies hold still (all
-        # their degrees of freedom blocked): the pairs stay what they are, only their order moves.
+        # YADE's Python access to O.interactions takes no lock: the reorder builds the new order
+        # from copies and rewrites the slots one by one, so that a script (or the GUI) reading the
+        # container while O.run() goes on in the background never meets an empty slot; and it
+        # takes no GIL, so that O.reset() right after O.pause() (the simulation thread may still
+        # be in its step) does not deadlock: a watchdog ends the process if it does. The bodies
+        # hold still (all their degrees of freedom blocked): the pairs stay, only their order moves.
         if O.numThreads < 2:
             self.skipTest('one OpenMP thread: the balancer is inactive (run the tests with yade -j2)')
         pairsScene(1)
@@ -435,6 +439,15 @@ class TestBalancer(unittest.TestCase):
         self.assertGreater(reads, 20)
         self.assertEqual((empty, miscounted), (0, 0))
         self.assertEqual(sorted((i.id1, i.id2) for i in inOrder()), pairs)
+        for _ in range(5):  # reset while the simulation thread may still be in a step
+            O.run()
+            time.sleep(0.05)
+            O.pause()
+            watchdog = threading.Timer(60, lambda: (sys.stderr.write('O.reset() after O.pause() hung: deadlock\n'), os._exit(3)))
+            watchdog.start()
+            O.reset()
+            watchdog.cancel()
+            pairsScene(1)
 
     def test_threads_only(self):
         # One thread: the balancer does nothing, and the run is the run without it, bit for bit.
