@@ -26,6 +26,7 @@ BENCHMARKS = [  # name, script, arguments
     ('scaling', 'scaling.py', []),
     ('memory', 'memory.py', []),
     ('convergence', 'convergence.py', []),
+    ('triaxial_cost', 'triaxial_cost.py', ['--ns=27']),
     ('lammps', 'peers/cubes.py', ['--window=2000:3000', '--dt=1e-3', '--lmp-skin=0.5']),
 ]
 
