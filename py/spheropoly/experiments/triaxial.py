@@ -99,9 +99,9 @@ class Triaxial(object):
         servo update).
     :param wallRadius: spheroradius of the wall plates.
     :param safety: time-step safety factor (:func:`spheropoly.timeStep`; 0.5: a quarter of the
-        leap-frog's bound counting every contact of the most loaded grain in parallel, and halving
-        it moves the friction angle less than the seeds do: doc/experiments/triaxial.md, Time
-        step); ``dt`` > 0 overrides.
+        leap-frog's bound counting every contact of the most loaded grain in parallel; at 64
+        grains halving it moves the friction angle less than the seeds do:
+        doc/experiments/triaxial.md, Quasi-static results); ``dt`` > 0 overrides.
     :param seed: seed of the random grain orientations.
     """
 
