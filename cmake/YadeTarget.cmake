@@ -87,6 +87,13 @@ list(TRANSFORM _incs REPLACE "^-I" "")
 # every object; the standard is set by CMAKE_CXX_STANDARD below to the same gnu++17.
 list(FILTER _flags EXCLUDE REGEX "^(-save-temps|-std=.*|-fPIC)$")
 
+# A YADE built with its GUI compiles with -DYADE_OPENGL (in its flags, not its definitions).
+if("-DYADE_OPENGL" IN_LIST _flags OR "YADE_OPENGL" IN_LIST _defs)
+  set(YADE_OPENGL ON)
+else()
+  set(YADE_OPENGL OFF)
+endif()
+
 add_library(yade_abi INTERFACE)
 target_compile_definitions(yade_abi INTERFACE ${_defs})
 target_include_directories(yade_abi INTERFACE ${_incs})
@@ -95,3 +102,4 @@ target_link_libraries(yade_abi INTERFACE ${YADE_LIBYADE} ${YADE_LIBPKG_COMMON} $
 set(CMAKE_CXX_EXTENSIONS ON)   # YADE compiles with -std=gnu++17
 message(STATUS "spheropoly: targeting YADE ${YADE_VERSION} (${YADE_PREFIX}); plugin dir ${YADE_PLUGIN_DIR}")
 message(STATUS "spheropoly: YADE definitions: ${_defs}")
+message(STATUS "spheropoly: YADE's GUI (the 3-D view's functors Gl1_SpheroPoly, Gl1_SpheroPolyGeom): ${YADE_OPENGL}")

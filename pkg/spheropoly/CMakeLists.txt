@@ -11,9 +11,15 @@ add_library(spheropoly SHARED
   Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack.cpp
   InteractionBalancer.cpp
   SpheroPolyCollider.cpp
-  SpheroPolyInteractionLoop.cpp)
+  SpheroPolyInteractionLoop.cpp
+  Gl1_SpheroPoly.cpp)
 target_include_directories(spheropoly PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(spheropoly PRIVATE spheropoly_kernel yade_abi)
+# The 3-D view's functors (Gl1_SpheroPoly.cpp) compile only for a YADE built with its GUI.
+if(YADE_OPENGL)
+  find_package(OpenGL REQUIRED COMPONENTS OpenGL GLX)
+  target_link_libraries(spheropoly PRIVATE OpenGL::GL OpenGL::GLX)
+endif()
 set_target_properties(spheropoly PROPERTIES PREFIX "lib" OUTPUT_NAME "spheropoly")
 install(TARGETS spheropoly LIBRARY DESTINATION "${YADE_PLUGIN_DIR}")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/py/spheropoly DESTINATION "${YADE_PY_DIR}"
