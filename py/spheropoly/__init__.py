@@ -19,7 +19,10 @@ The C++ classes (:yref:`SpheroPoly`, :yref:`Bo1_SpheroPoly_Aabb`, :yref:`SpheroP
   :func:`checkTimeStep`, which warns when ``O.dt`` exceeds the stable estimate;
 * :func:`load`, ``O.load`` that keeps the scene when the file does not load;
 * :func:`VTKRecorder`, the engine that writes the bodies' surfaces and the contacts for ParaView
-  (:mod:`spheropoly.vtkexport`), and :func:`picture`, a PNG of the scene (off-screen).
+  (:mod:`spheropoly.vtkexport`), and :func:`picture`, a PNG of the scene (off-screen);
+* :func:`snapshot`, a PNG from YADE's own 3-D view (:mod:`spheropoly.view`; needs the GUI and a
+  display), where :yref:`Gl1_SpheroPoly` draws the bodies and :yref:`Gl1_SpheroPolyGeom` the
+  contacts.
 
 Example::
 
@@ -67,3 +70,8 @@ def experimentsFromTree(root):
 from . import surface, vtkexport  # noqa: E402
 from .vtkexport import VTKRecorder, picture  # noqa: E402
 __all__ += ['surface', 'vtkexport', 'VTKRecorder', 'picture']
+
+# YADE's 3-D view from a script (needs YADE's GUI and a display).
+from . import view  # noqa: E402
+from .view import snapshot, ViewError  # noqa: E402
+__all__ += ['view', 'snapshot', 'ViewError']
