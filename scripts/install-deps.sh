@@ -9,10 +9,15 @@ set -euo pipefail
 pkgs=(
   # compilers and build tools
   cmake g++ make pkg-config
-  # YADE 2025.2.0's build dependencies for the options we use (OpenMP, logger, CGAL; no GUI)
+  # YADE 2025.2.0's build dependencies for the options we use (OpenMP, logger, CGAL, GUI, MPI)
   libboost-all-dev libeigen3-dev python3-dev libbz2-dev zlib1g-dev libcgal-dev libgmp-dev libmpfr-dev
   python3-numpy python3-mpmath python3-future python3-matplotlib python3-ipython python3-pygraphviz
   python3-xlib python3-sphinx python3-tk python3-pil
+  # YADE's Qt GUI (the 3-D view and the controller)
+  qtbase5-dev libqt5opengl5-dev libqglviewer-dev-qt5 pyqt5-dev-tools python3-pyqt5 python3-pyqt5.qtsvg
+  python3-pyqt5.qtopengl freeglut3-dev libglu1-mesa-dev libglib2.0-dev libxmu-dev libxi-dev
+  # YADE's MPI (yade.mpy)
+  libopenmpi-dev openmpi-bin python3-mpi4py
   # the project's own tests and benchmarks
   libgtest-dev googletest libbenchmark-dev
   # ParaView export and pictures (spheropoly.VTKRecorder, scripts/render.py): VTK, and an X server

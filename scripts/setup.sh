@@ -6,7 +6,7 @@
 #   bash scripts/setup.sh --no-demo  the same without the demonstration
 #
 # YADE is built once per machine into $SPHEROPOLY_CACHE (default /var/cache/spheropoly), keyed by
-# version and options (about 50 min on 2 cores); later runs reuse it and take a minute or two.
+# version and options (about 40 min on 2 cores); later runs reuse it and take a minute or two.
 # Afterwards: build/bin/yade, build/bin/yade-batch.
 # SPHEROPOLY_PREFIX=DIR installs the plugin into a private overlay of that YADE (scripts/dev-prefix.sh)
 # instead of the shared install: for a second work tree whose plugin must not replace the first's.
