@@ -27,6 +27,7 @@ O = Omega()
 
 NX, NY, NZ, SPACING = 8, 8, 5, 2.3
 EDGE, RADIUS, DENSITY, KN = 1.0, 0.25, 1.0, 1000.0
+YERMIS_ASPECT = 0.3  # the paper's non-convex grain, reaching EDGE/2 + RADIUS from its centre as the cube does
 Z0 = 1.5  # centre height of the lowest layer (bounding radius 1.12: no contact at start)
 H = 40.0  # cell height in z
 SEED = 20091
@@ -93,13 +94,22 @@ def spheropolyModule():
     return spheropoly
 
 
+def yermisDims(aspect=YERMIS_ASPECT, reach=EDGE / 2 + RADIUS):
+    """(radius, half length of an arm) of the yermis of aspect R / (R + l/2) whose tips lie at `reach`."""
+    radius = aspect * reach
+    return radius, reach - radius
+
+
 def makeBody(shape, center, q):
     spheropoly = spheropolyModule()
+    if shape == 'yermis':
+        radius, half = yermisDims()
+        return spheropoly.yermis(length=2 * half, radius=radius, center=center, orientation=quaternion(q))
     if shape == 'cube':
         return spheropoly.cube(edge=EDGE, radius=RADIUS, center=center, orientation=quaternion(q))
     if shape == 'tetra':
         return spheropoly.tetra(edge=EDGE, radius=RADIUS, center=center, orientation=quaternion(q))
-    raise ValueError("shape must be 'cube' or 'tetra' (got %r)" % (shape, ))
+    raise ValueError("shape must be 'cube', 'tetra' or 'yermis' (got %r)" % (shape, ))
 
 
 def periodicFloor(nx=NX, ny=NY, material=None):
@@ -328,31 +338,65 @@ def peerTimeSteps(a):
     return a
 
 
-def peerStability(maxDepth=RADIUS / 2):
+def scGeomDepth(i):
+    return i.geom.penetrationDepth
+
+
+def spheroPolyDepth(i):
+    """The deepest feature contact of one of our interactions (0 if it has none)."""
+    return max(list(i.geom.depths) + [0.0])
+
+
+def mechanicalEnergy():
+    """Kinetic (translation and rotation) plus gravitational (gravity 1 along -z) energy of the dynamic bodies."""
+    e = 0.0
+    for b in dynamicBodies():
+        if b.isClumpMember:
+            continue
+        st = b.state
+        w = st.ori.conjugate() * st.angVel  # in the body's principal frame
+        e += 0.5 * st.mass * st.vel.squaredNorm() + 0.5 * sum(st.inertia[k] * w[k]**2 for k in range(3)) + st.mass * st.pos[2]
+    return e
+
+
+def peerStability(energy0, depth=scGeomDepth, energyTolerance=0.01):
     """The peers' stability criterion at the end of a run: every dynamic body's centre finite, above the
-    floor's top (z > 0) and below the cell's top, and no real interaction's penetrationDepth above maxDepth."""
+    floor's top (z > 0) and below the cell's top, and the mechanical energy (mechanicalEnergy: no friction,
+    no damping, so it may only pass into the springs) not above energy0, its value at the start, by more than
+    energyTolerance of it. Also records the deepest overlap, depth(i) over the real interactions: in the
+    undamped pile it is the depth of the impacts (ours reach 0.18 = 0.73 R by t = 4.4 at dt 1e-3 as at 2e-3,
+    the vertex contacts' k_n 1000 against 3 m/s), so it is no criterion."""
     dyn = dynamicBodies()
     zs = [b.state.pos[2] for b in dyn]
     finite = all(math.isfinite(b.state.pos[j]) for b in dyn for j in range(3))
-    depth = max([i.geom.penetrationDepth for i in O.interactions if i.isReal] + [0.0])
-    return dict(stable=bool(finite and min(zs) > 0 and max(zs) < H and depth < maxDepth), bodies=len(zs), zmin=min(zs), zmax=max(zs), maxOverlap=depth)
+    deepest = max([depth(i) for i in O.interactions if i.isReal] + [0.0])
+    drift = mechanicalEnergy() / energy0 - 1 if finite else float('inf')
+    return dict(stable=bool(finite and min(zs) > 0 and max(zs) < H and drift < energyTolerance), bodies=len(zs), zmin=min(zs), zmax=max(zs),
+                maxOverlap=deepest, energyGain=drift)
 
 
-def peerRest(bid, kn, lowest, steps, count):
+PEER_REST_KEYS = ['steps', 'force', 'forceSwing', 'weight', 'forceError', 'height', 'heightSwing', 'overlapLaw', 'heightOwnPredicted', 'heightErrorOwn',
+                  'heightExactPredicted', 'heightErrorExact', 'tiltDegrees', 'contacts', 'speed']  # the columns of peerRest's record
+
+
+def peerRest(bid, kn, lowest, steps, count, members=None):
     """The resting check's run and record: run `steps` steps, the last fifth one at a time, reading the
-    force body bid carries (the z components of its interactions' phys.normalForce) and its centre's height
+    force body bid carries (the z component of the contact forces on it, or on its `members` for a clump:
+    O.forces after the step; gravity is not in them) and its centre's height
     at each; their means (and the largest departure from the mean) against its weight (gravity 1) and against
     the linear law's height for its own surface (lowest: the depth of its surface below its centre; the floor
     top at z = 0) and for the exact rounded cube (EDGE/2 + RADIUS), less the overlap m g / kn."""
     from yade.minieigenHP import Vector3
     tail = max(1, steps // 5)
+    b = O.bodies[bid]
+    ori0 = Quaternion(b.state.ori)  # the tilt is measured from it (a clump's frame is its principal axes', not the cube's)
     if steps > tail:
         O.run(steps - tail, True)
-    b = O.bodies[bid]
+    ids = list(members) if members is not None else [bid]
     fs, zs = [], []
     for _ in range(tail):
         O.step()
-        fs.append(sum(i.phys.normalForce[2] * (1 if i.id2 == bid else -1) for i in O.interactions if i.isReal))
+        fs.append(sum(O.forces.f(j)[2] for j in ids))
         zs.append(b.state.pos[2])
     force, z = sum(fs) / tail, sum(zs) / tail
     weight = b.state.mass * 1.0
@@ -361,4 +405,4 @@ def peerRest(bid, kn, lowest, steps, count):
     return dict(steps=steps, averagedSteps=tail, mass=b.state.mass, force=force, forceSwing=max(abs(f - force) for f in fs) / weight, weight=weight,
                 forceError=force / weight - 1, height=z, heightSwing=max(abs(x - z) for x in zs), overlapLaw=delta, heightOwnPredicted=lowest - delta,
                 heightErrorOwn=z - (lowest - delta), heightExactPredicted=reach - delta, heightErrorExact=z - (reach - delta),
-                tiltDegrees=math.degrees(math.acos(max(-1.0, min(1.0, (b.state.ori * Vector3(0, 0, 1))[2])))), contacts=count(), speed=b.state.vel.norm())
+                tiltDegrees=math.degrees(math.acos(max(-1.0, min(1.0, (b.state.ori * ori0.conjugate() * Vector3(0, 0, 1))[2])))), contacts=count(), speed=b.state.vel.norm())

@@ -32,8 +32,9 @@ surface; the exact signed distance at the surface nodes, which lie on that iso-s
 the largest distance from a point of the exact surface to the nearest surface node (a node is what
 touches the floor and the other bodies' fields).
 
-Stable at a time step: at the end of the run every body's centre is finite, above the floor's top
-(z > 0) and below the cell's top, and no contact's overlap exceeds R/2.
+Stable at a time step (benchlib.peerStability): at the end of the run every body's centre is finite,
+above the floor's top (z > 0) and below the cell's top, and the kinetic plus gravitational energy has
+not grown by more than 1 % of its start (no friction, no damping: it may only pass into the springs).
 
 Resting check (the cube only, --rest-steps > 0): one cube, a face down, released 0.01 above the
 floor, the contact critically damped (cn = 2 sqrt(m kn)), on the pile's Box and on a utils.wall
@@ -56,8 +57,8 @@ import numpy
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..'))
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
-from benchlib import (EDGE, RADIUS, DENSITY, SPACING, H, layout, quaternion, floorHalfWidth, timeWindow, options, write, peerArguments, peerTimeSteps,
-                      peerStability, peerRest)
+from benchlib import (EDGE, RADIUS, DENSITY, SPACING, H, YERMIS_ASPECT, layout, quaternion, floorHalfWidth, timeWindow, options, write, peerArguments,
+                      peerTimeSteps, peerStability, peerRest, yermisDims, PEER_REST_KEYS, mechanicalEnergy)
 import shapeerror
 from yade import utils
 from yade.wrapper import (Omega, Body, ViscElMat, LevelSet, RegularGrid, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator,
@@ -74,7 +75,7 @@ def args():
     peerArguments(ap)
     ap.add_argument('--resolutions', default='0.1:500,0.05:2000,0.025:8000', help='SPACING:NODES,... (grid spacing, surface nodes)')
     ap.add_argument('--shape', default='cube', choices=('cube', 'yermis'))
-    ap.add_argument('--aspect', type=float, default=0.3, help='yermis aspect ratio R/(R + l/2)')
+    ap.add_argument('--aspect', type=float, default=YERMIS_ASPECT, help='yermis aspect ratio R/(R + l/2)')
     ap.add_argument('--yermis-reach', type=float, default=EDGE / 2 + RADIUS, help='yermis tip distance from the centre (R + l/2)')
     ap.add_argument('--kn', type=float, default=None, help='normal stiffness per pair (default 4000 for the cube, 1000 for the yermis)')
     ap.add_argument('--samples', type=int, default=20000, help='directions sampled for the rounded parts of the exact surface')
@@ -91,8 +92,7 @@ def args():
         a.res.append((g, n))
     if not 0 < a.aspect < 1:
         raise ValueError('--aspect must be in (0, 1) (got %r)' % (a.aspect, ))
-    a.yR = a.aspect * a.yermis_reach
-    a.yh = a.yermis_reach - a.yR
+    a.yR, a.yh = yermisDims(a.aspect, a.yermis_reach)
     if a.kn is None:
         a.kn = 4000.0 if a.shape == 'cube' else 1000.0
     return a
@@ -221,22 +221,22 @@ def main():
             continue
         for dt in a.dts:
             buildPile(a, proto, dt)
+            e0 = mechanicalEnergy()
             r = timeWindow(a.w0, a.w1, count=lsContacts)
             r.update(base)
-            r.update(peerStability())
+            r.update(peerStability(e0))
             r.update(dt=dt, window='%d:%d' % (a.w0, a.w1), grains=a.nx * a.ny * a.nz)
             rows.append(r)
-            print('  dt %g: %9.1f us/step, %7.1f contacts, stable %s (zmin %.3f, max overlap %.4f)' %
-                  (dt, 1e6 * r['secondsPerStep'], r['contacts'], r['stable'], r['zmin'], r['maxOverlap']))
+            print('  dt %g: %9.1f us/step, %7.1f contacts, stable %s (energy gain %.2g, zmin %.3f, max overlap %.4f)' %
+                  (dt, 1e6 * r['secondsPerStep'], r['contacts'], r['stable'], r['energyGain'], r['zmin'], r['maxOverlap']))
     meta = dict(spheroradius=RADIUS, coreEdge=EDGE, yermisRadius=a.yR if a.shape == 'yermis' else None, yermisHalfLength=a.yh if a.shape == 'yermis' else None,
                 samples=a.samples)
     keys = ['code', 'shape', 'spacing', 'gridPoints', 'surfNodes', 'shapeError', 'isoErrorExactSide', 'isoErrorNodeSide', 'nodeGap', 'mass', 'kn', 'grains',
-            'window', 'dt', 'steps', 'secondsPerStep', 'contacts', 'stable', 'zmin', 'zmax', 'maxOverlap', 'cpuPercent', 'setupSeconds']
+            'window', 'dt', 'steps', 'secondsPerStep', 'contacts', 'stable', 'energyGain', 'zmin', 'zmax', 'maxOverlap', 'cpuPercent', 'setupSeconds']
     if rows:
         write(a.out, 'peers_levelset_%s' % a.shape, rows, keys, **meta)
     if restRows:
-        rkeys = ['code', 'shape', 'floor', 'spacing', 'surfNodes', 'shapeError', 'mass', 'kn', 'steps', 'force', 'forceSwing', 'weight', 'forceError', 'height', 'heightSwing', 'overlapLaw',
-                 'heightOwnPredicted', 'heightErrorOwn', 'heightExactPredicted', 'heightErrorExact', 'tiltDegrees', 'contacts', 'speed']
+        rkeys = ['code', 'shape', 'floor', 'spacing', 'surfNodes', 'shapeError', 'mass', 'kn'] + PEER_REST_KEYS
         write(a.out, 'peers_levelset_%s_rest' % a.shape, restRows, rkeys, **meta)
 
 

@@ -35,8 +35,9 @@ difference of their support functions, max over directions u of |h_PP(u) - h_cub
 h_cube(u) = 0.5 |u|_1 + 0.25 and h_PP(u) the largest u.x over points of the PP surface (found by
 bisection of f along --samples rays), over --samples directions.
 
-Stable at a time step: at the end of the run every body's centre is finite, above the floor's top
-(z > 0) and below the cell's top, and no contact's overlap exceeds R/2.
+Stable at a time step (benchlib.peerStability): at the end of the run every body's centre is finite,
+above the floor's top (z > 0) and below the cell's top, and the kinetic plus gravitational energy has
+not grown by more than 1 % of its start (no friction, no damping: it may only pass into the springs).
 
 Resting check (--rest-steps > 0): one particle on the same floor, a face down, released 0.01 above
 it, the contact critically damped (viscousDamping 1), for --rest-steps steps; the force it carries
@@ -56,7 +57,7 @@ import numpy
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..'))
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
 from benchlib import (EDGE, RADIUS, DENSITY, SPACING, H, layout, quaternion, floorHalfWidth, timeWindow, options, write, peerArguments, peerTimeSteps,
-                      peerStability, peerRest)
+                      peerStability, peerRest, PEER_REST_KEYS, mechanicalEnergy)
 import shapeerror
 from yade import utils
 from yade.wrapper import (Omega, Body, FrictMat, PotentialParticle, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator,
@@ -242,21 +243,21 @@ def main():
             continue
         for dt in a.dts:
             dev = buildPile(a, k, sd, dt)
+            e0 = mechanicalEnergy()
             r = timeWindow(a.w0, a.w1, count=ppContacts)
             r.update(base)
-            r.update(peerStability())
+            r.update(peerStability(e0))
             r.update(dt=dt, window='%d:%d' % (a.w0, a.w1), grains=a.nx * a.ny * a.nz, floorTopDeviation=dev)
             rows.append(r)
-            print('  dt %g: %9.1f us/step, %7.1f contacts, stable %s (zmin %.3f, max overlap %.4f)' %
-                  (dt, 1e6 * r['secondsPerStep'], r['contacts'], r['stable'], r['zmin'], r['maxOverlap']))
+            print('  dt %g: %9.1f us/step, %7.1f contacts, stable %s (energy gain %.2g, zmin %.3f, max overlap %.4f)' %
+                  (dt, 1e6 * r['secondsPerStep'], r['contacts'], r['stable'], r['energyGain'], r['zmin'], r['maxOverlap']))
     meta = dict(spheroradius=RADIUS, coreEdge=EDGE, samples=a.samples, yermis='not representable: PotentialParticle is convex')
     keys = ['code', 'shape', 'k', 'ppR', 'shapeError', 'halfWidth', 'mass', 'kn', 'grains', 'window', 'dt', 'steps', 'secondsPerStep', 'contacts', 'stable',
-            'zmin', 'zmax', 'maxOverlap', 'floorTopDeviation', 'cpuPercent', 'setupSeconds']
+            'energyGain', 'zmin', 'zmax', 'maxOverlap', 'floorTopDeviation', 'cpuPercent', 'setupSeconds']
     if rows:
         write(a.out, 'peers_potential', rows, keys, **meta)
     if restRows:
-        rkeys = ['code', 'shape', 'k', 'ppR', 'shapeError', 'mass', 'kn', 'steps', 'force', 'forceSwing', 'weight', 'forceError', 'height', 'heightSwing', 'overlapLaw', 'heightOwnPredicted',
-                 'heightErrorOwn', 'heightExactPredicted', 'heightErrorExact', 'tiltDegrees', 'contacts', 'speed', 'bisectionStep']
+        rkeys = ['code', 'shape', 'k', 'ppR', 'shapeError', 'mass', 'kn'] + PEER_REST_KEYS + ['bisectionStep']
         write(a.out, 'peers_potential_rest', restRows, rkeys, **meta)
     print('yermis: not run: PotentialParticle is convex (an intersection of half-spaces, rounded) and cannot represent it')
 

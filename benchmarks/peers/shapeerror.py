@@ -44,6 +44,16 @@ def roundedCubeSurface(samples, faceGrid=121, edge=1.0, radius=0.25):
     return numpy.concatenate(pts)
 
 
+def sharpCubeError(side, faceGrid=121, edge=1.0, radius=0.25):
+    """Hausdorff distance between a sharp cube of edge `side` >= edge + 2 radius (YADE's Polyhedra) and
+    the rounded cube it contains: the largest distance from a point of its surface (a faceGrid x faceGrid
+    grid on each face, corners included) to the rounded solid."""
+    g = numpy.linspace(-side / 2, side / 2, faceGrid)
+    u, v = (a.ravel() for a in numpy.meshgrid(g, g))
+    face = numpy.stack([u, v, numpy.full_like(u, side / 2)], axis=1)  # one face: the two cubes share their symmetries
+    return float(roundedCubeDistance(face, edge, radius).max())
+
+
 def roundedCubeDistance(p, edge=1.0, radius=0.25):
     """Exact signed distance of points p (N x 3) to the rounded cube."""
     q = numpy.abs(p) - edge / 2
