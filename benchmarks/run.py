@@ -8,7 +8,8 @@ starts its own -j1 and -j2 children) and writes CSV/JSON/PNG into OUT, by defaul
 (not committed): these short windows are a smoke run of every benchmark, and the figures of
 benchmarks/results/ come from the commands of doc/benchmarks.md, which write there. The LAMMPS peer
 runs only when /usr/bin/lmp exists (`apt-get install -y lammps`, the optional benchmark dependency
-of scripts/install-deps.sh). Stops at the first failure; prints the wall time of each.
+of scripts/install-deps.sh), the LevelSet and PotentialParticle peers (shapes.py) only when Debian's
+/usr/bin/yade does (`apt-get install -y --no-install-recommends yade`, the other one). Stops at the first failure; prints the wall time of each.
 """
 import argparse
 import os
@@ -28,6 +29,8 @@ BENCHMARKS = [  # name, script, arguments
     ('convergence', 'convergence.py', []),
     ('triaxial_cost', 'triaxial_cost.py', ['--ns=27']),
     ('lammps', 'peers/cubes.py', ['--window=2000:3000', '--dt=1e-3', '--lmp-skin=0.5']),
+    ('shapes', 'peers/shapes.py', ['--ls-resolutions=0.1:300', '--ls-yermis-resolutions=0.1:300', '--ks=0.2', '--clump-resolutions=2', '--window=100:120',
+                                   '--rest-steps=300']),  # LevelSet and PotentialParticle under Debian's /usr/bin/yade
 ]
 
 
@@ -58,6 +61,9 @@ def main():
             continue
         if name == 'lammps' and not os.path.exists('/usr/bin/lmp'):
             print('== %s: skipped (/usr/bin/lmp not installed: apt-get install -y lammps)' % name)
+            continue
+        if name == 'shapes' and not os.path.exists('/usr/bin/yade'):
+            print('== %s: skipped (/usr/bin/yade not installed: apt-get install -y --no-install-recommends yade)' % name)
             continue
         cmd = [a.yade, '-j1', '-n', '-x', os.path.join('benchmarks', script)] + extra + ['--out=' + a.out]
         print('== %s: %s' % (name, ' '.join(cmd)))

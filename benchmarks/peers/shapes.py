@@ -23,9 +23,10 @@ same window, time steps (Polyhedra and clumps: --dt only) and resting steps. --p
 and reads the files already in --out.
 
 Writes peers_shape_error.csv/json (one row per code, grain, resolution and time step: shape error,
-ms/step, contacts, stable, the ratio of its time to ours on the same grain and time step),
+ms/step, its CPU time per step (ms/step x cpuPercent: a run on a shared machine may get less than a
+core), contacts, stable, the ratios of both times to ours on the same grain and time step),
 peers_shape_error_rest.csv/json (the resting checks of all, one row per code, resolution and floor)
-and peers_shape_error.png (time per step at --dt against shape error, the cube and the yermis), and
+and peers_shape_error.png (CPU time per step at --dt against shape error, the cube and the yermis), and
 ours_shapes.csv/json (our own rows).
 """
 import argparse
@@ -159,44 +160,47 @@ def collect(a):
     for r in load(a, 'peers_clumps'):
         if r['code'] == 'clump':
             rows.append(dict(r, shape='cube', resolution='%d spheres' % r['spheresPerBody'], stable=None))
-    mine = {(r['shape'], r['dt']): r['secondsPerStep'] for r in rows if r['code'] == 'spheropoly'}
     for r in rows:
-        t = mine.get((r['shape'], r['dt']))
-        r['ratioToOurs'] = r['secondsPerStep'] / t if t else None
         r['msPerStep'] = 1e3 * r['secondsPerStep']
+        r['cpuMsPerStep'] = r['msPerStep'] * r['cpuPercent'] / 100  # the process's CPU time: on a shared machine a run may get less than a core
+    mine = {(r['shape'], r['dt']): r for r in rows if r['code'] == 'spheropoly'}
+    for r in rows:
+        m = mine.get((r['shape'], r['dt']))
+        r['ratioToOurs'] = r['msPerStep'] / m['msPerStep'] if m else None
+        r['cpuRatioToOurs'] = r['cpuMsPerStep'] / m['cpuMsPerStep'] if m else None
     rest = [dict(r, resolution='exact') for r in load(a, 'ours_shapes_rest')]
     rest += [dict(r, resolution='spacing %g, %d nodes' % (r['spacing'], r['surfNodes'])) for r in load(a, 'peers_levelset_cube_rest')]
     rest += [dict(r, resolution='k %g' % r['k'], floor='pp box') for r in load(a, 'peers_potential_rest')]
     rest += [dict(r, resolution='edge 1.5', floor='polyhedron') for r in load(a, 'peers_polyhedra_rest')]
     rest += [dict(r, resolution='%d spheres' % r['spheresPerBody'], floor='facets') for r in load(a, 'peers_clumps_rest')]
-    cost = {(r['code'], r['shape'], r['resolution']): r['msPerStep'] for r in rows if r['dt'] == a.dt}
+    cost = {(r['code'], r['shape'], r['resolution']): r['cpuMsPerStep'] for r in rows if r['dt'] == a.dt}
     for r in rest:
-        r['msPerStep'] = cost.get((r['code'], r['shape'], r['resolution']))
+        r['cpuMsPerStep'] = cost.get((r['code'], r['shape'], r['resolution']))
     return rows, rest
 
 
 def plot(a, rows, stem):
     plt = pyplot()
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), sharey=True)
+    fig, axes = plt.subplots(1, 2, figsize=(10, 5.2), sharex=True, sharey=True)
     marks = dict(levelset='s-', potential='^-', polyhedra='D', clump='o-')
     for ax, shape in zip(axes, ('cube', 'yermis')):
         sel = [r for r in rows if r['shape'] == shape and r['dt'] == a.dt]
         for code in ('levelset', 'potential', 'polyhedra', 'clump'):
-            pts = sorted((r['shapeError'], r['msPerStep'], r) for r in sel if r['code'] == code)
+            pts = sorted((r['shapeError'], r['cpuMsPerStep'], r['resolution'], r) for r in sel if r['code'] == code)
             if not pts:
                 continue
             ax.loglog([p[0] for p in pts], [p[1] for p in pts], marks[code], label=LABELS[code])
-            for e, t, r in pts:
+            for e, t, _, r in pts:
                 ax.annotate(r['resolution'] + ('' if r['stable'] is not False else ', unstable'), (e, t), fontsize=6, xytext=(3, 3), textcoords='offset points')
         for r in sel:
             if r['code'] == 'spheropoly':
-                ax.axhline(r['msPerStep'], color='C3', lw=1.5, label='%s: %.2f ms/step, shape error 0' % (LABELS['spheropoly'], r['msPerStep']))
+                ax.axhline(r['cpuMsPerStep'], color='k', ls='--', lw=1.2, label='%s: %.2f ms/step, shape error 0' % (LABELS['spheropoly'], r['cpuMsPerStep']))
         ax.set_xlabel('shape error (Hausdorff distance to the exact grain)')
         title = 'rounded cube (core edge 1, R 0.25)' if shape == 'cube' else 'yermis, aspect %g (PotentialParticle: convex only)' % YERMIS_ASPECT
         ax.set_title(title, fontsize=9)
-        ax.legend(fontsize=7, loc='best')
+        ax.legend(fontsize=7, loc='upper center', bbox_to_anchor=(0.5, -0.16), ncol=2)
         ax.grid(True, which='both', lw=0.3)
-    axes[0].set_ylabel('ms per step (1 core)')
+    axes[0].set_ylabel('CPU ms per step (one thread)')
     fig.suptitle('320 grains, steps %d-%d, dt %g: time per step against shape error (one run)' % (a.w0, a.w1, a.dt), fontsize=10)
     savefig(fig, stem)
 
@@ -210,15 +214,15 @@ def main():
             write(a.out, 'ours_shapes_rest', [oursRest(a)], ['code', 'shape', 'floor', 'mass', 'kn', 'damping'] + PEER_REST_KEYS)
         runPeers(a)
     rows, rest = collect(a)
-    keys = ['code', 'shape', 'resolution', 'shapeError', 'dt', 'window', 'msPerStep', 'ratioToOurs', 'contacts', 'featureContacts', 'stable', 'energyGain', 'zmin',
-            'maxOverlap', 'cpuPercent']
+    keys = ['code', 'shape', 'resolution', 'shapeError', 'dt', 'window', 'msPerStep', 'cpuPercent', 'cpuMsPerStep', 'ratioToOurs', 'cpuRatioToOurs', 'contacts', 'featureContacts', 'stable', 'energyGain', 'zmin',
+            'maxOverlap']
     stem = write(a.out, 'peers_shape_error', rows, keys, debianYade=a.debian_yade)
-    write(a.out, 'peers_shape_error_rest', rest, ['code', 'shape', 'resolution', 'floor', 'shapeError', 'msPerStep', 'forceError', 'heightErrorOwn',
+    write(a.out, 'peers_shape_error_rest', rest, ['code', 'shape', 'resolution', 'floor', 'shapeError', 'cpuMsPerStep', 'forceError', 'heightErrorOwn',
                                                   'heightErrorExact', 'tiltDegrees', 'speed', 'contacts'])
     for r in rows:
-        print('%-10s %-6s %-22s error %.4f dt %g: %9.2f ms/step (x%s of ours), %6.1f contacts, stable %s' %
-              (r['code'], r['shape'], r['resolution'], r['shapeError'], r['dt'], r['msPerStep'],
-               '%.1f' % r['ratioToOurs'] if r['ratioToOurs'] else '-', r['contacts'], r['stable']))
+        print('%-10s %-6s %-22s error %.4f dt %g: %9.2f ms/step, CPU %9.2f ms/step (x%s of ours), %6.1f contacts, stable %s' %
+              (r['code'], r['shape'], r['resolution'], r['shapeError'], r['dt'], r['msPerStep'], r['cpuMsPerStep'],
+               '%.1f' % r['cpuRatioToOurs'] if r['cpuRatioToOurs'] else '-', r['contacts'], r['stable']))
     plot(a, rows, stem)
 
 
