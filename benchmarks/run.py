@@ -13,6 +13,7 @@ of scripts/install-deps.sh), the LevelSet and PotentialParticle peers (shapes.py
 """
 import argparse
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -28,6 +29,7 @@ BENCHMARKS = [  # name, script, arguments
     ('memory', 'memory.py', []),
     ('convergence', 'convergence.py', []),
     ('triaxial_cost', 'triaxial_cost.py', ['--ns=27']),
+    ('view', 'view_frames.py', ['--counts=1000', '--frames=3']),  # YADE's 3-D view, under xvfb-run
     ('lammps', 'peers/cubes.py', ['--window=2000:3000', '--dt=1e-3', '--lmp-skin=0.5']),
     ('shapes', 'peers/shapes.py', ['--ls-resolutions=0.1:300', '--ls-yermis-resolutions=0.1:300', '--ks=0.2', '--clump-resolutions=2', '--window=100:120',
                                    '--rest-steps=300']),  # LevelSet and PotentialParticle under Debian's /usr/bin/yade
@@ -66,6 +68,11 @@ def main():
             print('== %s: skipped (/usr/bin/yade not installed: apt-get install -y --no-install-recommends yade)' % name)
             continue
         cmd = [a.yade, '-j1', '-n', '-x', os.path.join('benchmarks', script)] + extra + ['--out=' + a.out]
+        if name == 'view':
+            if not shutil.which('xvfb-run'):
+                print('== %s: skipped (xvfb-run not installed: apt-get install -y xvfb xauth)' % name)
+                continue
+            cmd = ['xvfb-run', '-a', '-s', '-screen 0 1280x1024x24'] + [c for c in cmd if c != '-n']
         print('== %s: %s' % (name, ' '.join(cmd)))
         sys.stdout.flush()
         t0 = time.time()

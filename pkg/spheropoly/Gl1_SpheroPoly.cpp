@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <tuple>
 #include <utility>
 
 namespace yade {
@@ -23,6 +24,7 @@ bool Gl1_SpheroPoly::wire      = false;
 Real Gl1_SpheroPoly::lineWidth = 1.0;
 int  Gl1_SpheroPoly::lists     = 0;
 int  Gl1_SpheroPoly::triangles = 0;
+Real Gl1_SpheroPoly::lodPixels = 4;
 
 Real Gl1_SpheroPolyGeom::normalLength = 0;
 Real Gl1_SpheroPolyGeom::forceLength  = 0;
@@ -40,7 +42,7 @@ namespace {
 		GLuint                                list      = 0;
 		int                                   triangles = 0;
 	};
-	using ListKey = std::pair<const void*, const void*>; // (context, core)
+	using ListKey = std::tuple<const void*, const void*, bool>; // (context, core, coarse)
 	// Used from the GL thread only (YADE draws every view there).
 	std::map<ListKey, ListEntry> displayLists;
 	std::size_t                  sweepAt = 64; // drop the entries of dead cores when the map reaches this
@@ -65,7 +67,7 @@ namespace {
 	{
 		for (auto it = displayLists.begin(); it != displayLists.end();) {
 			if (it->second.core.expired()) {
-				if (it->first.first == context) glDeleteLists(it->second.list, 1); // other contexts' lists go with them
+				if (std::get<0>(it->first) == context) glDeleteLists(it->second.list, 1); // other contexts' lists go with them
 				it = displayLists.erase(it);
 			} else
 				++it;
@@ -73,10 +75,10 @@ namespace {
 		sweepAt = std::max<std::size_t>(64, 2 * displayLists.size());
 	}
 
-	GLuint listFor(const std::shared_ptr<const SpheroPoly::Core>& core, int segments)
+	GLuint listFor(const std::shared_ptr<const SpheroPoly::Core>& core, int segments, bool coarse)
 	{
 		const void* context = reinterpret_cast<const void*>(glXGetCurrentContext());
-		ListEntry&  e       = displayLists[ListKey(context, core.get())];
+		ListEntry&  e       = displayLists[ListKey(context, core.get(), coarse)];
 		const bool  stale   = e.list == 0 || e.core.lock() != core || e.segments != segments || !glIsList(e.list);
 		if (stale) {
 			if (e.list != 0 && glIsList(e.list)) glDeleteLists(e.list, 1);
@@ -86,6 +88,21 @@ namespace {
 		}
 		if (displayLists.size() >= sweepAt) sweepDeadCores(context);
 		return e.list;
+	}
+
+	// The radius in pixels of a sphere of radius r about the current modelview's origin (the
+	// body's centre: the renderer has moved there), from the projection and the viewport.
+	Real projectedPixels(Real r)
+	{
+		GLdouble mv[16], pr[16];
+		GLint    vp[4];
+		glGetDoublev(GL_MODELVIEW_MATRIX, mv);
+		glGetDoublev(GL_PROJECTION_MATRIX, pr);
+		glGetIntegerv(GL_VIEWPORT, vp);
+		const Real zEye = Real(mv[14]);
+		const Real w    = Real(pr[11]) * zEye + Real(pr[15]); // clip w of the centre: -z for perspective, 1 for ortho
+		if (!(w > 0)) return 0;                                 // at or behind the eye
+		return r * Real(pr[5]) * Real(vp[3]) / (2 * w);
 	}
 
 	// The spheroradius (or sphere radius) of a body's shape; NaN for other shapes.
@@ -129,7 +146,9 @@ void Gl1_SpheroPoly::go(const shared_ptr<Shape>& shape, const shared_ptr<State>&
 		return;
 	}
 	glEnable(GL_LIGHTING);
-	glCallList(listFor(sp->core, segments()));
+	const int  fine   = segments();
+	const bool coarse = fine > lodSegments && projectedPixels(core.radius) < lodPixels;
+	glCallList(listFor(sp->core, coarse ? lodSegments : fine, coarse));
 	lists     = int(displayLists.size());
 	triangles = 0;
 	for (const auto& kv : displayLists)

@@ -16,16 +16,20 @@ public:
 	void go(const shared_ptr<Shape>&, const shared_ptr<State>&, bool, const GLViewInfo&) override;
 	// Segments per full turn of the mesh's arcs: 12 x quality, at least the kernel's minimum.
 	static int segments();
+	// Segments of the coarse mesh, for bodies whose spheroradius is smaller on screen than lodPixels.
+	static constexpr int lodSegments = 6;
 	RENDERS(SpheroPoly);
 	// clang-format off
 	YADE_CLASS_BASE_DOC_STATICATTRS(Gl1_SpheroPoly,GlShapeFunctor,
 		"Renders :yref:`SpheroPoly` bodies: the dilated surface (vertex spheres, edge cylinders and offset faces, each cut to the part that can be on the surface; kernel/ViewMesh.hpp), in the shape's :yref:`colour<Shape.color>`. "
 		"The mesh is inscribed in the exact surface and within $R(1-\\cos\\Delta)$ of it, $\\Delta = 2\\pi/(12\\,$quality$)$; "
-		"it is compiled once per shared core into a display list, so 10 000 bodies of one geometry draw as 10 000 calls of one list. "
+		"it is compiled once per shared core into a display list, so 10 000 bodies of one geometry draw as 10 000 calls of one list; "
+		"a body whose spheroradius $R$ is smaller on screen than :yref:`lodPixels<Gl1_SpheroPoly.lodPixels>` takes a second, coarse list (6 segments per turn: an error below 0.27 $R$, so at most 0.27 lodPixels pixels, about one pixel at the default). "
 		"In wire mode (this functor's, the view's or the shape's :yref:`wire<Shape.wire>`) the core is drawn instead: its edges as lines, isolated vertices as points.",
 		((Real,quality,1.0,,"Arc resolution: 12 x quality segments per full turn (at least 4). Changing it rebuilds the lists at the next frame."))
 		((bool,wire,false,,"Draw the core's edges only, for every body."))
 		((Real,lineWidth,1.0,,"Width of the core's edges in wire mode [pixels]."))
+		((Real,lodPixels,4,,"Bodies whose spheroradius on screen is below this many pixels are drawn with the coarse list (6 segments per turn); 0: always the fine one."))
 		((int,lists,0,(Attr::readonly | Attr::noSave),"Display lists held after the last body drawn: one per core and GL context (bodies sharing a core share one); lists of cores that are gone are freed as the view draws on."))
 		((int,triangles,0,(Attr::readonly | Attr::noSave),"Triangles in the lists held (each drawn once per body that uses it)."))
 	);

@@ -105,6 +105,15 @@ class TestView(unittest.TestCase):
             self.assertGreater(n, 20, 'channel %d: no lines' % ch)
             self.assertLess(n, 0.5 * dominant(solid, ch).sum(), 'channel %d: wire mode filled the body' % ch)
 
+    def test_the_coarse_lists_draw_the_same_bodies(self):
+        fine, coarse = self.picture('bodies.png'), self.picture('coarse.png')
+        with open(os.path.join(self.dir, 'info.json')) as f:
+            info = json.load(f)
+        self.assertEqual(info['listsWithCoarse'], 6, 'three cores, a fine and a coarse list each')
+        for ch in (0, 1, 2):
+            a, b = dominant(fine, ch).sum(), dominant(coarse, ch).sum()
+            self.assertLess(abs(a - b), 0.1 * a, 'channel %d: %d pixels fine, %d coarse' % (ch, a, b))
+
     def test_bodies_of_one_geometry_share_one_display_list(self):
         self.picture('bodies.png')
         with open(os.path.join(self.dir, 'info.json')) as f:

@@ -1,7 +1,7 @@
 # Pictures from YADE's 3-D view for tests/python/test_view.py, under a display (xvfb-run):
 #   xvfb-run -a build/bin/yade -x tests/python/scenes/view_snapshots.py OUTDIR
 # Writes OUTDIR/bodies.png (a red cube, a green yermis, a blue tetra, left to right, seen from -y),
-# OUTDIR/wire.png (the same in wire mode), OUTDIR/moved.png (the tetra moved far out of view),
+# OUTDIR/wire.png (the same in wire mode), OUTDIR/coarse.png (the same with every body's coarse list), OUTDIR/moved.png (the tetra moved far out of view),
 # OUTDIR/contacts.png and OUTDIR/nocontacts.png (a blue cube pressed into a grey plate, with and
 # without the contacts drawn) and OUTDIR/info.json (display lists, triangles, contact count).
 import json
@@ -16,6 +16,7 @@ O = Omega()
 out = sys.argv[1]
 os.makedirs(out, exist_ok=True)
 info = {}
+Gl1_SpheroPoly.lodPixels = 0  # the fine lists only, until coarse.png
 camera = dict(size=(480, 320), eye=(0, -9, 0), lookAt=(0, 0, 0), overlays=False)
 
 O.bodies.append([
@@ -29,6 +30,10 @@ spheropoly.snapshot(os.path.join(out, 'bodies.png'), **camera)
 info['lists'] = Gl1_SpheroPoly.lists
 info['triangles'] = Gl1_SpheroPoly.triangles
 spheropoly.snapshot(os.path.join(out, 'wire.png'), wire=True, **camera)
+Gl1_SpheroPoly.lodPixels = 1e9  # every body takes the coarse list
+spheropoly.snapshot(os.path.join(out, 'coarse.png'), **camera)
+info['listsWithCoarse'] = Gl1_SpheroPoly.lists
+Gl1_SpheroPoly.lodPixels = 4  # the default
 O.bodies[2].state.pos = Vector3(100, 0, 0)
 spheropoly.snapshot(os.path.join(out, 'moved.png'), **camera)
 
