@@ -8,7 +8,11 @@ dropped on a rough-free plate, settling under gravity with damped multi-feature 
 
 Parameters also come from a yade-batch table (readParamsFromTable): time, kn, en, mu, out.
 Writes <out>/demo.csv (time, kinetic energy, heights, contacts), <out>/demo.png (the plots) and
-<out>/demo-bodies.png (a picture of the bodies at the end, off-screen with VTK: spheropoly.picture).
+<out>/demo-bodies.png (a picture of the bodies at the end, off-screen with VTK: spheropoly.picture)
+and, when YADE's 3-D view can open (GUI, a display: not under -n), <out>/demo-view.png from it,
+with the feature contacts (spheropoly.snapshot):
+
+    xvfb-run -a -s '-screen 0 1280x1024x24' yade -x scripts/demo.py
 """
 import argparse
 import math
@@ -116,6 +120,12 @@ def main():
         print('demo: picture %s' % png)
     except (ImportError, RuntimeError) as e:  # no vtk or no X server: the run itself is complete
         print('demo: no picture (%s)' % e)
+    ok, why = spheropoly.view.available()
+    if ok:  # YADE's own 3-D view, with the feature contacts
+        png = spheropoly.snapshot(os.path.join(a.out, 'demo-view.png'), size=(720, 400), eye=(2.2, -4.6, 2.6), lookAt=(0, 0, 0.2), contacts=True)
+        print('demo: 3-D view %s' % png)
+    else:
+        print('demo: no 3-D view picture (%s)' % why)
 
 
 main()

@@ -11,6 +11,7 @@
 #include <GL/glx.h>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <tuple>
 #include <utility>
@@ -46,6 +47,7 @@ namespace {
 	// Used from the GL thread only (YADE draws every view there).
 	std::map<ListKey, ListEntry> displayLists;
 	std::size_t                  sweepAt = 64; // drop the entries of dead cores when the map reaches this
+	long                         heldTriangles = 0; // in the lists of displayLists
 
 	int compileList(const SpheroPoly::Core& core, int segments, GLuint& list)
 	{
@@ -68,6 +70,7 @@ namespace {
 		for (auto it = displayLists.begin(); it != displayLists.end();) {
 			if (it->second.core.expired()) {
 				if (std::get<0>(it->first) == context) glDeleteLists(it->second.list, 1); // other contexts' lists go with them
+				heldTriangles -= it->second.triangles;
 				it = displayLists.erase(it);
 			} else
 				++it;
@@ -82,9 +85,11 @@ namespace {
 		const bool  stale   = e.list == 0 || e.core.lock() != core || e.segments != segments || !glIsList(e.list);
 		if (stale) {
 			if (e.list != 0 && glIsList(e.list)) glDeleteLists(e.list, 1);
+			heldTriangles -= e.triangles;
 			e.core      = core;
 			e.segments  = segments;
 			e.triangles = compileList(*core, segments, e.list);
+			heldTriangles += e.triangles;
 		}
 		if (displayLists.size() >= sweepAt) sweepDeadCores(context);
 		return e.list;
@@ -150,9 +155,7 @@ void Gl1_SpheroPoly::go(const shared_ptr<Shape>& shape, const shared_ptr<State>&
 	const bool coarse = fine > lodSegments && projectedPixels(core.radius) < lodPixels;
 	glCallList(listFor(sp->core, coarse ? lodSegments : fine, coarse));
 	lists     = int(displayLists.size());
-	triangles = 0;
-	for (const auto& kv : displayLists)
-		triangles += kv.second.triangles;
+	triangles = int(std::min<long>(heldTriangles, std::numeric_limits<int>::max()));
 }
 
 void Gl1_SpheroPolyGeom::go(const shared_ptr<IGeom>& ig, const shared_ptr<Interaction>& I, const shared_ptr<Body>& b1, const shared_ptr<Body>& b2, bool)
