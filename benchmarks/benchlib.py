@@ -371,12 +371,14 @@ def peerStability(energy0, depth=scGeomDepth, energyTolerance=0.01):
     finite = all(math.isfinite(b.state.pos[j]) for b in dyn for j in range(3))
     deepest = max([depth(i) for i in O.interactions if i.isReal] + [0.0])
     drift = mechanicalEnergy() / energy0 - 1 if finite else float('inf')
-    return dict(stable=bool(finite and min(zs) > 0 and max(zs) < H and drift < energyTolerance), bodies=len(zs), zmin=min(zs), zmax=max(zs),
-                maxOverlap=deepest, energyGain=drift)
+    return dict(stable=bool(finite and min(zs) > 0 and max(zs) < H and drift < energyTolerance), bodies=len(zs), zmin=min(zs), zmax=max(zs), maxOverlap=deepest,
+                energyGain=drift)
 
 
-PEER_REST_KEYS = ['steps', 'force', 'forceSwing', 'weight', 'forceError', 'height', 'heightSwing', 'overlapLaw', 'heightOwnPredicted', 'heightErrorOwn',
-                  'heightExactPredicted', 'heightErrorExact', 'tiltDegrees', 'contacts', 'speed']  # the columns of peerRest's record
+PEER_REST_KEYS = [
+    'steps', 'force', 'forceSwing', 'weight', 'forceError', 'height', 'heightSwing', 'overlapLaw', 'heightOwnPredicted', 'heightErrorOwn',
+    'heightExactPredicted', 'heightErrorExact', 'tiltDegrees', 'contacts', 'speed'
+]  # the columns of peerRest's record
 
 
 def peerRest(bid, kn, lowest, steps, count, members=None):
@@ -405,4 +407,5 @@ def peerRest(bid, kn, lowest, steps, count, members=None):
     return dict(steps=steps, averagedSteps=tail, mass=b.state.mass, force=force, forceSwing=max(abs(f - force) for f in fs) / weight, weight=weight,
                 forceError=force / weight - 1, height=z, heightSwing=max(abs(x - z) for x in zs), overlapLaw=delta, heightOwnPredicted=lowest - delta,
                 heightErrorOwn=z - (lowest - delta), heightExactPredicted=reach - delta, heightErrorExact=z - (reach - delta),
-                tiltDegrees=math.degrees(math.acos(max(-1.0, min(1.0, (b.state.ori * ori0.conjugate() * Vector3(0, 0, 1))[2])))), contacts=count(), speed=b.state.vel.norm())
+                tiltDegrees=math.degrees(math.acos(max(-1.0, min(1.0, (b.state.ori * ori0.conjugate() * Vector3(0, 0, 1))[2])))), contacts=count(),
+                speed=b.state.vel.norm())

@@ -63,11 +63,12 @@ def main():
         r['ratioToYadeSpheres'] = r['secondsPerContactStep'] / peer
         # The same from the process's CPU time (less sensitive to a loaded machine's waits; one thread).
         r['cpuRatioToYadeSpheres'] = r['cpuSecondsPerStep'] / r['contacts'] / (rows[0]['cpuSecondsPerStep'] / rows[0]['contacts'])
-        print('%-12s cull=%-5s margin=%-4s %8.2f us/step %7.0f contacts %8.3f us/contact/step  x%.2f of YADE spheres' %
-              (r['scene'], r.get('cull', '-'), r.get('margin', '-'), 1e6 * r['secondsPerStep'], r['contacts'],
-               1e6 * r['secondsPerContactStep'], r['ratioToYadeSpheres']))
-    keys = ['scene', 'cull', 'margin', 'bodies', 'steps', 'contacts', 'secondsPerStep', 'secondsPerContactStep', 'ratioToYadeSpheres', 'cpuSecondsPerStep',
-            'cpuRatioToYadeSpheres']
+        print('%-12s cull=%-5s margin=%-4s %8.2f us/step %7.0f contacts %8.3f us/contact/step  x%.2f of YADE spheres' % (r['scene'], r.get(
+            'cull', '-'), r.get('margin', '-'), 1e6 * r['secondsPerStep'], r['contacts'], 1e6 * r['secondsPerContactStep'], r['ratioToYadeSpheres']))
+    keys = [
+        'scene', 'cull', 'margin', 'bodies', 'steps', 'contacts', 'secondsPerStep', 'secondsPerContactStep', 'ratioToYadeSpheres', 'cpuSecondsPerStep',
+        'cpuRatioToYadeSpheres'
+    ]
     stem = write(a.out, 'contact_cost' + ('_spheres%d' % a.bodies if a.spheres_only else ''), rows, keys)
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(6, 3.6))

@@ -140,8 +140,7 @@ def partTimestep(a):
             r = runElastic(dt, cs, a.duration)
             traj = max((p - q).norm() for p, q in zip(r['positions'], ref['positions']))
             row = dict(contactSet=cs, dt=dt, steps=int(round(a.duration / dt)), energyError=r['energyError'], energyErrorAll=r['energyErrorAll'],
-                       trajectoryError=traj,
-                       contactFraction=r['contactSteps'] / float(int(round(a.duration / dt))), referenceDt=a.dtList[-1] / 4)
+                       trajectoryError=traj, contactFraction=r['contactSteps'] / float(int(round(a.duration / dt))), referenceDt=a.dtList[-1] / 4)
             res.append(row)
             print('%-6s dt=%-8g energy error %.3e (%.3e counting steps in contact), trajectory error %.3e (contact in %.0f %% of steps)' %
                   (cs, dt, row['energyError'], row['energyErrorAll'], traj, 100 * row['contactFraction']))
@@ -155,17 +154,18 @@ def partTimestep(a):
         rows += res
     keys = ['contactSet', 'dt', 'steps', 'energyError', 'energyErrorAll', 'trajectoryError', 'energyOrder', 'trajectoryOrder', 'contactFraction', 'referenceDt']
     ig2 = [f for f in O.engines[2].geomDispatcher.functors if hasattr(f, 'termMargin')][0]  # the engines' defaults, as run
-    stem = write(a.out, 'convergence_timestep', rows, keys, duration=a.duration, orders=meta,
-                 ig2=dict(cullFeatures=ig2.cullFeatures, candidateMargin=ig2.candidateMargin, cacheMinFeatures=ig2.cacheMinFeatures,
-                          termMargin=ig2.termMargin, handoverBlend=ig2.handoverBlend))
+    stem = write(
+        a.out, 'convergence_timestep', rows, keys, duration=a.duration, orders=meta,
+        ig2=dict(cullFeatures=ig2.cullFeatures, candidateMargin=ig2.candidateMargin, cacheMinFeatures=ig2.cacheMinFeatures, termMargin=ig2.termMargin,
+                 handoverBlend=ig2.handoverBlend))
     plt = pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(8, 3.4))
     for k, cs in enumerate(a.sets):
         rs = [r for r in rows if r['contactSet'] == cs]
         st = '-' if cs == 'paper' else '--'
-        ax[0].loglog([r['dt'] for r in rs], [r['energyError'] for r in rs], 'o' + st, color='C%d' % k,
-                     label="%s (order %.2f)" % (cs, meta[cs]['energyOrder']))
-        ax[1].loglog([r['dt'] for r in rs], [r['trajectoryError'] for r in rs], 'o' + st, color='C%d' % k, label="%s (order %.2f)" % (cs, meta[cs]['trajectoryOrder']))
+        ax[0].loglog([r['dt'] for r in rs], [r['energyError'] for r in rs], 'o' + st, color='C%d' % k, label="%s (order %.2f)" % (cs, meta[cs]['energyOrder']))
+        ax[1].loglog([r['dt'] for r in rs], [r['trajectoryError'] for r in rs], 'o' + st, color='C%d' % k,
+                     label="%s (order %.2f)" % (cs, meta[cs]['trajectoryOrder']))
     ax[0].set_ylabel('max |E - E0| / E0 (no contact)')
     ax[1].set_ylabel('max position error at t = %g' % a.duration)
     for x in ax:
@@ -213,6 +213,7 @@ def compare(rec, ref):
 
 
 def partStages(a):
+
     def pileScene():
         buildPile('cube', 1e-3)
         return a.w0, a.w1
@@ -235,14 +236,17 @@ def partStages(a):
             ef, et = compare(rec, ref)
             real = [i.geom for i in O.interactions if i.isReal]
             counts = {k: sum(getattr(g, k, 0) for g in real) for k in ('cacheRefreshes', 'termRefreshes', 'termReuses')}
-            rows.append(dict(scene=scene, variant=name, cullFeatures=cull, candidateMargin=margin, cacheMinFeatures=cacheMin, termMargin=termMargin,
-                             window='%d:%d' % (w0, w1), forceError=ef, torqueError=et, secondsPerStep=sec, ratioToReference=sec / refSec, contactsEnd=c,
-                             cacheRefreshesEnd=counts['cacheRefreshes'], termRefreshesEnd=counts['termRefreshes'], termReusesEnd=counts['termReuses']))
+            rows.append(
+                dict(scene=scene, variant=name, cullFeatures=cull, candidateMargin=margin, cacheMinFeatures=cacheMin, termMargin=termMargin,
+                     window='%d:%d' % (w0, w1), forceError=ef, torqueError=et, secondsPerStep=sec, ratioToReference=sec / refSec, contactsEnd=c,
+                     cacheRefreshesEnd=counts['cacheRefreshes'], termRefreshesEnd=counts['termRefreshes'], termReusesEnd=counts['termReuses']))
             print('%-28s %-52s force error %.2e, torque error %.2e, %8.1f us/step (x%.2f of the reference), kept terms refreshed %d / replayed %d' %
                   (scene, name, ef, et, 1e6 * sec, sec / refSec, counts['termRefreshes'], counts['termReuses']))
             sys.stdout.flush()
-    keys = ['scene', 'variant', 'cullFeatures', 'candidateMargin', 'cacheMinFeatures', 'termMargin', 'window', 'forceError', 'torqueError',
-            'secondsPerStep', 'ratioToReference', 'contactsEnd', 'cacheRefreshesEnd', 'termRefreshesEnd', 'termReusesEnd']
+    keys = [
+        'scene', 'variant', 'cullFeatures', 'candidateMargin', 'cacheMinFeatures', 'termMargin', 'window', 'forceError', 'torqueError', 'secondsPerStep',
+        'ratioToReference', 'contactsEnd', 'cacheRefreshesEnd', 'termRefreshesEnd', 'termReusesEnd'
+    ]
     stem = write(a.out, 'convergence_stages', rows, keys)
     plt = pyplot()
     scenes = sorted(set(r['scene'] for r in rows), key=[r['scene'] for r in rows].index)
@@ -252,8 +256,8 @@ def partStages(a):
         y = range(len(rs))
         x.barh(y, [r['ratioToReference'] for r in rs], color=['C2' if r['forceError'] == 0 and r['torqueError'] == 0 else 'C3' for r in rs])
         for k, r in enumerate(rs):
-            x.annotate(' x%.3g, force err %.1e' % (r['ratioToReference'], max(r['forceError'], r['torqueError'])), (r['ratioToReference'], k),
-                       va='center', fontsize=7)
+            x.annotate(' x%.3g, force err %.1e' % (r['ratioToReference'], max(r['forceError'], r['torqueError'])), (r['ratioToReference'], k), va='center',
+                       fontsize=7)
         x.set_xscale('log')  # the stages span two to three decades
         x.set_xlim(0.5 * min(r['ratioToReference'] for r in rs), 8 * max(r['ratioToReference'] for r in rs))
         x.set_xlabel('time per step / reference (green: forces identical)', fontsize=8)

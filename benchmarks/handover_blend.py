@@ -111,8 +111,8 @@ def main():
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
     for r in rows:
         for k in range(3):
-            ax1.loglog(dts, [r['err_c%d_dt%g' % (k, dt)] for dt in dts], marker='o', ls='-' if k == 0 else ':',
-                       label='eta %.3g' % r['eta'] if k == 0 else None, color='C%d' % rows.index(r))
+            ax1.loglog(dts, [r['err_c%d_dt%g' % (k, dt)] for dt in dts], marker='o', ls='-' if k == 0 else ':', label='eta %.3g' % r['eta'] if k == 0 else None,
+                       color='C%d' % rows.index(r))
     ax1.set_xlabel('time step')
     ax1.set_ylabel('relative energy error after the collision')
     ax1.set_title('tetra-cube collisions (solid: collision 0)')

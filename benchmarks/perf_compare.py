@@ -72,8 +72,8 @@ def run(yade, threads, script, options, work):
     """One run of a benchmark script (beside this one) with this launcher: the rows of its JSON."""
     out = tempfile.mkdtemp(dir=work)
     path = os.path.join(os.path.dirname(os.path.abspath(__file__)), script)
-    p = subprocess.run([yade, '-j%d' % threads, '-n', '-x', path] + options + ['--out=' + out],
-                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+    p = subprocess.run([yade, '-j%d' % threads, '-n', '-x', path] + options + ['--out=' + out], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       universal_newlines=True)
     if p.returncode != 0:
         raise RuntimeError('%s failed:\n%s' % (yade, p.stdout[-3000:]))
     name = next(f for f in os.listdir(out) if f.endswith('.json'))
@@ -108,14 +108,17 @@ def cubes(a, work):
             med[label] = statistics.median(r['secondsPerStep'] for r in rows if r['label'] == label and r['threads'] == threads)
         for label, _ in a.labels:
             one = [r['secondsPerStep'] for r in rows if r['label'] == label and r['threads'] == 1]
-            summary.append(dict(label=label, threads=threads, medianSecondsPerStep=med[label], speedupOverReference=med[ref] / med[label],
-                                speedupOverOneThread=(statistics.median(one) / med[label]) if one else None))
+            summary.append(
+                dict(label=label, threads=threads, medianSecondsPerStep=med[label], speedupOverReference=med[ref] / med[label],
+                     speedupOverOneThread=(statistics.median(one) / med[label]) if one else None))
     for s in summary:
         print('%-10s -j%d median %.3f ms/step, x%.2f against %s%s' %
               (s['label'], s['threads'], 1e3 * s['medianSecondsPerStep'], s['speedupOverReference'], ref,
                ', x%.2f against 1 thread' % s['speedupOverOneThread'] if s['speedupOverOneThread'] else ''))
-    keys = ['label', 'threads', 'rep', 'window', 'secondsPerStep', 'cpuPercent', 'contacts', 'contactsStart', 'contactsEnd', 'interactions', 'stable',
-            'kineticEnd', 'zmin']
+    keys = [
+        'label', 'threads', 'rep', 'window', 'secondsPerStep', 'cpuPercent', 'contacts', 'contactsStart', 'contactsEnd', 'interactions', 'stable', 'kineticEnd',
+        'zmin'
+    ]
     return rows, summary, keys
 
 
@@ -145,18 +148,20 @@ def spheres(a, work):
             for label, _ in a.labels:
                 m = mine(label)
                 ov = statistics.median(r['oneVertexSecondsPerStep'] for r in m)
-                summary.append(dict(label=label, threads=threads, bodies=bodies, medianSphereSecondsPerStep=statistics.median(r['sphereSecondsPerStep'] for r in m),
-                                    medianOneVertexSecondsPerStep=ov, medianRatioToYadeSpheres=statistics.median(r['ratioToYadeSpheres'] for r in m),
-                                    minRatio=min(r['ratioToYadeSpheres'] for r in m), maxRatio=max(r['ratioToYadeSpheres'] for r in m),
-                                    medianCpuRatioToYadeSpheres=statistics.median(r['cpuRatioToYadeSpheres'] for r in m),
-                                    speedupOverReference=refTime / ov))
+                summary.append(
+                    dict(label=label, threads=threads, bodies=bodies, medianSphereSecondsPerStep=statistics.median(r['sphereSecondsPerStep'] for r in m),
+                         medianOneVertexSecondsPerStep=ov, medianRatioToYadeSpheres=statistics.median(r['ratioToYadeSpheres'] for r in m),
+                         minRatio=min(r['ratioToYadeSpheres'] for r in m), maxRatio=max(r['ratioToYadeSpheres'] for r in m),
+                         medianCpuRatioToYadeSpheres=statistics.median(r['cpuRatioToYadeSpheres'] for r in m), speedupOverReference=refTime / ov))
     for s in summary:
         print('%-10s -j%d N=%-5d median: spheres %.1f, one-vertex %.1f us/step, x%.2f of YADE spheres (%.2f-%.2f; CPU time x%.2f), '
-              'one-vertex x%.2f against %s' % (s['label'], s['threads'], s['bodies'], 1e6 * s['medianSphereSecondsPerStep'], 1e6 * s['medianOneVertexSecondsPerStep'],
-                                               s['medianRatioToYadeSpheres'], s['minRatio'], s['maxRatio'], s['medianCpuRatioToYadeSpheres'],
-                                               s['speedupOverReference'], ref))
-    keys = ['label', 'threads', 'bodies', 'rep', 'steps', 'contacts', 'sphereContacts', 'sphereSecondsPerStep', 'oneVertexSecondsPerStep', 'ratioToYadeSpheres',
-            'sphereCpuSecondsPerStep', 'oneVertexCpuSecondsPerStep', 'cpuRatioToYadeSpheres']
+              'one-vertex x%.2f against %s' %
+              (s['label'], s['threads'], s['bodies'], 1e6 * s['medianSphereSecondsPerStep'], 1e6 * s['medianOneVertexSecondsPerStep'],
+               s['medianRatioToYadeSpheres'], s['minRatio'], s['maxRatio'], s['medianCpuRatioToYadeSpheres'], s['speedupOverReference'], ref))
+    keys = [
+        'label', 'threads', 'bodies', 'rep', 'steps', 'contacts', 'sphereContacts', 'sphereSecondsPerStep', 'oneVertexSecondsPerStep', 'ratioToYadeSpheres',
+        'sphereCpuSecondsPerStep', 'oneVertexCpuSecondsPerStep', 'cpuRatioToYadeSpheres'
+    ]
     return rows, summary, keys
 
 

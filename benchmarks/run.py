@@ -31,8 +31,9 @@ BENCHMARKS = [  # name, script, arguments
     ('triaxial_cost', 'triaxial_cost.py', ['--ns=27']),
     ('view', 'view_frames.py', ['--counts=1000', '--frames=3']),  # YADE's 3-D view, under xvfb-run
     ('lammps', 'peers/cubes.py', ['--window=2000:3000', '--dt=1e-3', '--lmp-skin=0.5']),
-    ('shapes', 'peers/shapes.py', ['--ls-resolutions=0.1:300', '--ls-yermis-resolutions=0.1:300', '--ks=0.2', '--clump-resolutions=2', '--window=100:120',
-                                   '--rest-steps=300']),  # LevelSet and PotentialParticle under Debian's /usr/bin/yade
+    ('shapes', 'peers/shapes.py',
+     ['--ls-resolutions=0.1:300', '--ls-yermis-resolutions=0.1:300', '--ks=0.2', '--clump-resolutions=2', '--window=100:120',
+      '--rest-steps=300']),  # LevelSet and PotentialParticle under Debian's /usr/bin/yade
 ]
 
 
@@ -41,8 +42,7 @@ def main():
     ap.add_argument('--only', default='')
     ap.add_argument('--skip', default='')
     ap.add_argument('--yade', default=os.path.join(ROOT, 'build', 'bin', 'yade'))
-    ap.add_argument('--out', default=os.path.join('out', 'benchmarks'),
-                    help='where the results go (default out/benchmarks; relative to the repository)')
+    ap.add_argument('--out', default=os.path.join('out', 'benchmarks'), help='where the results go (default out/benchmarks; relative to the repository)')
     ap.add_argument('--list', action='store_true')
     a = ap.parse_args()
     names = [b[0] for b in BENCHMARKS]

@@ -68,14 +68,16 @@ def args():
     ap.add_argument('--feature-reps', type=int, default=3, help='consecutive windows of --feature-steps; the median window is reported')
     ap.add_argument('--feature-settle', type=float, default=0.03, help='time under the load before the timed steps (the block touches after about 0.01)')
     ap.add_argument('--speed', type=float, default=0.5, help='spring-tip speed of the rough block')
-    ap.add_argument('--term-margins', default='', help="features: instead of the scan, time each asperity count's block at these Ig2.termMargin "
-                    "values (comma-separated), window by window in turn on the same sliding block; writes scaling_margins")
+    ap.add_argument(
+        '--term-margins', default='', help="features: instead of the scan, time each asperity count's block at these Ig2.termMargin "
+        "values (comma-separated), window by window in turn on the same sliding block; writes scaling_margins")
     ap.add_argument('--threads', default='1,2')
     ap.add_argument('--thread-reps', type=int, default=1, help='rounds of the thread counts (interleaved); the median per count is reported')
     ap.add_argument('--balance-periods', default='200,0', help="threads: the pile with each of these InteractionBalancer periods (0: none), as separate scenes")
     ap.add_argument('--thread-bodies', default='320', help='threads: the pile at each of these body counts (rounded to nx x ny x 5, as --bodies)')
     ap.add_argument('--balance-period', type=int, default=200, help='(internal) the period of a --parts=pile child')
-    ap.add_argument('--loop-forces', default='sums', help="threads: the pile with the law's forces summed per thread (sums) and/or added to O.forces at every pair (calls), as separate scenes")
+    ap.add_argument('--loop-forces', default='sums',
+                    help="threads: the pile with the law's forces summed per thread (sums) and/or added to O.forces at every pair (calls), as separate scenes")
     ap.add_argument('--loop-force', default='sums', help='(internal) the loop forces of a --parts=pile child')
     ap.add_argument('--sphere-bodies', type=int, default=1000, help="YADE spheres of the threads part's peer (contact_cost.py's 'yade-sphere' scene)")
     ap.add_argument('--sphere-window', default='10000:13000', help='steps of the spheres timed (after settling from step 0)')
@@ -103,7 +105,8 @@ def args():
     if a.thread_reps < 1 or a.sphere_bodies < 1:
         raise ValueError('--thread-reps and --sphere-bodies must be >= 1 (got %d, %d)' % (a.thread_reps, a.sphere_bodies))
     if a.feature_steps < 1 or a.feature_reps < 1 or not a.feature_settle > 0:
-        raise ValueError('--feature-steps and --feature-reps must be >= 1 and --feature-settle > 0 (got %d, %d, %r)' % (a.feature_steps, a.feature_reps, a.feature_settle))
+        raise ValueError('--feature-steps and --feature-reps must be >= 1 and --feature-settle > 0 (got %d, %d, %r)' %
+                         (a.feature_steps, a.feature_reps, a.feature_settle))
     return a
 
 
@@ -115,8 +118,9 @@ def grid(n):
     return nx, ny
 
 
-ENGINES = (('ForceResetter', 'forces'), (('InsertionSortCollider', 'SpheroPolyCollider'), 'collider'), (('InteractionLoop', 'SpheroPolyInteractionLoop'), 'interactions'),
-           ('InteractionBalancer', 'balancer'), ('NewtonIntegrator', 'newton'))  # (class name or names, key)
+ENGINES = (('ForceResetter', 'forces'), (('InsertionSortCollider', 'SpheroPolyCollider'), 'collider'),
+           (('InteractionLoop', 'SpheroPolyInteractionLoop'), 'interactions'), ('InteractionBalancer', 'balancer'), ('NewtonIntegrator',
+                                                                                                                     'newton'))  # (class name or names, key)
 
 
 def timedEngines(w0, w1):
@@ -145,8 +149,8 @@ def pile(a, nx=8, ny=8, engines=False):
     buildPile('cube', 1e-3, nx=nx, ny=ny, balancePeriod=a.balance_period)
     O.engines[2].threadForces = (a.loop_force == 'sums')
     r = (timedEngines if engines else timeWindow)(a.w0, a.w1)
-    r.update(scene=pileName(a.balance_period, nx * ny * NZ, a.loop_force), loopForces=a.loop_force, bodies=nx * ny * NZ, nx=nx, ny=ny, window='%d:%d' % (a.w0, a.w1), threads=O.numThreads,
-             balancePeriod=a.balance_period)
+    r.update(scene=pileName(a.balance_period, nx * ny * NZ, a.loop_force), loopForces=a.loop_force, bodies=nx * ny * NZ, nx=nx, ny=ny,
+             window='%d:%d' % (a.w0, a.w1), threads=O.numThreads, balancePeriod=a.balance_period)
     r['secondsPerBodyStep'] = r['secondsPerStep'] / r['bodies']
     r['secondsPerContactStep'] = r['secondsPerStep'] / max(r['contacts'], 1)
     return r
@@ -215,9 +219,11 @@ def partMargins(a):
                 times[m].append(timeWindow(O.iter, O.iter + a.feature_steps)['secondsPerStep'])
         for m in margins:
             t = statistics.median(times[m])
-            rows.append(dict(asperities=n, termMargin=m, steps=a.feature_steps, rounds=a.feature_reps, secondsPerStep=t,
-                             secondsPerStepWindows=' '.join('%.4g' % x for x in times[m])))
-            print('asperities %4d, termMargin %.2f: %8.1f us/step (median of %d windows: %s)' % (n, m, 1e6 * t, len(times[m]), rows[-1]['secondsPerStepWindows']))
+            rows.append(
+                dict(asperities=n, termMargin=m, steps=a.feature_steps, rounds=a.feature_reps, secondsPerStep=t,
+                     secondsPerStepWindows=' '.join('%.4g' % x for x in times[m])))
+            print('asperities %4d, termMargin %.2f: %8.1f us/step (median of %d windows: %s)' %
+                  (n, m, 1e6 * t, len(times[m]), rows[-1]['secondsPerStepWindows']))
         sys.stdout.flush()
     write(a.out, 'scaling_margins', rows, ['asperities', 'termMargin', 'steps', 'rounds', 'secondsPerStep', 'secondsPerStepWindows'])
 
@@ -252,10 +258,12 @@ def partFeatures(a):
     sU = slope([r['contacts'] for r in rows], [r['cpuSecondsPerStep'] for r in rows])
     print('fitted log-log slopes of time per step: %.2f against touching contacts, %.2f against the product of feature counts, '
           '%.2f against their sum; of CPU time per step: %.2f against touching contacts' % (sC, sP, sF, sU))
-    keys = ['asperities', 'baseAsperities', 'blockFeatures', 'baseFeatures', 'featureProduct', 'steps', 'secondsPerStep', 'contacts', 'secondsPerContactStep',
-            'cacheMinFeatures', 'candidateMargin', 'cpuPercent', 'cpuSecondsPerStep', 'secondsPerStepWindows']
-    stem = write(a.out, 'scaling_features', rows, keys, slopeVsContacts=sC, slopeVsFeatureProduct=sP, slopeVsFeatureSum=sF,
-                 slopeCpuVsContacts=sU, speed=a.speed)
+    keys = [
+        'asperities', 'baseAsperities', 'blockFeatures', 'baseFeatures', 'featureProduct', 'steps', 'secondsPerStep', 'contacts', 'secondsPerContactStep',
+        'cacheMinFeatures', 'candidateMargin', 'cpuPercent', 'cpuSecondsPerStep', 'secondsPerStepWindows'
+    ]
+    stem = write(a.out, 'scaling_features', rows, keys, slopeVsContacts=sC, slopeVsFeatureProduct=sP, slopeVsFeatureSum=sF, slopeCpuVsContacts=sU,
+                 speed=a.speed)
     plt = pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(8, 3.4))
     A = [r['asperities'] for r in rows]
@@ -300,8 +308,10 @@ def partOrder(a):
                 InteractionBalancer().balance()
             n, eighths = contactsByEighth()
             total = max(sum(eighths), 1)
-            rows.append(dict(order='balanced' if balanced else "YADE's", step=step, interactions=n, contacts=sum(eighths),
-                             firstHalf=sum(eighths[:4]) / float(total), **{'eighth%d' % (k + 1): eighths[k] for k in range(8)}))
+            rows.append(
+                dict(order='balanced' if balanced else "YADE's", step=step, interactions=n, contacts=sum(eighths), firstHalf=sum(eighths[:4]) / float(total),
+                     **{'eighth%d' % (k + 1): eighths[k]
+                        for k in range(8)}))
             print('%-9s step %5d: %4d interactions, contacts by eighth of the container %s, %.0f %% in the first half' %
                   (rows[-1]['order'], step, n, eighths, 100 * rows[-1]['firstHalf']))
             sys.stdout.flush()
@@ -327,9 +337,11 @@ def partThreads(a):
     children = []
     for n in a.threadBodies:
         nx, ny = grid(n)
-        children += [(pileName(p, nx * ny * NZ, f),
-                      ['--parts=pile', '--window=%d:%d' % (a.w0, a.w1), '--balance-period=%d' % p, '--thread-bodies=%d' % n, '--loop-force=' + f])
-                     for p in a.periods for f in a.loopForces]
+        children += [(pileName(p, nx * ny * NZ,
+                               f), ['--parts=pile',
+                                    '--window=%d:%d' % (a.w0, a.w1),
+                                    '--balance-period=%d' % p,
+                                    '--thread-bodies=%d' % n, '--loop-force=' + f]) for p in a.periods for f in a.loopForces]
     children.append(('YADE spheres', ['--parts=spheres', '--sphere-bodies=%d' % a.sphere_bodies, '--sphere-window=%d:%d' % (a.s0, a.s1)]))
     rows = []
     for rep in range(a.thread_reps):
@@ -338,9 +350,10 @@ def partThreads(a):
                 r = runChild(n, extra)
                 r['rep'] = rep
                 rows.append(r)
-                print('%-22s threads %d (round %d): %9.1f us/step (interactions %.1f, newton %.1f, collider %.1f, balancer %.1f), %7.0f contacts (cpu %.0f %%)' %
-                      (scene, r['threads'], rep, 1e6 * r['secondsPerStep'], 1e6 * r['interactionsPerStep'], 1e6 * r['newtonPerStep'],
-                       1e6 * r['colliderPerStep'], 1e6 * r['balancerPerStep'], r['contacts'], r['cpuPercent']))
+                print(
+                    '%-22s threads %d (round %d): %9.1f us/step (interactions %.1f, newton %.1f, collider %.1f, balancer %.1f), %7.0f contacts (cpu %.0f %%)' %
+                    (scene, r['threads'], rep, 1e6 * r['secondsPerStep'], 1e6 * r['interactionsPerStep'], 1e6 * r['newtonPerStep'], 1e6 * r['colliderPerStep'],
+                     1e6 * r['balancerPerStep'], r['contacts'], r['cpuPercent']))
                 sys.stdout.flush()
     engineKeys = [key + 'PerStep' for _, key in ENGINES]
     summary = []
@@ -376,9 +389,12 @@ def partThreads(a):
             m['balancerGainPaired'] = statistics.median([other[k] / mine[k] for k in mine if k in other])
             print('%-22s threads %d: x%.2f per round against 1 thread, x%.2f per round against the pile without the balancer' %
                   (m['scene'], m['threads'], m['speedupPaired'], m['balancerGainPaired']))
-    keys = ['scene', 'threads', 'bodies', 'window', 'runs', 'secondsPerStep', 'speedup', 'speedupPaired', 'balancerGainPaired', 'secondsPerStepBest',
-            'speedupBest', 'contacts', 'cpuPercent'] + engineKeys + [k.replace('PerStep', 'Speedup') for k in engineKeys]
-    stem = write(a.out, 'scaling_threads' + ('' if a.threadBodies == [320] else '_' + '-'.join(str(n) for n in a.threadBodies)), summary, keys, runs=rows, threadReps=a.thread_reps)
+    keys = [
+        'scene', 'threads', 'bodies', 'window', 'runs', 'secondsPerStep', 'speedup', 'speedupPaired', 'balancerGainPaired', 'secondsPerStepBest', 'speedupBest',
+        'contacts', 'cpuPercent'
+    ] + engineKeys + [k.replace('PerStep', 'Speedup') for k in engineKeys]
+    stem = write(a.out, 'scaling_threads' + ('' if a.threadBodies == [320] else '_' + '-'.join(str(n) for n in a.threadBodies)), summary, keys, runs=rows,
+                 threadReps=a.thread_reps)
     plt = pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(9, 3.6))
     scenes = [c[0] for c in children]

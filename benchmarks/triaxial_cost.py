@@ -35,8 +35,8 @@ MAX_STRAIN = 0.15
 
 
 def profile(n, shearStrain, safety):
-    t = ex.triaxial.Triaxial(aspect=0.3, n=n, pressure=100.0, inertialNumber=1e-3, kappa=1000.0, maxStrain=shearStrain, consolidationTime=10.0,
-                             safety=safety, quiet=True)
+    t = ex.triaxial.Triaxial(aspect=0.3, n=n, pressure=100.0, inertialNumber=1e-3, kappa=1000.0, maxStrain=shearStrain, consolidationTime=10.0, safety=safety,
+                             quiet=True)
     t.build()
     t.consolidate()
     O.timingEnabled = True

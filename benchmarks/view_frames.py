@@ -74,7 +74,7 @@ def polyCube(c):
 
 
 def grid(n):
-    k = int(math.ceil(n ** (1.0 / 3)))
+    k = int(math.ceil(n**(1.0 / 3)))
     return [(2.0 * i, 2.0 * j, 2.0 * l) for i in range(k) for j in range(k) for l in range(k)][:n]
 
 
@@ -123,8 +123,8 @@ def main():
     for r in rows:
         ref = [q for q in rows if q['bodies'] == r['bodies'] and q['kind'] == 'yade-sphere']
         r['ratio_to_yade_sphere'] = r['ms_per_frame'] / ref[0]['ms_per_frame'] if ref else ''
-    stem = write(a.out, 'view_frames', rows, ['kind', 'bodies', 'ms_per_frame', 'ms_min', 'ms_max', 'ratio_to_yade_sphere'],
-                 frames=a.frames, size='%dx%d' % a.size, renderer=renderer())
+    stem = write(a.out, 'view_frames', rows, ['kind', 'bodies', 'ms_per_frame', 'ms_min', 'ms_max', 'ratio_to_yade_sphere'], frames=a.frames,
+                 size='%dx%d' % a.size, renderer=renderer())
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(6, 4))
     for kind in a.kinds:

@@ -111,12 +111,11 @@ def main():
         fig.savefig(os.path.join(a.out, 'demo.png'), dpi=100)
     except ImportError:
         print('demo: matplotlib not available, no figure')
-    print('demo: %d steps of dt=%.3g s in %.1f s wall; final kinetic energy %.3g J; feature contacts %d' %
-          (steps, O.dt, wall, rows[-1][1], rows[-1][-1]))
+    print('demo: %d steps of dt=%.3g s in %.1f s wall; final kinetic energy %.3g J; feature contacts %d' % (steps, O.dt, wall, rows[-1][1], rows[-1][-1]))
     print('demo: data %s, figure %s' % (os.path.join(a.out, 'demo.csv'), os.path.join(a.out, 'demo.png')))
     try:
-        png = spheropoly.picture(os.path.join(a.out, 'demo-bodies.png'), size=(720, 400), view=(1, -1.2, 0.7), color='shape', fixedOpacity=1.0,
-                                 fit='moving', zoom=0.8, title='rice, tetra, yermis, cube and sphere on a plate')
+        png = spheropoly.picture(os.path.join(a.out, 'demo-bodies.png'), size=(720, 400), view=(1, -1.2, 0.7), color='shape', fixedOpacity=1.0, fit='moving',
+                                 zoom=0.8, title='rice, tetra, yermis, cube and sphere on a plate')
         print('demo: picture %s' % png)
     except (ImportError, RuntimeError) as e:  # no vtk or no X server: the run itself is complete
         print('demo: no picture (%s)' % e)

@@ -20,11 +20,10 @@ import sys
 
 from yade import spheropoly
 
-
 # This tree's experiments (they may be newer than the installed copy).
 ex = spheropoly.experimentsFromTree(os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..'))
-SMALL = dict(shapes=('rice', 'tetra', 'yermis'), n=100, aspect=0.2, riceAspect=0.5, volume=0.3, opening=2.5, top=8.0, angle=35.0, kn=1e4, en=0.3,
-             mu=0.0, gravity=9.81, fillTime=3.0, maxTime=10.0, jamTime=1.5, safety=0.15, seed=1, contactSet='unique', picture=False)
+SMALL = dict(shapes=('rice', 'tetra', 'yermis'), n=100, aspect=0.2, riceAspect=0.5, volume=0.3, opening=2.5, top=8.0, angle=35.0, kn=1e4, en=0.3, mu=0.0,
+             gravity=9.81, fillTime=3.0, maxTime=10.0, jamTime=1.5, safety=0.15, seed=1, contactSet='unique', picture=False)
 PAPER = dict(n=500, top=12.0, maxTime=30.0, fillTime=6.0)
 HELP = dict(shapes='grain shapes to discharge, of rice, tetra, yermis', n='grains per run', aspect='yermis aspect ratio R/(R+l/2)',
             riceAspect='rice aspect ratio', volume='grain volume', opening='side of the square opening', top='side of the hopper top',
@@ -40,9 +39,9 @@ def main():
     shapes = a.shapes if isinstance(a.shapes, tuple) else tuple(s for s in str(a.shapes).split(',') if s)  # a table gives a string
     print('hopper: %s; n=%d, opening=%g, top=%g, angle=%g, kn=%g, en=%g, mu=%g, seed=%d%s' %
           (','.join(shapes), a.n, a.opening, a.top, a.angle, a.kn, a.en, a.mu, a.seed, ' (paper-sized)' if a.paper else ''))
-    ex.hopper.run(out=a.out, shapes=shapes, aspect=a.aspect, riceAspect=a.riceAspect, n=a.n, volume=a.volume, opening=a.opening, top=a.top,
-                  angle=a.angle, kn=a.kn, en=a.en, mu=a.mu, gravity=a.gravity, fillTime=a.fillTime, maxTime=a.maxTime, jamTime=a.jamTime,
-                  safety=a.safety, seed=a.seed, contactSet=a.contactSet, picture=a.picture)
+    ex.hopper.run(out=a.out, shapes=shapes, aspect=a.aspect, riceAspect=a.riceAspect, n=a.n, volume=a.volume, opening=a.opening, top=a.top, angle=a.angle,
+                  kn=a.kn, en=a.en, mu=a.mu, gravity=a.gravity, fillTime=a.fillTime, maxTime=a.maxTime, jamTime=a.jamTime, safety=a.safety, seed=a.seed,
+                  contactSet=a.contactSet, picture=a.picture)
 
 
 main()

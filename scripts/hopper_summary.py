@@ -31,7 +31,6 @@ import sys
 
 from yade import spheropoly
 
-
 # This tree's experiments (they may be newer than the installed copy).
 ex = spheropoly.experimentsFromTree(os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..'))
 
@@ -47,10 +46,10 @@ def main():
     for r in runs:
         r['seed'], r['jammed'] = int(r['seed']), str(r['jammed']) == 'True'
     runs.sort(key=lambda r: (r['opening'], r['aspect'], r['seed']))
-    ex.common.writeCSV(os.path.join(a.dir, 'hopper_sweep.csv'),
-                       ['opening', 'aspect', 'seed', 'flowRate', 'dischargedFraction', 'jammed', 'openingOverSpan', 'n', 'wallTime'],
-                       [[r['opening'], r['aspect'], r['seed'], r['flowRate'], r['dischargedFraction'], r['jammed'], r['openingOverSpan'], int(r['n']),
-                         r['wallTime']] for r in runs])
+    ex.common.writeCSV(
+        os.path.join(a.dir, 'hopper_sweep.csv'), ['opening', 'aspect', 'seed', 'flowRate', 'dischargedFraction', 'jammed', 'openingOverSpan', 'n', 'wallTime'],
+        [[r['opening'], r['aspect'], r['seed'], r['flowRate'], r['dischargedFraction'], r['jammed'], r['openingOverSpan'],
+          int(r['n']), r['wallTime']] for r in runs])
     for r in runs:
         print('hopper_summary: opening %g aspect %.3f seed %d: flow rate %.4g, discharged %.1f %%, %s' %
               (r['opening'], r['aspect'], r['seed'], r['flowRate'], 100 * r['dischargedFraction'], 'JAMMED' if r['jammed'] else 'flowing'))
@@ -92,8 +91,9 @@ def main():
     def num(x):
         return x if x is not None else nan
 
-    ex.common.writeCSV(os.path.join(a.dir, 'hopper_critical.csv'), ['opening', 'runs', 'critical', 'low95', 'high95', 'crossingDraws'],
-                       [[o, len(sel), num(jo['critical']), num(jo['low']), num(jo['high']), jo['crossingDraws']] for o, sel, jo in perOpening])
+    ex.common.writeCSV(
+        os.path.join(a.dir, 'hopper_critical.csv'), ['opening', 'runs', 'critical', 'low95', 'high95', 'crossingDraws'],
+        [[o, len(sel), num(jo['critical']), num(jo['low']), num(jo['high']), jo['crossingDraws']] for o, sel, jo in perOpening])
     plt = ex.common.pyplot()
     fig, (ax, bx, cx) = plt.subplots(1, 3, figsize=(16, 4.2))
     known = [(o, jo) for o, sel, jo in perOpening if jo['critical'] is not None]
@@ -113,9 +113,9 @@ def main():
     tab = [t for t in jp['table'] if t['meanFlowRate'] == t['meanFlowRate']]
     ax.plot([t['aspect'] for t in tab], [t['meanFlowRate'] for t in tab], '-', color='C0', alpha=0.6, label='mean of the flowing runs')
     ax.plot([r['aspect'] for r in jm], [0.0 for r in jm], 'x', ms=9, mew=2, color='C3', label='jammed run')
-    bx.errorbar([t['aspect'] for t in jp['table']], [t['probability'] for t in jp['table']],
-                yerr=[[t['probability'] - t['low'] for t in jp['table']], [t['high'] - t['probability'] for t in jp['table']]], fmt='o-', capsize=3,
-                label='jammed fraction (95 % Wilson)')
+    bx.errorbar([t['aspect'] for t in jp['table']], [t['probability'] for t in jp['table']], yerr=[[t['probability'] - t['low'] for t in jp['table']],
+                                                                                                   [t['high'] - t['probability'] for t in jp['table']]],
+                fmt='o-', capsize=3, label='jammed fraction (95 % Wilson)')
     for t in jp['table']:
         bx.annotate('%d/%d' % (t['jammed'], t['runs']), (t['aspect'], t['probability']), textcoords='offset points', xytext=(4, 6), fontsize=8)
     bx.axhline(0.5, color='grey', lw=0.8)
@@ -123,8 +123,8 @@ def main():
         lo = jp['low'] if jp['low'] is not None else min(r['aspect'] for r in runs)
         hi = jp['high'] if jp['high'] is not None else max(r['aspect'] for r in runs)
         for x in (ax, bx):
-            x.axvspan(lo, hi, color='C3', alpha=0.15, label='critical %.3f (95 %%: %s%.3f..%.3f%s)' %
-                      (crit, '<' if jp['low'] is None else '', lo, hi, '<' if jp['high'] is None else ''))
+            x.axvspan(lo, hi, color='C3', alpha=0.15,
+                      label='critical %.3f (95 %%: %s%.3f..%.3f%s)' % (crit, '<' if jp['low'] is None else '', lo, hi, '<' if jp['high'] is None else ''))
             x.axvline(crit, color='C3', lw=1)
     ax.set_xlabel('yermis aspect ratio $\\alpha = R/(R + l/2)$')
     ax.set_ylabel('steady flow rate [mass/s]')

@@ -81,8 +81,8 @@ def fromYade(inp, contacts, rest):
     pic = _pictureModule()
     a = pic.parser().parse_args([inp] + rest)
     spheropoly.load(inp)
-    vtkexport.picture(a.out, contacts=bool(contacts), color=a.color, view=a.view, size=a.size, opacity=a.opacity, fixedOpacity=a.fixed_opacity,
-                      title=a.title, zoom=a.zoom, fit=a.fit, bounds=a.bounds, contactRadius=a.contact_radius)
+    vtkexport.picture(a.out, contacts=bool(contacts), color=a.color, view=a.view, size=a.size, opacity=a.opacity, fixedOpacity=a.fixed_opacity, title=a.title,
+                      zoom=a.zoom, fit=a.fit, bounds=a.bounds, contactRadius=a.contact_radius)
     print('render: %s' % a.out)
     return 0
 

@@ -19,18 +19,17 @@ import sys
 
 from yade import spheropoly
 
-
 # This tree's experiments (they may be newer than the installed copy).
 ex = spheropoly.experimentsFromTree(os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..'))
-SMALL = dict(speeds=(0.1, 3.0), size=3.0, asperities=200, length=0.2, radius=0.05, tilt=10.0, load=400.0, mass=1.0, k=100.0, travel=2.0, kn=1e4,
-             ks=5e3, mu=0.0, en=0.5, dt=1e-3, settleTime=0.5, stuckSpeed=0.1, dropThreshold=0.05, seed=1, contactSet='unique', picture=False)
+SMALL = dict(speeds=(0.1, 3.0), size=3.0, asperities=200, length=0.2, radius=0.05, tilt=10.0, load=400.0, mass=1.0, k=100.0, travel=2.0, kn=1e4, ks=5e3, mu=0.0,
+             en=0.5, dt=1e-3, settleTime=0.5, stuckSpeed=0.1, dropThreshold=0.05, seed=1, contactSet='unique', picture=False)
 PAPER = dict(speeds=(1e-4, 1e-2), asperities=200)
-HELP = dict(speeds='spring-tip speeds', size='block side', asperities='asperity edges on the block', length='asperity length',
-            radius='spheroradius', tilt='largest asperity tilt [deg]', load='normal load', mass='block mass', k='spring stiffness',
-            travel='tip travel', kn='normal stiffness per feature contact', ks='tangential stiffness', mu='friction coefficient',
-            en='restitution', dt='time step', settleTime='settling under the load before pulling', stuckSpeed='stuck below this x tip speed',
-            dropThreshold='force drops counted above this x mean force', seed='random seed', contactSet='unique or paper',
-            paper='paper-sized preset', out='output folder (default out/roughblock-<date>)',
+HELP = dict(speeds='spring-tip speeds', size='block side', asperities='asperity edges on the block', length='asperity length', radius='spheroradius',
+            tilt='largest asperity tilt [deg]', load='normal load', mass='block mass', k='spring stiffness', travel='tip travel',
+            kn='normal stiffness per feature contact', ks='tangential stiffness', mu='friction coefficient', en='restitution', dt='time step',
+            settleTime='settling under the load before pulling', stuckSpeed='stuck below this x tip speed',
+            dropThreshold='force drops counted above this x mean force', seed='random seed', contactSet='unique or paper', paper='paper-sized preset',
+            out='output folder (default out/roughblock-<date>)',
             picture='also a PNG of the plates and their contacts at the end, per speed (roughblock_v<speed>_bodies.png)')
 
 

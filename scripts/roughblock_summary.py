@@ -17,12 +17,11 @@ import sys
 
 from yade import spheropoly
 
-
 # This tree's experiments (they may be newer than the installed copy).
 ex = spheropoly.experimentsFromTree(os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..'))
 
-COLS = ('speed', 'asperities', 'density', 'tilt', 'seed', 'apparentFriction', 'stuckFraction', 'drops', 'relativeDrop', 'meanForce', 'maxForce',
-        'steps', 'wallTime', 'msPerStep')
+COLS = ('speed', 'asperities', 'density', 'tilt', 'seed', 'apparentFriction', 'stuckFraction', 'drops', 'relativeDrop', 'meanForce', 'maxForce', 'steps',
+        'wallTime', 'msPerStep')
 
 
 def main():
@@ -38,7 +37,7 @@ def main():
     for r in rows:
         print('roughblock_summary: v=%g tilt %4.1f, %4d asperities (%.1f per unit area), seed %d: apparent friction %.3f, stuck %3.0f %%, %d drops '
               '(mean %.0f %% of the mean force); %d steps, %.0f s' % (r['speed'], r['tilt'], r['asperities'], r['density'], r['seed'], r['apparentFriction'],
-                                                                     100 * r['stuckFraction'], r['drops'], 100 * r['relativeDrop'], r['steps'], r['wallTime']))
+                                                                      100 * r['stuckFraction'], r['drops'], 100 * r['relativeDrop'], r['steps'], r['wallTime']))
     plt = ex.common.pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
     for v in sorted(set(r['speed'] for r in rows)):

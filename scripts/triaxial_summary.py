@@ -24,12 +24,11 @@ import sys
 
 from yade import spheropoly
 
-
 # This tree's experiments (they may be newer than the installed copy).
 ex = spheropoly.experimentsFromTree(os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..'))
 
-RUN = ('path', 'aspect', 'n', 'seed', 'pressure', 'inertialNumber', 'safety', 'strainRate', 'phi', 'phiCritical', 'psi', 'peakEta', 'criticalEta', 'loadedShare',
-       'minWallStress', 'meanServoError', 'porosity0', 'bodies', 'steps', 'wallTime', 'msPerStep')
+RUN = ('path', 'aspect', 'n', 'seed', 'pressure', 'inertialNumber', 'safety', 'strainRate', 'phi', 'phiCritical', 'psi', 'peakEta', 'criticalEta',
+       'loadedShare', 'minWallStress', 'meanServoError', 'porosity0', 'bodies', 'steps', 'wallTime', 'msPerStep')
 
 
 def main():
@@ -43,25 +42,28 @@ def main():
     rows.sort(key=lambda r: (r['path'], r['aspect'], r['n'], r['inertialNumber'], r['safety'], r['pressure'], r['seed']))
     ex.common.writeCSV(os.path.join(a.dir, 'triaxial_runs.csv'), RUN, [[r[k] for k in RUN] for r in rows])
     for r in rows:
-        print('triaxial_summary: %-18s a=%.2f n=%4d seed %d p=%g I=%.1e safety %g: phi %.1f, phi_cs %.1f, psi %.1f deg; walls loaded %.0f %%; %d steps, %.0f s, '
-              '%.2f ms/step' % (r['path'], r['aspect'], r['n'], r['seed'], r['pressure'], r['inertialNumber'], r['safety'], r['phi'], r['phiCritical'], r['psi'],
-                                100 * r['loadedShare'], r['steps'], r['wallTime'], r['msPerStep']))
+        print(
+            'triaxial_summary: %-18s a=%.2f n=%4d seed %d p=%g I=%.1e safety %g: phi %.1f, phi_cs %.1f, psi %.1f deg; walls loaded %.0f %%; %d steps, %.0f s, '
+            '%.2f ms/step' % (r['path'], r['aspect'], r['n'], r['seed'], r['pressure'], r['inertialNumber'], r['safety'], r['phi'], r['phiCritical'], r['psi'],
+                              100 * r['loadedShare'], r['steps'], r['wallTime'], r['msPerStep']))
     groups = ex.triaxial.groupRuns(rows)
     cols = list(groups[0])
     ex.common.writeCSV(os.path.join(a.dir, 'triaxial_groups.csv'), cols, [[g[k] for k in cols] for g in groups])
     for g in groups:
         print('triaxial_summary: %-18s a=%.2f n=%4d I=%.1e safety %g (%d runs): phi %.1f +- %.1f, phi_cs %.1f +- %.1f, psi %.1f +- %.1f deg' %
-              (g['path'], g['aspect'], g['n'], g['inertialNumber'], g['safety'], g['runs'], g['phi'], g['phi_sd'], g['phiCritical'], g['phiCritical_sd'], g['psi'], g['psi_sd']))
+              (g['path'], g['aspect'], g['n'], g['inertialNumber'], g['safety'], g['runs'], g['phi'], g['phi_sd'], g['phiCritical'], g['phiCritical_sd'],
+               g['psi'], g['psi_sd']))
     plt = ex.common.pyplot()
     fig, ax = plt.subplots(1, 3, figsize=(14, 4.2))
     for path, marker in (('compression', 'o-'), ('extension', 's--'), ('extensionUnloading', '^:')):
         for rate, safety in sorted(set((g['inertialNumber'], g['safety']) for g in groups)):
-            sel = sorted((g for g in groups if g['path'] == path and abs(g['aspect'] - a.aspect) < 1e-9 and (g['inertialNumber'], g['safety']) == (rate, safety)),
-                         key=lambda g: g['n'])
+            sel = sorted(
+                (g for g in groups if g['path'] == path and abs(g['aspect'] - a.aspect) < 1e-9 and (g['inertialNumber'], g['safety']) == (rate, safety)),
+                key=lambda g: g['n'])
             if not sel:
                 continue
-            for k, (key, name) in enumerate((('phi', 'peak friction angle $\\phi$'), ('phiCritical', 'critical-state friction angle'),
-                                             ('psi', 'dilatancy angle $\\psi$'))):
+            for k, (key, name) in enumerate(
+                (('phi', 'peak friction angle $\\phi$'), ('phiCritical', 'critical-state friction angle'), ('psi', 'dilatancy angle $\\psi$'))):
                 y = [g[key] for g in sel]
                 ax[k].errorbar([g['n'] for g in sel], y, yerr=[[m - g[key + '_min'] for m, g in zip(y, sel)], [g[key + '_max'] - m for m, g in zip(y, sel)]],
                                fmt=marker, capsize=3, label='%s, I = %.1g, dt safety %g' % (path, rate, safety))
@@ -88,7 +90,8 @@ def main():
             runs.append((r, ex.triaxial.readRun(csvPath)))
     aspect = a.aspect if any(abs(r['aspect'] - a.aspect) < 1e-9 for r in big) else big[0]['aspect']
     ex.triaxial.plotFigure4(runs, [r for r in big if not math.isnan(r['phi'])], os.path.join(a.dir, 'triaxial_fig4.png'), aspect=aspect)
-    print('triaxial_summary: %s' % ', '.join(os.path.join(a.dir, n) for n in ('triaxial_runs.csv', 'triaxial_groups.csv', 'triaxial_size.png', 'triaxial_fig4.png')))
+    print('triaxial_summary: %s' %
+          ', '.join(os.path.join(a.dir, n) for n in ('triaxial_runs.csv', 'triaxial_groups.csv', 'triaxial_size.png', 'triaxial_fig4.png')))
 
 
 main()

@@ -129,8 +129,7 @@ def elasticBoxScene(n, safety, L=1.0, contactSet='unique'):
     r = Lcg(11)
     side = round(n**(1 / 3.0))
     makers = (lambda c, q: spheropoly.cube(0.3, 0.05, center=c, orientation=q), lambda c, q: spheropoly.tetra(0.45, 0.05, center=c, orientation=q),
-              lambda c, q: spheropoly.rice(0.4, 0.08, center=c, orientation=q),
-              lambda c, q: spheropoly.box((0.4, 0.25, 0.1), 0.04, center=c, orientation=q))
+              lambda c, q: spheropoly.rice(0.4, 0.08, center=c, orientation=q), lambda c, q: spheropoly.box((0.4, 0.25, 0.1), 0.04, center=c, orientation=q))
     ids = []
     for i in range(side):
         for j in range(side):
@@ -227,7 +226,8 @@ def elasticLong(rows, short):
         dts = sorted(d)
         if len(dts) >= 2 and d[dts[0]] > 0 and d[dts[1]] > 0:
             order = math.log(d[dts[1]] / d[dts[0]]) / math.log(dts[1] / dts[0])
-            rows.append(('elastic box, %d bodies, %s set, %d steps' % (n, contactSet, nSteps), 'fitted order of max energy error in dt', order, '> 0.5', order > 0.5, cmd))
+            rows.append(('elastic box, %d bodies, %s set, %d steps' % (n, contactSet, nSteps), 'fitted order of max energy error in dt', order, '> 0.5',
+                         order > 0.5, cmd))
     elasticLong.histories = histories
 
 
@@ -274,8 +274,11 @@ def impacts(rows, short):
             reset()
             O.materials.append(FrictMat(density=1000, frictionAngle=0))
             O.bodies.append(spheropoly.polygon([(-3, -3, 0), (3, -3, 0), (3, 3, 0), (-3, 3, 0)], Rp, fixed=True))
-            q = {'face': Quaternion.Identity, 'edge': Quaternion(Vector3(1, 0, 0), math.pi / 4),
-                 'vertex': Quaternion(Vector3(1, -1, 0).normalized(), math.atan(math.sqrt(2)))}[pose]
+            q = {
+                'face': Quaternion.Identity,
+                'edge': Quaternion(Vector3(1, 0, 0), math.pi / 4),
+                'vertex': Quaternion(Vector3(1, -1, 0).normalized(), math.atan(math.sqrt(2)))
+            }[pose]
             b = spheropoly.cube(edge, R, orientation=q)
             low = min((q * v)[2] for v in b.shape.vertices)
             b.state.pos = Vector3(0, 0, -low + R + Rp + 0.01)
@@ -297,15 +300,15 @@ def impacts(rows, short):
             through = b.state.pos[2] < 0
             tag = 'cube %s-first onto plate at %.2f x v_R (v = %.3g m/s)' % (pose, f, f * vR)
             rows.append((tag, 'max depth / R', maxDepth / R, '', True, cmd))
-            rows.append((tag, 'deep overlaps flagged', deepOverlaps(), '> 0 iff depth >= R',
-                         (deepOverlaps() > 0) == (maxDepth >= R) or abs(maxDepth / R - 1) < 0.02, cmd))
+            rows.append((tag, 'deep overlaps flagged', deepOverlaps(), '> 0 iff depth >= R', (deepOverlaps() > 0) == (maxDepth >= R)
+                         or abs(maxDepth / R - 1) < 0.02, cmd))
             rows.append((tag, 'rebound speed / impact speed', v1 / (f * vR), '', True, cmd))
             if f * R <= R + Rp:
                 rows.append((tag, 'finite, not through the plate', int(allFinite() and not through), 1, allFinite() and not through, cmd))
             else:
                 # The overlap would exceed R + Rp: the cores cross and the body may pass; it must be flagged.
-                rows.append((tag, 'finite; passed through the plate (cores crossed)', int(through), 'flagged by deepOverlaps',
-                             allFinite() and (not through or deepOverlaps() > 0), cmd))
+                rows.append((tag, 'finite; passed through the plate (cores crossed)', int(through), 'flagged by deepOverlaps', allFinite()
+                             and (not through or deepOverlaps() > 0), cmd))
 
 
 # ---------------------------------------------------------------- 3. degenerate geometry
@@ -369,23 +372,28 @@ def degenerate(rows, short):
         return [bx, t]
 
     cases = {
-        'aligned face-on-face stack of 4 cubes':
-        (lambda: [spheropoly.cube(0.5, 0.05, center=(0, 0, 0.35 + 0.6 * k)) for k in range(4)], 1e5),
+        'aligned face-on-face stack of 4 cubes': (lambda: [spheropoly.cube(0.5, 0.05, center=(0, 0, 0.35 + 0.6 * k)) for k in range(4)], 1e5),
         'parallel rices, one on the other (parallel edges)':
         (lambda: [placed(spheropoly.rice(1.0, 0.1)), spheropoly.rice(1.0, 0.1, center=(0.3, 0, 0.15 + 0.2 + 0.2005))], 1e5),
         'tetra vertex exactly above a box edge': (vertexOnEdge, 1e6),
-        'coplanar faces in contact (two boxes side by side, a box across both)':
-        (lambda: [placed(spheropoly.box((0.5, 0.5, 0.1), 0.05), x=-0.3), placed(spheropoly.box((0.5, 0.5, 0.1), 0.05), x=0.3),
-                  spheropoly.box((1.0, 0.4, 0.2), 0.05, center=(0, 0, 0.05 + 0.2 + 0.1 + 0.1 + 0.1 + 5e-4))], 1e5),
-        'sliver tetrahedron (height 1e-3 of its edge)':
-        (lambda: [placed(spheropoly.polyhedron([(0, 0, 0), (0.5, 0, 0), (0, 0.5, 0), (0.17, 0.17, 5e-4)], [(0, 2, 1), (0, 1, 3), (1, 2, 3), (0, 3, 2)], 0.05,
-                                               orientation=tilt((1, 1, 0), 0.3)))], 1e5),
+        'coplanar faces in contact (two boxes side by side, a box across both)': (lambda: [
+            placed(spheropoly.box((0.5, 0.5, 0.1), 0.05), x=-0.3),
+            placed(spheropoly.box((0.5, 0.5, 0.1), 0.05), x=0.3),
+            spheropoly.box((1.0, 0.4, 0.2), 0.05, center=(0, 0, 0.05 + 0.2 + 0.1 + 0.1 + 0.1 + 5e-4))
+        ], 1e5),
+        'sliver tetrahedron (height 1e-3 of its edge)': (lambda: [
+            placed(
+                spheropoly.polyhedron([(0, 0, 0), (0.5, 0, 0), (0, 0.5, 0), (0.17, 0.17, 5e-4)], [(0, 2, 1), (0, 1, 3), (1, 2, 3),
+                                                                                                  (0, 3, 2)], 0.05, orientation=tilt((1, 1, 0), 0.3)))
+        ], 1e5),
         'rices of aspect 1e-3, 1e-2, 0.1, 1 (volume 2e-6 m^3)': (ricesOfAspect, 1e3),
-        'plates of thickness ratio 1e-3 and 1e-2':
-        (lambda: [placed(spheropoly.box((1.0, 1.0, 1e-3), 1e-3, orientation=tilt((1, 0, 0), 1e-3)), x=-1),
-                  placed(spheropoly.box((1.0, 1.0, 1e-2), 1e-2, orientation=tilt((0, 1, 0), 1e-3)), x=1)], 1e5),
+        'plates of thickness ratio 1e-3 and 1e-2': (lambda: [
+            placed(spheropoly.box((1.0, 1.0, 1e-3), 1e-3, orientation=tilt((1, 0, 0), 1e-3)), x=-1),
+            placed(spheropoly.box((1.0, 1.0, 1e-2), 1e-2, orientation=tilt((0, 1, 0), 1e-3)), x=1)
+        ], 1e5),
         'convex hull of %d points on a sphere' % hullN:
-        (lambda: [placed(spheropoly.convexHull(hullPoints(hullN), 0.02)), spheropoly.cube(0.3, 0.02, center=(0.1, 0, 0.05 + 0.64 + 0.17 + 0.01))], 1e5),
+        (lambda: [placed(spheropoly.convexHull(hullPoints(hullN), 0.02)),
+                  spheropoly.cube(0.3, 0.02, center=(0.1, 0, 0.05 + 0.64 + 0.17 + 0.01))], 1e5),
     }
     for name, (make, kn) in cases.items():
         reset()
@@ -426,8 +434,8 @@ def pile(rows, short):
         for j in range(n):
             for k in range(n):
                 c = (-L + 2 * L * (i + 0.5) / n, -L + 2 * L * (j + 0.5) / n, -L + 0.45 * (k + 0.5))
-                b = (spheropoly.cube(0.2, 0.03, center=c, orientation=randomOri(r)) if (i + j + k) % 2 else spheropoly.tetra(
-                    0.3, 0.03, center=c, orientation=randomOri(r)))
+                b = (spheropoly.cube(0.2, 0.03, center=c, orientation=randomOri(r)) if
+                     (i + j + k) % 2 else spheropoly.tetra(0.3, 0.03, center=c, orientation=randomOri(r)))
                 ids.append(O.bodies.append(b))
     lidMat = FrictMat(density=2000, frictionAngle=math.atan(0.5))
     O.materials.append(lidMat)
@@ -468,8 +476,8 @@ def pile(rows, short):
         gain = max(gain, kinetic() + potential(g) + elastic() - e0)
     drift = max((O.bodies[i].state.pos - p).norm() for i, p in zip(ids, pos0))
     weight = sum(O.bodies[i].state.mass for i in ids) * 9.81
-    tag = 'pile of %d bodies under a lid of %.0f x a body weight, %g s held (%d steps)' % (
-        len(ids) - 1, O.bodies[lid].state.mass / O.bodies[ids[0]].state.mass, hold, nSteps)
+    tag = 'pile of %d bodies under a lid of %.0f x a body weight, %g s held (%d steps)' % (len(ids) - 1, O.bodies[lid].state.mass / O.bodies[ids[0]].state.mass,
+                                                                                           hold, nSteps)
     # Energy scale: the work of the weight over one spheroradius.
     scale = weight * 0.03
     rows.append((tag, 'max kinetic energy held / weight x R', kmax / scale, 1e-3, kmax / scale <= 1e-3, cmd))
@@ -536,8 +544,8 @@ def saveLoad(rows, short):
         got = state()
         diff = max(abs(a - b) for ra, rb in zip(ref, got) for a, b in zip(ra, rb))
         tag = 'save/load after %d steps (%d tangential springs), %d more steps: %s' % (first, nSprings, then, name)
-        rows.append((tag, 'max difference of pos, vel, angVel, ori', diff, 1e-12 if 'xml' not in name else 1e-9,
-                     diff <= (1e-12 if 'xml' not in name else 1e-9), cmd))
+        rows.append((tag, 'max difference of pos, vel, angVel, ori', diff, 1e-12 if 'xml' not in name else 1e-9, diff <=
+                     (1e-12 if 'xml' not in name else 1e-9), cmd))
     rows.append(('save/load after %d steps' % first, 'tangential springs carried', nSprings, '> 0', nSprings > 0, cmd))
 
 

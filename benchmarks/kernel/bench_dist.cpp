@@ -42,168 +42,176 @@ namespace {
 constexpr int kPool = 1024;
 
 struct Rng {
-    std::mt19937_64 gen{2024};
-    double uni(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(gen); }
-    V box(double h) { return V(uni(-h, h), uni(-h, h), uni(-h, h)); }
+	std::mt19937_64 gen { 2024 };
+	double          uni(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(gen); }
+	V               box(double h) { return V(uni(-h, h), uni(-h, h), uni(-h, h)); }
 };
 
 struct SegmentPool {
-    std::vector<std::array<V, 4>> cases;
+	std::vector<std::array<V, 4>> cases;
 };
 
-SegmentPool makeSegments(bool nearParallel) {
-    Rng rng;
-    SegmentPool pool;
-    for (int i = 0; i < kPool; ++i) {
-        if (!nearParallel) {
-            pool.cases.push_back({rng.box(1), rng.box(1), rng.box(1), rng.box(1)});
-            continue;
-        }
-        const V a0 = rng.box(1), a1 = rng.box(1), dir = a1 - a0;
-        const V w = dir.cross(rng.box(1)).normalized();
-        const double theta = std::pow(10.0, rng.uni(-12, -4));
-        const V turned = std::cos(theta) * dir + std::sin(theta) * dir.norm() * w;
-        const V b0 = a0 + rng.uni(-0.5, 0.5) * dir + rng.uni(0, 1e-3) * w;
-        pool.cases.push_back({a0, a1, b0, V(b0 + rng.uni(0.5, 1.5) * turned)});
-    }
-    return pool;
+SegmentPool makeSegments(bool nearParallel)
+{
+	Rng         rng;
+	SegmentPool pool;
+	for (int i = 0; i < kPool; ++i) {
+		if (!nearParallel) {
+			pool.cases.push_back({ rng.box(1), rng.box(1), rng.box(1), rng.box(1) });
+			continue;
+		}
+		const V      a0 = rng.box(1), a1 = rng.box(1), dir = a1 - a0;
+		const V      w      = dir.cross(rng.box(1)).normalized();
+		const double theta  = std::pow(10.0, rng.uni(-12, -4));
+		const V      turned = std::cos(theta) * dir + std::sin(theta) * dir.norm() * w;
+		const V      b0     = a0 + rng.uni(-0.5, 0.5) * dir + rng.uni(0, 1e-3) * w;
+		pool.cases.push_back({ a0, a1, b0, V(b0 + rng.uni(0.5, 1.5) * turned) });
+	}
+	return pool;
 }
 
 struct PolygonPool {
-    int n;
-    std::vector<V> vertices;  // polygon i: vertices[i n .. i n + n - 1]
-    std::vector<int> loop;
-    std::vector<V> points, normals;
-    double meanEdgesOutside = 0;  // edges the point does not see from inside, pool average
+	int              n;
+	std::vector<V>   vertices; // polygon i: vertices[i n .. i n + n - 1]
+	std::vector<int> loop;
+	std::vector<V>   points, normals;
+	double           meanEdgesOutside = 0; // edges the point does not see from inside, pool average
 };
 
-PolygonPool makePolygons(int n) {
-    Rng rng;
-    PolygonPool pool{n, {}, {}, {}, {}, 0};
-    for (int k = 0; k < n; ++k) pool.loop.push_back(k);
-    long outside = 0;
-    for (int i = 0; i < kPool; ++i) {
-        // a regular n-gon of random size and pose; the point around it (about half above the face)
-        Eigen::Quaterniond q(rng.uni(-1, 1), rng.uni(-1, 1), rng.uni(-1, 1), rng.uni(-1, 1));
-        q.normalize();
-        const V centre = rng.box(10);
-        const double radius = rng.uni(0.5, 2);
-        for (int k = 0; k < n; ++k) {
-            const double ang = 2 * M_PI * k / n;
-            pool.vertices.push_back(centre + q * V(radius * std::cos(ang), radius * std::sin(ang), 0));
-        }
-        const V normal = q * V(0, 0, 1);
-        const V p = centre + q * V(rng.uni(-1.4, 1.4) * radius, rng.uni(-1.4, 1.4) * radius, rng.uni(-1, 1) * radius);
-        pool.normals.push_back(normal);
-        pool.points.push_back(p);
-        for (int k = 0; k < n; ++k) {
-            const V& a = pool.vertices[i * n + k];
-            const V& b = pool.vertices[i * n + (k + 1) % n];
-            outside += normal.cross(b - a).dot(p - a) <= 0;
-        }
-    }
-    pool.meanEdgesOutside = static_cast<double>(outside) / kPool;
-    return pool;
+PolygonPool makePolygons(int n)
+{
+	Rng         rng;
+	PolygonPool pool { n, {}, {}, {}, {}, 0 };
+	for (int k = 0; k < n; ++k)
+		pool.loop.push_back(k);
+	long outside = 0;
+	for (int i = 0; i < kPool; ++i) {
+		// a regular n-gon of random size and pose; the point around it (about half above the face)
+		Eigen::Quaterniond q(rng.uni(-1, 1), rng.uni(-1, 1), rng.uni(-1, 1), rng.uni(-1, 1));
+		q.normalize();
+		const V      centre = rng.box(10);
+		const double radius = rng.uni(0.5, 2);
+		for (int k = 0; k < n; ++k) {
+			const double ang = 2 * M_PI * k / n;
+			pool.vertices.push_back(centre + q * V(radius * std::cos(ang), radius * std::sin(ang), 0));
+		}
+		const V normal = q * V(0, 0, 1);
+		const V p      = centre + q * V(rng.uni(-1.4, 1.4) * radius, rng.uni(-1.4, 1.4) * radius, rng.uni(-1, 1) * radius);
+		pool.normals.push_back(normal);
+		pool.points.push_back(p);
+		for (int k = 0; k < n; ++k) {
+			const V& a = pool.vertices[i * n + k];
+			const V& b = pool.vertices[i * n + (k + 1) % n];
+			outside += normal.cross(b - a).dot(p - a) <= 0;
+		}
+	}
+	pool.meanEdgesOutside = static_cast<double>(outside) / kPool;
+	return pool;
 }
 
-const SegmentPool& genericSegments() {
-    static const SegmentPool pool = makeSegments(false);
-    return pool;
+const SegmentPool& genericSegments()
+{
+	static const SegmentPool pool = makeSegments(false);
+	return pool;
 }
-const SegmentPool& nearParallelSegments() {
-    static const SegmentPool pool = makeSegments(true);
-    return pool;
+const SegmentPool& nearParallelSegments()
+{
+	static const SegmentPool pool = makeSegments(true);
+	return pool;
 }
-const PolygonPool& polygons(int n) {
-    static const PolygonPool triangles = makePolygons(3), hexagons = makePolygons(6);
-    return n == 3 ? triangles : hexagons;
+const PolygonPool& polygons(int n)
+{
+	static const PolygonPool triangles = makePolygons(3), hexagons = makePolygons(6);
+	return n == 3 ? triangles : hexagons;
 }
 
 // ---- point-segment ------------------------------------------------------------------------------
-void BM_PointSegment_Kernel(benchmark::State& state) {
-    const auto& pool = genericSegments().cases;
-    std::size_t i = 0;
-    for (auto _ : state) {
-        const auto& c = pool[i++ & (kPool - 1)];
-        benchmark::DoNotOptimize(distPointSegment(c[0], c[1], c[2]));
-    }
-    state.counters["flops"] = 46;
+void BM_PointSegment_Kernel(benchmark::State& state)
+{
+	const auto& pool = genericSegments().cases;
+	std::size_t i    = 0;
+	for (auto _ : state) {
+		const auto& c = pool[i++ & (kPool - 1)];
+		benchmark::DoNotOptimize(distPointSegment(c[0], c[1], c[2]));
+	}
+	state.counters["flops"] = 46;
 }
-void BM_PointSegment_Textbook(benchmark::State& state) {
-    const auto& pool = genericSegments().cases;
-    std::size_t i = 0;
-    for (auto _ : state) {
-        const auto& c = pool[i++ & (kPool - 1)];
-        benchmark::DoNotOptimize(textbook::pointSegment(c[0], c[1], c[2]));
-    }
-    state.counters["flops"] = 31;
+void BM_PointSegment_Textbook(benchmark::State& state)
+{
+	const auto& pool = genericSegments().cases;
+	std::size_t i    = 0;
+	for (auto _ : state) {
+		const auto& c = pool[i++ & (kPool - 1)];
+		benchmark::DoNotOptimize(textbook::pointSegment(c[0], c[1], c[2]));
+	}
+	state.counters["flops"] = 31;
 }
 
 // ---- segment-segment ----------------------------------------------------------------------------
-template <bool NearParallel>
-void BM_SegmentSegment_Kernel(benchmark::State& state) {
-    const auto& pool = (NearParallel ? nearParallelSegments() : genericSegments()).cases;
-    std::size_t i = 0;
-    for (auto _ : state) {
-        const auto& c = pool[i++ & (kPool - 1)];
-        benchmark::DoNotOptimize(distSegmentSegment(c[0], c[1], c[2], c[3]));
-    }
-    double interior = 0;  // fraction of the pool whose minimiser has 0 < t < 1
-    for (const auto& c : pool) {
-        const double t = distSegmentSegment(c[0], c[1], c[2], c[3]).t;
-        interior += (t > 0 && t < 1) ? 1.0 / kPool : 0.0;
-    }
-    state.counters["flops"] = 133 + 16 * interior;
-    state.counters["t_interior"] = interior;
+template <bool NearParallel> void BM_SegmentSegment_Kernel(benchmark::State& state)
+{
+	const auto& pool = (NearParallel ? nearParallelSegments() : genericSegments()).cases;
+	std::size_t i    = 0;
+	for (auto _ : state) {
+		const auto& c = pool[i++ & (kPool - 1)];
+		benchmark::DoNotOptimize(distSegmentSegment(c[0], c[1], c[2], c[3]));
+	}
+	double interior = 0; // fraction of the pool whose minimiser has 0 < t < 1
+	for (const auto& c : pool) {
+		const double t = distSegmentSegment(c[0], c[1], c[2], c[3]).t;
+		interior += (t > 0 && t < 1) ? 1.0 / kPool : 0.0;
+	}
+	state.counters["flops"]      = 133 + 16 * interior;
+	state.counters["t_interior"] = interior;
 }
-template <bool NearParallel>
-void BM_SegmentSegment_Textbook(benchmark::State& state) {
-    const auto& pool = (NearParallel ? nearParallelSegments() : genericSegments()).cases;
-    std::size_t i = 0;
-    for (auto _ : state) {
-        const auto& c = pool[i++ & (kPool - 1)];
-        double s, t;
-        benchmark::DoNotOptimize(textbook::segmentSegment(c[0], c[1], c[2], c[3], s, t));
-        benchmark::DoNotOptimize(s);
-        benchmark::DoNotOptimize(t);
-    }
-    state.counters["flops"] = 66;
+template <bool NearParallel> void BM_SegmentSegment_Textbook(benchmark::State& state)
+{
+	const auto& pool = (NearParallel ? nearParallelSegments() : genericSegments()).cases;
+	std::size_t i    = 0;
+	for (auto _ : state) {
+		const auto& c = pool[i++ & (kPool - 1)];
+		double      s, t;
+		benchmark::DoNotOptimize(textbook::segmentSegment(c[0], c[1], c[2], c[3], s, t));
+		benchmark::DoNotOptimize(s);
+		benchmark::DoNotOptimize(t);
+	}
+	state.counters["flops"] = 66;
 }
 
 // ---- point-polygon ------------------------------------------------------------------------------
-template <int N>
-void BM_PointPolygon_Kernel(benchmark::State& state) {
-    const PolygonPool& pool = polygons(N);
-    std::size_t i = 0;
-    for (auto _ : state) {
-        const std::size_t k = i++ & (kPool - 1);
-        benchmark::DoNotOptimize(distPointPolygon(pool.points[k], &pool.vertices[k * N], pool.loop.data(), N, pool.normals[k]));
-    }
-    state.counters["flops"] = 15 + 35 * N + 46 * pool.meanEdgesOutside;
-    state.counters["edges_outside"] = pool.meanEdgesOutside;
+template <int N> void BM_PointPolygon_Kernel(benchmark::State& state)
+{
+	const PolygonPool& pool = polygons(N);
+	std::size_t        i    = 0;
+	for (auto _ : state) {
+		const std::size_t k = i++ & (kPool - 1);
+		benchmark::DoNotOptimize(distPointPolygon(pool.points[k], &pool.vertices[k * N], pool.loop.data(), N, pool.normals[k]));
+	}
+	state.counters["flops"]         = 15 + 35 * N + 46 * pool.meanEdgesOutside;
+	state.counters["edges_outside"] = pool.meanEdgesOutside;
 }
-template <int N>
-void BM_PointPolygon_Textbook(benchmark::State& state) {
-    const PolygonPool& pool = polygons(N);
-    std::size_t i = 0;
-    double outsideFraction = 0;
-    for (std::size_t k = 0; k < kPool; ++k) {
-        bool out = false;
-        for (int e = 0; e < N; ++e) {
-            const V& a = pool.vertices[k * N + e];
-            const V& b = pool.vertices[k * N + (e + 1) % N];
-            out = out || pool.normals[k].cross(b - a).dot(pool.points[k] - a) <= 0;
-        }
-        outsideFraction += out ? 1.0 / kPool : 0.0;
-    }
-    for (auto _ : state) {
-        const std::size_t k = i++ & (kPool - 1);
-        benchmark::DoNotOptimize(textbook::pointPolygon(pool.points[k], &pool.vertices[k * N], pool.loop.data(), N, pool.normals[k]));
-    }
-    state.counters["flops"] = 16 + 31 * N + 31 * N * outsideFraction;
+template <int N> void BM_PointPolygon_Textbook(benchmark::State& state)
+{
+	const PolygonPool& pool            = polygons(N);
+	std::size_t        i               = 0;
+	double             outsideFraction = 0;
+	for (std::size_t k = 0; k < kPool; ++k) {
+		bool out = false;
+		for (int e = 0; e < N; ++e) {
+			const V& a = pool.vertices[k * N + e];
+			const V& b = pool.vertices[k * N + (e + 1) % N];
+			out        = out || pool.normals[k].cross(b - a).dot(pool.points[k] - a) <= 0;
+		}
+		outsideFraction += out ? 1.0 / kPool : 0.0;
+	}
+	for (auto _ : state) {
+		const std::size_t k = i++ & (kPool - 1);
+		benchmark::DoNotOptimize(textbook::pointPolygon(pool.points[k], &pool.vertices[k * N], pool.loop.data(), N, pool.normals[k]));
+	}
+	state.counters["flops"] = 16 + 31 * N + 31 * N * outsideFraction;
 }
 
-}  // namespace
+} // namespace
 
 BENCHMARK(BM_PointSegment_Kernel);
 BENCHMARK(BM_PointSegment_Textbook);

@@ -51,11 +51,11 @@
 namespace {
 
 using spheropoly::CandidateCache;
-using spheropoly_bench::median;
 using spheropoly::ContactSet;
 using spheropoly::ContactTolerances;
 using spheropoly::FeatureContact;
 using spheropoly::FeatureContactFinder;
+using spheropoly_bench::median;
 using Poly = spheropoly::Polytope<double>;
 using Vec  = Eigen::Vector3d;
 using Mat  = Eigen::Matrix3d;
@@ -91,9 +91,9 @@ Trajectory read(const std::string& path)
 	Trajectory t;
 	const int  nShapes = get<std::int32_t>(in);
 	for (int s = 0; s < nShapes; ++s) {
-		const int              nv = get<std::int32_t>(in), ne = get<std::int32_t>(in), nf = get<std::int32_t>(in);
-		const double           radius = get<double>(in);
-		std::vector<Vec>       v(nv);
+		const int                       nv = get<std::int32_t>(in), ne = get<std::int32_t>(in), nf = get<std::int32_t>(in);
+		const double                    radius = get<double>(in);
+		std::vector<Vec>                v(nv);
 		std::vector<std::array<int, 2>> e(ne);
 		std::vector<std::vector<int>>   f(nf);
 		for (auto& x : v)
@@ -109,14 +109,14 @@ Trajectory read(const std::string& path)
 		}
 		t.shapes.push_back(Poly::build(v, e, f, radius));
 	}
-	const int                             nSteps = get<std::int32_t>(in);
-	std::map<std::pair<int, int>, int>    index;
+	const int                          nSteps = get<std::int32_t>(in);
+	std::map<std::pair<int, int>, int> index;
 	for (int s = 0; s < nSteps; ++s) {
 		const int n = get<std::int32_t>(in);
 		t.steps.emplace_back(n);
 		t.pair.emplace_back(n);
 		for (int k = 0; k < n; ++k) {
-			Pose& p = t.steps.back()[k];
+			Pose& p  = t.steps.back()[k];
 			p.a      = get<std::int32_t>(in);
 			p.b      = get<std::int32_t>(in);
 			p.shapeA = get<std::int32_t>(in);
@@ -130,7 +130,7 @@ Trajectory read(const std::string& path)
 			};
 			readPose(p.pos1, p.rot1);
 			readPose(p.pos2, p.rot2);
-			const auto it     = index.emplace(std::make_pair(p.a, p.b), int(index.size())).first;
+			const auto it    = index.emplace(std::make_pair(p.a, p.b), int(index.size())).first;
 			t.pair.back()[k] = it->second;
 		}
 	}
@@ -146,9 +146,9 @@ struct Mode {
 const Mode modes[] = { { "fresh", false, false }, { "kept", true, false }, { "cached", true, true } };
 
 struct Result {
-	double        seconds = 0;         // of the whole trajectory
-	double        potential = 0;       // summed over every call
-	std::uint64_t checksum = 0;        // of every call's contacts
+	double        seconds   = 0; // of the whole trajectory
+	double        potential = 0; // summed over every call
+	std::uint64_t checksum  = 0; // of every call's contacts
 	long          calls = 0, searches = 0, replays = 0, keptTerms = 0, evaluated = 0, contacts = 0;
 	double        searchSeconds = 0, replaySeconds = 0; // timed pass only
 	// Timed pass: per class (classOf), seconds, calls and kept terms after the call.
@@ -172,8 +172,8 @@ std::uint64_t bits(double x)
 }
 
 // One pass over the trajectory in mode m; `timed`: a clock read around every call.
-double termMargin = ContactTolerances::termMargin; // --term-margin, a fraction of R1 + R2
-bool   frameByVertices = false;                     // --frame=vertices
+double termMargin      = ContactTolerances::termMargin; // --term-margin, a fraction of R1 + R2
+bool   frameByVertices = false;                         // --frame=vertices
 
 Result run(const Trajectory& t, const Mode& m, bool timed)
 {
@@ -182,7 +182,7 @@ Result run(const Trajectory& t, const Mode& m, bool timed)
 	CandidateCache<double>              workspace;
 	std::vector<FeatureContact<double>> out;
 	Result                              r;
-	const auto                          start    = Clock::now();
+	const auto                          start = Clock::now();
 	for (std::size_t s = 0; s < t.steps.size(); ++s)
 		for (std::size_t k = 0; k < t.steps[s].size(); ++k) {
 			const Pose& p = t.steps[s][k];
@@ -206,8 +206,8 @@ Result run(const Trajectory& t, const Mode& m, bool timed)
 			cc.keepTerms      = m.keepTerms;
 			cc.termMargin     = termMargin * reach;
 			out.clear();
-			const long refreshed = cc.termRefresh, rejected = cc.rejected, evaluations = cc.termEvaluations;
-			const auto t0        = timed ? Clock::now() : start;
+			const long                   refreshed = cc.termRefresh, rejected = cc.rejected, evaluations = cc.termEvaluations;
+			const auto                   t0 = timed ? Clock::now() : start;
 			FeatureContactFinder<double> finder(P, Q, RP.transpose() * RQ, RP.transpose() * (xQ - xP), ContactSet::Unique, &cc, &workspace);
 			finder.blend(ContactTolerances::exclusionBlend).find(out);
 			const bool searched = !m.keepTerms || cc.termRefresh != refreshed || cc.rejected != rejected;
@@ -242,7 +242,7 @@ Result run(const Trajectory& t, const Mode& m, bool timed)
 // The timed YADE run's InteractionLoop seconds per step, from POSES.json (0 if absent).
 double loopSeconds(const std::string& path)
 {
-	std::ifstream in(path + ".json");
+	std::ifstream     in(path + ".json");
 	const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 	const auto        at = text.find("\"loopSecondsPerStep\":");
 	return at == std::string::npos ? 0 : std::atof(text.c_str() + at + 21);
@@ -272,7 +272,10 @@ int main(int argc, char** argv)
 		} else if (a == "--frame=vertices" || a == "--frame=poseInFirst")
 			frameByVertices = a == "--frame=vertices";
 		else if (a.rfind("--", 0) == 0) {
-			std::fprintf(stderr, "bench_replay: unknown option %s (known: --reps=N, --out=DIR, --only=MODE, --term-margin=F, --frame=vertices|poseInFirst)\n", a.c_str());
+			std::fprintf(
+			        stderr,
+			        "bench_replay: unknown option %s (known: --reps=N, --out=DIR, --only=MODE, --term-margin=F, --frame=vertices|poseInFirst)\n",
+			        a.c_str());
 			return 2;
 		} else
 			path = a;
@@ -311,8 +314,8 @@ int main(int argc, char** argv)
 		}
 	for (int m = 0; m < nModes; ++m)
 		timedPass[m] = run(t, modes[m], true);
-	bool         same = true;
-	const double loop = loopSeconds(path);
+	bool              same   = true;
+	const double      loop   = loopSeconds(path);
 	const std::string suffix = frameByVertices ? "_frame-vertices" : "";
 	const std::string stem   = outDir + "/replay" + suffix;
 	std::error_code   made;
@@ -322,8 +325,10 @@ int main(int argc, char** argv)
 		std::fprintf(stderr, "bench_replay: cannot write %s.csv / .json (--out=%s)\n", stem.c_str(), outDir.c_str());
 		return 2;
 	}
-	csv << "mode,steps,callsPerStep,usPerStep,speedUp,searchesPerStep,nsPerSearch,replaysPerStep,nsPerReplay,keptTermsPerReplay,evaluatedPerReplay,contactsPerCall,potential,checksum,sameAsFresh\n";
-	json << "{\"poses\": \"" << path << "\", \"termMargin\": " << termMargin << ", \"steps\": " << t.steps.size() << ", \"pairs\": " << t.pairs << ", \"yadeLoopSecondsPerStep\": " << loop << ", \"rows\": [";
+	csv << "mode,steps,callsPerStep,usPerStep,speedUp,searchesPerStep,nsPerSearch,replaysPerStep,nsPerReplay,keptTermsPerReplay,evaluatedPerReplay,"
+	       "contactsPerCall,potential,checksum,sameAsFresh\n";
+	json << "{\"poses\": \"" << path << "\", \"termMargin\": " << termMargin << ", \"steps\": " << t.steps.size() << ", \"pairs\": " << t.pairs
+	     << ", \"yadeLoopSecondsPerStep\": " << loop << ", \"rows\": [";
 	const double fresh = median(times[0]), kept = median(times[1]);
 	for (int m = 0; m < nModes; ++m) {
 		const Result& r  = first[m];
@@ -335,19 +340,62 @@ int main(int argc, char** argv)
 		const double nsR = tp.replays ? 1e9 * tp.replaySeconds / double(tp.replays) : 0;
 		const double kpr = r.replays ? double(r.keptTerms) / double(r.replays) : 0;
 		const double epr = r.replays ? double(r.evaluated) / double(r.replays) : 0;
-		std::printf("%-7s %8.1f us/step (speed-up x%.2f), %.0f calls/step: %.0f searches (%.0f ns), %.0f replays (%.0f ns, %.1f kept terms, %.1f evaluated), "
-		            "%.2f contacts/call, potential %.17g %s\n",
-		            modes[m].name, us, fresh / median(times[m]), double(r.calls) / steps, double(r.searches) / steps, nsS, double(r.replays) / steps, nsR, kpr, epr,
-		            double(r.contacts) / double(std::max(1L, r.calls)), r.potential, eq ? "same contacts" : "DIFFERENT CONTACTS from fresh");
+		std::printf(
+		        "%-7s %8.1f us/step (speed-up x%.2f), %.0f calls/step: %.0f searches (%.0f ns), %.0f replays (%.0f ns, %.1f kept terms, %.1f "
+		        "evaluated), "
+		        "%.2f contacts/call, potential %.17g %s\n",
+		        modes[m].name,
+		        us,
+		        fresh / median(times[m]),
+		        double(r.calls) / steps,
+		        double(r.searches) / steps,
+		        nsS,
+		        double(r.replays) / steps,
+		        nsR,
+		        kpr,
+		        epr,
+		        double(r.contacts) / double(std::max(1L, r.calls)),
+		        r.potential,
+		        eq ? "same contacts" : "DIFFERENT CONTACTS from fresh");
 		char line[512];
-		std::snprintf(line, sizeof line, "%s,%zu,%.1f,%.3f,%.4f,%.1f,%.1f,%.1f,%.1f,%.2f,%.2f,%.4f,%.17g,%016llx,%d\n", modes[m].name, t.steps.size(), double(r.calls) / steps, us,
-		              fresh / median(times[m]), double(r.searches) / steps, nsS, double(r.replays) / steps, nsR, kpr, epr, double(r.contacts) / double(std::max(1L, r.calls)),
-		              r.potential, static_cast<unsigned long long>(r.checksum), int(eq));
+		std::snprintf(
+		        line,
+		        sizeof line,
+		        "%s,%zu,%.1f,%.3f,%.4f,%.1f,%.1f,%.1f,%.1f,%.2f,%.2f,%.4f,%.17g,%016llx,%d\n",
+		        modes[m].name,
+		        t.steps.size(),
+		        double(r.calls) / steps,
+		        us,
+		        fresh / median(times[m]),
+		        double(r.searches) / steps,
+		        nsS,
+		        double(r.replays) / steps,
+		        nsR,
+		        kpr,
+		        epr,
+		        double(r.contacts) / double(std::max(1L, r.calls)),
+		        r.potential,
+		        static_cast<unsigned long long>(r.checksum),
+		        int(eq));
 		csv << line;
-		std::snprintf(line, sizeof line,
-		              "%s{\"mode\": \"%s\", \"usPerStep\": %.3f, \"speedUp\": %.4f, \"searchesPerStep\": %.1f, \"nsPerSearch\": %.1f, \"replaysPerStep\": %.1f, "
-		              "\"nsPerReplay\": %.1f, \"keptTermsPerReplay\": %.2f, \"evaluatedPerReplay\": %.2f, \"potential\": %.17g, \"sameAsFresh\": %s}",
-		              m ? ", " : "", modes[m].name, us, fresh / median(times[m]), double(r.searches) / steps, nsS, double(r.replays) / steps, nsR, kpr, epr, r.potential, eq ? "true" : "false");
+		std::snprintf(
+		        line,
+		        sizeof line,
+		        "%s{\"mode\": \"%s\", \"usPerStep\": %.3f, \"speedUp\": %.4f, \"searchesPerStep\": %.1f, \"nsPerSearch\": %.1f, \"replaysPerStep\": "
+		        "%.1f, "
+		        "\"nsPerReplay\": %.1f, \"keptTermsPerReplay\": %.2f, \"evaluatedPerReplay\": %.2f, \"potential\": %.17g, \"sameAsFresh\": %s}",
+		        m ? ", " : "",
+		        modes[m].name,
+		        us,
+		        fresh / median(times[m]),
+		        double(r.searches) / steps,
+		        nsS,
+		        double(r.replays) / steps,
+		        nsR,
+		        kpr,
+		        epr,
+		        r.potential,
+		        eq ? "true" : "false");
 		json << line;
 	}
 	json << "]}\n";
@@ -358,18 +406,41 @@ int main(int argc, char** argv)
 			const Result& tp = timedPass[m];
 			if (!tp.classCalls[c]) continue;
 			const double perStep = double(tp.classCalls[c]) / steps, ns = 1e9 * tp.classSeconds[c] / double(tp.classCalls[c]);
-			const double terms = double(tp.classTerms[c]) / double(tp.classCalls[c]);
+			const double terms  = double(tp.classTerms[c]) / double(tp.classCalls[c]);
 			const char*  shapes = c & 4 ? "two" : "one";
 			char         line[256];
-			std::snprintf(line, sizeof line, "%s,%s,%d,%d,%.2f,%.1f,%.2f,%.2f\n", modes[m].name, shapes, (c >> 1) & 1, c & 1, perStep, ns, perStep * ns / 1e3, terms);
+			std::snprintf(
+			        line,
+			        sizeof line,
+			        "%s,%s,%d,%d,%.2f,%.1f,%.2f,%.2f\n",
+			        modes[m].name,
+			        shapes,
+			        (c >> 1) & 1,
+			        c & 1,
+			        perStep,
+			        ns,
+			        perStep * ns / 1e3,
+			        terms);
 			classes << line;
 			if (m == 1)
-				std::printf("  kept, %s shape%s, %s, %s: %6.1f calls/step, %5.0f ns each (%5.1f us/step), %4.1f kept terms\n", shapes, c & 4 ? "s" : " ", c & 2 ? "touching" : "apart   ",
-				            c & 1 ? "searched" : "replayed", perStep, ns, perStep * ns / 1e3, terms);
+				std::printf(
+				        "  kept, %s shape%s, %s, %s: %6.1f calls/step, %5.0f ns each (%5.1f us/step), %4.1f kept terms\n",
+				        shapes,
+				        c & 4 ? "s" : " ",
+				        c & 2 ? "touching" : "apart   ",
+				        c & 1 ? "searched" : "replayed",
+				        perStep,
+				        ns,
+				        perStep * ns / 1e3,
+				        terms);
 		}
 	if (loop > 0)
-		std::printf("narrow phase (kept) %.1f us/step against %.1f us/step of YADE's InteractionLoop in the timed run (%.0f %%; the rest: the Ig2 and Law2 around it and YADE's loop)\n",
-		            1e6 * kept / steps, 1e6 * loop, 100 * kept / steps / loop);
+		std::printf(
+		        "narrow phase (kept) %.1f us/step against %.1f us/step of YADE's InteractionLoop in the timed run (%.0f %%; the rest: the Ig2 and Law2 "
+		        "around it and YADE's loop)\n",
+		        1e6 * kept / steps,
+		        1e6 * loop,
+		        100 * kept / steps / loop);
 	std::printf("wrote %s.csv, %s.json\n", stem.c_str(), stem.c_str());
 	if (!same) {
 		std::fprintf(stderr, "bench_replay: the caching stages changed the contacts\n");

@@ -2,6 +2,7 @@
 import csv
 import os
 import matplotlib
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 

@@ -5,6 +5,7 @@ import json
 import os
 import sys
 import matplotlib
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
@@ -15,9 +16,13 @@ if not os.path.exists(path):
 run = json.load(open(path))
 summary = run["summary"]
 # variant: (speed-up key, 1-thread key, 2-thread key)
-variants = {"own": ("speedup", "nsOwn1", "nsOwn2"), "alternating": ("speedupAlternating", "nsOwn1", "nsAlternating2"),
-            "bodies": ("speedupBodies", "nsBodies1", "nsBodies2"), "forces": ("speedupForces", "nsForces1", "nsForces2"),
-            "forces-padded": ("speedupForcesPadded", "nsForcesPadded1", "nsForcesPadded2")}
+variants = {
+    "own": ("speedup", "nsOwn1", "nsOwn2"),
+    "alternating": ("speedupAlternating", "nsOwn1", "nsAlternating2"),
+    "bodies": ("speedupBodies", "nsBodies1", "nsBodies2"),
+    "forces": ("speedupForces", "nsForces1", "nsForces2"),
+    "forces-padded": ("speedupForcesPadded", "nsForcesPadded1", "nsForcesPadded2")
+}
 names = list(variants)
 fig, (ax_up, ax_ns) = plt.subplots(1, 2, figsize=(11, 3.8))
 width = 0.8 / len(summary)

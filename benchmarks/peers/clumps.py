@@ -36,8 +36,8 @@ import numpy
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..'))
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))  # shapeerror.py
-from benchlib import (EDGE, RADIUS, DENSITY, KN, layout, quaternion, periodicFloor, floorHalfWidth, buildPile, contacts, dynamicBodies, timeWindow,
-                      window, intList, options, write, pyplot, savefig, peerRest, PEER_REST_KEYS)
+from benchlib import (EDGE, RADIUS, DENSITY, KN, layout, quaternion, periodicFloor, floorHalfWidth, buildPile, contacts, dynamicBodies, timeWindow, window,
+                      intList, options, write, pyplot, savefig, peerRest, PEER_REST_KEYS)
 from shapeerror import roundedCubeSurface
 from yade import utils
 from yade.wrapper import (Omega, FrictMat, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator, Bo1_Sphere_Aabb, Bo1_Facet_Aabb,
@@ -86,8 +86,8 @@ def closedFormError(n, edge=EDGE, radius=RADIUS):
 def materials(n, poisson=0.0):
     """The spheres' and the floor's materials: k = 4000 / n^2 per sphere contact, ks = poisson x k."""
     kSphere = 4 * KN / n**2
-    return (FrictMat(density=DENSITY, young=kSphere / RADIUS, poisson=poisson, frictionAngle=0),
-            FrictMat(density=DENSITY, young=kSphere / RADIUS / 2, poisson=poisson, frictionAngle=0))
+    return (FrictMat(density=DENSITY, young=kSphere / RADIUS, poisson=poisson,
+                     frictionAngle=0), FrictMat(density=DENSITY, young=kSphere / RADIUS / 2, poisson=poisson, frictionAngle=0))
 
 
 def clumpScene(a, floorMaterial, cx, cy, W, damping=0.0):
@@ -171,8 +171,10 @@ def main():
         print('%-10s n=%-3s %4s spheres, shape error %.4f (closed form %s): %9.1f us/step, %7.0f contacts, ratio to ours %.1f per step' %
               (r['code'], r['resolution'], r['spheresPerBody'], r['shapeError'], '%.4f' % r['shapeErrorClosedForm'] if 'shapeErrorClosedForm' in r else '-',
                1e6 * r['secondsPerStep'], r['contacts'], r['ratioToOursPerStep']))
-    keys = ['code', 'resolution', 'spheresPerBody', 'shapeError', 'shapeErrorClosedForm', 'window', 'dt', 'verletDist', 'steps', 'secondsPerStep', 'contacts',
-            'secondsPerContactStep', 'ratioToOursPerStep', 'cpuPercent']
+    keys = [
+        'code', 'resolution', 'spheresPerBody', 'shapeError', 'shapeErrorClosedForm', 'window', 'dt', 'verletDist', 'steps', 'secondsPerStep', 'contacts',
+        'secondsPerContactStep', 'ratioToOursPerStep', 'cpuPercent'
+    ]
     stem = write(a.out, 'peers_clumps', rows, keys, spheroradius=RADIUS, coreEdge=EDGE, samples=a.samples)
     if restRows:
         write(a.out, 'peers_clumps_rest', restRows, ['code', 'shape', 'resolution', 'spheresPerBody', 'shapeError', 'mass', 'kn', 'damping'] + PEER_REST_KEYS,

@@ -33,8 +33,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..'))
-from benchlib import (NX, NY, NZ, SPACING, RADIUS, DENSITY, KN, H, layout, makeBody, buildPile, contacts, dynamicBodies, timeWindow, window, options,
-                      write)
+from benchlib import (NX, NY, NZ, SPACING, RADIUS, DENSITY, KN, H, layout, makeBody, buildPile, contacts, dynamicBodies, timeWindow, window, options, write)
 from yade.wrapper import Omega, FrictMat
 
 O = Omega()
@@ -48,15 +47,17 @@ def args():
     ap.add_argument('--shape', default='cube', choices=('cube', 'tetra'))
     ap.add_argument('--verlet', type=float, default=None,
                     help="our collider's verletDist (default: spheropoly.engines' own, 0.1 x the smallest spheroradius = 0.025 here)")
-    ap.add_argument('--lmp-skin', type=float, default=None,
-                    help="LAMMPS's neighbor skin (default: 2R = 0.5, as its examples). Its list cutoff is the two cores' enclosing radii "
-                    "plus the skin (pair_body_rounded_polyhedron's init_one leaves the rounding out), so a smaller skin leaves pairs in "
-                    "contact out of the list until the next build: faster, and wrong")
+    ap.add_argument(
+        '--lmp-skin', type=float, default=None,
+        help="LAMMPS's neighbor skin (default: 2R = 0.5, as its examples). Its list cutoff is the two cores' enclosing radii "
+        "plus the skin (pair_body_rounded_polyhedron's init_one leaves the rounding out), so a smaller skin leaves pairs in "
+        "contact out of the list until the next build: faster, and wrong")
     ap.add_argument('--gamma', type=float, default=20.0, help='normal viscous damping per feature contact (c_n, gammaN)')
     ap.add_argument('--lmp', default='/usr/bin/lmp')
     ap.add_argument('--skip-lammps', action='store_true')
-    ap.add_argument('--yade-reps', type=int, default=1, help='time our window this many times (each a fresh run) and report the median: '
-                    'our time moves by about 10 %% from run to run on a shared machine, LAMMPS\'s by about 3 %%')
+    ap.add_argument(
+        '--yade-reps', type=int, default=1, help='time our window this many times (each a fresh run) and report the median: '
+        'our time moves by about 10 %% from run to run on a shared machine, LAMMPS\'s by about 3 %%')
     ap.add_argument('--out', default=os.path.join('benchmarks', 'results'))
     ap.add_argument('--work', default=os.path.join('out', 'peers'), help='generated LAMMPS files and logs (not committed)')
     a = options(ap)
@@ -198,11 +199,10 @@ def runLammps(a, dt, work):
     yadeOri = lammpsData(a, data)
     inp = os.path.join(work, 'in.bodies')
     with open(inp, 'w') as f:
-        f.write(LAMMPS_INPUT.format(data=data, gamma=a.gamma, kn=KN, cutInner=2 * RADIUS, skin=a.lmp_skin, dt=dt, work=work, w0=a.w0,
-                                    nwin=a.w1 - a.w0))
+        f.write(LAMMPS_INPUT.format(data=data, gamma=a.gamma, kn=KN, cutInner=2 * RADIUS, skin=a.lmp_skin, dt=dt, work=work, w0=a.w0, nwin=a.w1 - a.w0))
     t0 = time.perf_counter()
-    p = subprocess.run([a.lmp, '-in', inp, '-log', os.path.join(work, 'log.lammps'), '-screen', 'none'], cwd=work,
-                       env=dict(os.environ, OMP_NUM_THREADS='1'), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+    p = subprocess.run([a.lmp, '-in', inp, '-log', os.path.join(work, 'log.lammps'), '-screen', 'none'], cwd=work, env=dict(os.environ, OMP_NUM_THREADS='1'),
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
     wall = time.perf_counter() - t0
     log = open(os.path.join(work, 'log.lammps')).read()
     res = dict(code='lammps', returncode=p.returncode, wallSeconds=wall)
@@ -315,16 +315,20 @@ def main():
             yd['secondsPerContactStep'] = yd['secondsPerStep'] / max(yd['contacts'], 1)
         for r in rows[-2:] if not a.skip_lammps else rows[-1:]:
             print('%-6s %-5s dt=%-6g window %s: %s us/step, %s contacts, %s us/contact/step, stable=%s %s' %
-                  (r['code'], r['shape'], dt, r['window'], '%.1f' % (1e6 * r['secondsPerStep']) if r.get('secondsPerStep') else '-',
-                   '%.0f' % r['contacts'] if r.get('contacts') else '-',
-                   '%.3f' % (1e6 * r['secondsPerContactStep']) if r.get('secondsPerContactStep') else '-', r['stable'],
-                   ('ratio LAMMPS/ours %.1f per step, %.1f per contact' % (r.get('ratioLammpsPerStep', float('nan')), r.get('ratioLammpsPerContact', float('nan'))))
+                  (r['code'], r['shape'], dt, r['window'], '%.1f' %
+                   (1e6 * r['secondsPerStep']) if r.get('secondsPerStep') else '-', '%.0f' % r['contacts'] if r.get('contacts') else '-', '%.3f' %
+                   (1e6 * r['secondsPerContactStep']) if r.get('secondsPerContactStep') else '-', r['stable'],
+                   ('ratio LAMMPS/ours %.1f per step, %.1f per contact' %
+                    (r.get('ratioLammpsPerStep', float('nan')), r.get('ratioLammpsPerContact', float('nan'))))
                    if r['code'] == 'yade' and 'ratioLammpsPerStep' in r else ''))
             sys.stdout.flush()
-    name = 'peers_%ss_w%d-%d' % (a.shape, a.w0, a.w1) + ('_skin%g' % a.lmp_skin if a.lmp_skin != a.verlet else '')  # (the date is in the .json: a rerun replaces it)
-    keys = ['code', 'shape', 'bodies', 'dt', 'window', 'verletDist', 'lammpsSkin', 'gamma', 'steps', 'secondsPerStep', 'contacts', 'secondsPerContactStep',
-            'ratioLammpsPerStep', 'ratioLammpsPerContact', 'stable', 'atomsMin', 'firstLossStep', 'badBodies', 'zmin', 'zmax', 'kineticEnd', 'neighborPairs',
-            'pairSeconds', 'cpuPercent', 'deepOverlaps', 'secondsPerStepRuns']
+    name = 'peers_%ss_w%d-%d' % (a.shape, a.w0, a.w1) + ('_skin%g' % a.lmp_skin if a.lmp_skin != a.verlet else ''
+                                                         )  # (the date is in the .json: a rerun replaces it)
+    keys = [
+        'code', 'shape', 'bodies', 'dt', 'window', 'verletDist', 'lammpsSkin', 'gamma', 'steps', 'secondsPerStep', 'contacts', 'secondsPerContactStep',
+        'ratioLammpsPerStep', 'ratioLammpsPerContact', 'stable', 'atomsMin', 'firstLossStep', 'badBodies', 'zmin', 'zmax', 'kineticEnd', 'neighborPairs',
+        'pairSeconds', 'cpuPercent', 'deepOverlaps', 'secondsPerStepRuns'
+    ]
     write(a.out, name, rows, keys)
 
 

@@ -132,12 +132,10 @@ def main():
     if a.engines:
         print('threads %d, engines (us/step): %s' % (O.numThreads, ', '.join('%s %.1f' % (name, 1e-3 * ns) for name, ns in nsPerStep)))
     if a.collider is not None:
-        print('collider %s: %d interactions, %d runs in %d steps (%d for rotation), %d tight boxes' %
-              (type(collider).__name__, len(O.interactions.all(False)), collider.numAction - runs0, a.steps, getattr(collider, 'spinRuns', 0) - spin0,
-               getattr(collider, 'tightBoxes', 0)))
+        print('collider %s: %d interactions, %d runs in %d steps (%d for rotation), %d tight boxes' % (type(collider).__name__, len(
+            O.interactions.all(False)), collider.numAction - runs0, a.steps, getattr(collider, 'spinRuns', 0) - spin0, getattr(collider, 'tightBoxes', 0)))
     if a.dump:
-        timed = dict(state=a.load, steps=a.steps, secondsPerStep=wall, cpuSecondsPerStep=cpu, loopSecondsPerStep=1e-9 * nsPerStep[2][1],
-                     threads=O.numThreads)
+        timed = dict(state=a.load, steps=a.steps, secondsPerStep=wall, cpuSecondsPerStep=cpu, loopSecondsPerStep=1e-9 * nsPerStep[2][1], threads=O.numThreads)
         O.load(a.load)
         O.run(1, True)
         n = poses.dump(O, a.steps, a.dump, timed)

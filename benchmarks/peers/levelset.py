@@ -62,9 +62,8 @@ from benchlib import (EDGE, RADIUS, DENSITY, SPACING, H, YERMIS_ASPECT, layout, 
 import shapeerror
 from yade import utils
 from yade.wrapper import (Omega, Body, ViscElMat, LevelSet, RegularGrid, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator,
-                          Bo1_LevelSet_Aabb, Bo1_Box_Aabb, Bo1_Wall_Aabb, Ig2_LevelSet_LevelSet_ScGeom, Ig2_Box_LevelSet_ScGeom,
-                          Ig2_Wall_LevelSet_ScGeom, Ip2_ViscElMat_ViscElMat_ViscElPhys,
-                          Law2_ScGeom_ViscElPhys_Basic)
+                          Bo1_LevelSet_Aabb, Bo1_Box_Aabb, Bo1_Wall_Aabb, Ig2_LevelSet_LevelSet_ScGeom, Ig2_Box_LevelSet_ScGeom, Ig2_Wall_LevelSet_ScGeom,
+                          Ip2_ViscElMat_ViscElMat_ViscElPhys, Law2_ScGeom_ViscElPhys_Basic)
 from yade.minieigenHP import Vector3, Vector3i, Quaternion
 
 O = Omega()
@@ -131,9 +130,9 @@ def shapeErrors(a, shape, field, lo, spacing):
     nodes = numpy.array([[v[0], v[1], v[2]] for v in shape.surfNodes])
     eToIso = shapeerror.trilinear(field, lo, spacing, E)
     nToExact = exactDistance(a, nodes)
-    return dict(shapeError=shapeerror.hausdorff(eToIso, nToExact), isoErrorExactSide=float(numpy.abs(eToIso).max()),
-                isoErrorNodeSide=float(numpy.abs(nToExact).max()), nodeGap=float(shapeerror.nearestDistance(E, nodes).max()),
-                surfNodes=len(nodes), lowestNode=float(-nodes[:, 2].min()))
+    return dict(shapeError=shapeerror.hausdorff(eToIso,
+                                                nToExact), isoErrorExactSide=float(numpy.abs(eToIso).max()), isoErrorNodeSide=float(numpy.abs(nToExact).max()),
+                nodeGap=float(shapeerror.nearestDistance(E, nodes).max()), surfNodes=len(nodes), lowestNode=float(-nodes[:, 2].min()))
 
 
 def material(a, cn=0.0):
@@ -206,8 +205,7 @@ def main():
     for g, n in a.res:
         proto, field, lo, nGP, setup = makeShape(a, g, n)
         err = shapeErrors(a, proto.shape, field, lo, g)
-        base = dict(code='levelset', shape=a.shape, spacing=g, gridPoints=nGP, nSurfNodesAsked=n, kn=a.kn, mass=proto.state.mass, setupSeconds=setup,
-                    **err)
+        base = dict(code='levelset', shape=a.shape, spacing=g, gridPoints=nGP, nSurfNodesAsked=n, kn=a.kn, mass=proto.state.mass, setupSeconds=setup, **err)
         print('levelset %s spacing %g, %d grid points a side, %d nodes: shape error %.4f (iso %.4f / %.4f, node gap %.4f), mass %.4f' %
               (a.shape, g, nGP, err['surfNodes'], err['shapeError'], err['isoErrorExactSide'], err['isoErrorNodeSide'], err['nodeGap'], proto.state.mass))
         if a.rest_steps > 0 and a.shape == 'cube':
@@ -231,8 +229,10 @@ def main():
                   (dt, 1e6 * r['secondsPerStep'], r['contacts'], r['stable'], r['energyGain'], r['zmin'], r['maxOverlap']))
     meta = dict(spheroradius=RADIUS, coreEdge=EDGE, yermisRadius=a.yR if a.shape == 'yermis' else None, yermisHalfLength=a.yh if a.shape == 'yermis' else None,
                 samples=a.samples)
-    keys = ['code', 'shape', 'spacing', 'gridPoints', 'surfNodes', 'shapeError', 'isoErrorExactSide', 'isoErrorNodeSide', 'nodeGap', 'mass', 'kn', 'grains',
-            'window', 'dt', 'steps', 'secondsPerStep', 'contacts', 'stable', 'energyGain', 'zmin', 'zmax', 'maxOverlap', 'cpuPercent', 'setupSeconds']
+    keys = [
+        'code', 'shape', 'spacing', 'gridPoints', 'surfNodes', 'shapeError', 'isoErrorExactSide', 'isoErrorNodeSide', 'nodeGap', 'mass', 'kn', 'grains',
+        'window', 'dt', 'steps', 'secondsPerStep', 'contacts', 'stable', 'energyGain', 'zmin', 'zmax', 'maxOverlap', 'cpuPercent', 'setupSeconds'
+    ]
     if rows:
         write(a.out, 'peers_levelset_%s' % a.shape, rows, keys, **meta)
     if restRows:

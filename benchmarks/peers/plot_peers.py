@@ -8,6 +8,7 @@ import csv
 import sys
 
 import matplotlib
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
@@ -20,7 +21,8 @@ def main():
         for r in csv.DictReader(open(path)):
             if r["code"] != "yade" or not r["ratioLammpsPerStep"]:
                 continue
-            labels.append("%s %s\nsteps %s\ndt %s, skin %s" % (r["shape"], "forming" if r["window"].startswith("2000") else "settled", r["window"], r["dt"], r["lammpsSkin"]))
+            labels.append("%s %s\nsteps %s\ndt %s, skin %s" %
+                          (r["shape"], "forming" if r["window"].startswith("2000") else "settled", r["window"], r["dt"], r["lammpsSkin"]))
             perStep.append(float(r["ratioLammpsPerStep"]))
             perContact.append(float(r["ratioLammpsPerContact"]))
     fig, ax = plt.subplots(figsize=(max(6, 1.3 * len(labels)), 4.2))

@@ -31,9 +31,8 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..'))
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
-from benchlib import (EDGE, RADIUS, DENSITY, KN, layout, quaternion, periodicFloor, floorHalfWidth, buildPile, contacts, touchingPairs,
-                      dynamicBodies, timeWindow, window, options, write, pyplot, savefig, peerRest,
-                      PEER_REST_KEYS)
+from benchlib import (EDGE, RADIUS, DENSITY, KN, layout, quaternion, periodicFloor, floorHalfWidth, buildPile, contacts, touchingPairs, dynamicBodies,
+                      timeWindow, window, options, write, pyplot, savefig, peerRest, PEER_REST_KEYS)
 from shapeerror import sharpCubeError
 from yade import utils
 from yade.wrapper import (Omega, PolyhedraMat, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator, Bo1_Polyhedra_Aabb,
@@ -134,17 +133,21 @@ def main():
     ours['ratioPeerPerStep'] = peer['secondsPerStep'] / ours['secondsPerStep']
     ours['ratioPeerPerPair'] = peer['secondsPerPairStep'] / ours['secondsPerPairStep']
     for r in (ours, peer):
-        print('%-10s window %s: %9.1f us/step, %6.1f touching pairs, %9.2f us/pair/step %s' %
-              (r['code'], r['window'], 1e6 * r['secondsPerStep'], r['pairs'], 1e6 * r['secondsPerPairStep'],
-               'ratio Polyhedra/ours %.1f per step, %.1f per pair' % (r['ratioPeerPerStep'], r['ratioPeerPerPair']) if r is ours else ''))
-    keys = ['code', 'shapeError', 'window', 'dt', 'verletDist', 'bodies', 'mass', 'steps', 'secondsPerStep', 'pairs', 'secondsPerPairStep', 'featureContacts',
-            'secondsPerFeatureContactStep', 'ratioPeerPerStep', 'ratioPeerPerPair', 'zmin', 'zmax', 'kineticEnd', 'cpuPercent']
+        print(
+            '%-10s window %s: %9.1f us/step, %6.1f touching pairs, %9.2f us/pair/step %s' %
+            (r['code'], r['window'], 1e6 * r['secondsPerStep'], r['pairs'], 1e6 * r['secondsPerPairStep'], 'ratio Polyhedra/ours %.1f per step, %.1f per pair' %
+             (r['ratioPeerPerStep'], r['ratioPeerPerPair']) if r is ours else ''))
+    keys = [
+        'code', 'shapeError', 'window', 'dt', 'verletDist', 'bodies', 'mass', 'steps', 'secondsPerStep', 'pairs', 'secondsPerPairStep', 'featureContacts',
+        'secondsPerFeatureContactStep', 'ratioPeerPerStep', 'ratioPeerPerPair', 'zmin', 'zmax', 'kineticEnd', 'cpuPercent'
+    ]
     stem = write(a.out, 'peers_polyhedra', [ours, peer], keys, polyhedronSide=SIDE, polyhedraKn=KN_VOLUME)
     if a.rest_steps > 0:
         r = rest(a)
         print('polyhedra rest: force/weight - 1 = %.3g, height error %.3g (own law), tilt %.3g deg, speed %.2g' %
               (r['forceError'], r['heightErrorOwn'], r['tiltDegrees'], r['speed']))
-        write(a.out, 'peers_polyhedra_rest', [r], ['code', 'shape', 'shapeError', 'mass', 'kn', 'damping'] + PEER_REST_KEYS, polyhedronSide=SIDE, polyhedraKn=KN_VOLUME)
+        write(a.out, 'peers_polyhedra_rest', [r], ['code', 'shape', 'shapeError', 'mass', 'kn', 'damping'] + PEER_REST_KEYS, polyhedronSide=SIDE,
+              polyhedraKn=KN_VOLUME)
     plt = pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(8, 3.4))
     names = ['ours (rounded cube)', 'YADE Polyhedra']

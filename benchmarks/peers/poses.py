@@ -61,8 +61,9 @@ def dump(O, steps, path, meta):
                 s1, s2 = O.bodies[i.id1].state, O.bodies[i.id2].state
                 pos2 = s2.pos + (O.cell.hSize * Vector3(*[float(c) for c in i.cellDist]) if O.periodic else Vector3.Zero)
                 R1, R2 = s1.ori.toRotationMatrix(), s2.ori.toRotationMatrix()
-                rows.append(struct.pack('<4i24d', i.id1, i.id2, ofBody[i.id1], ofBody[i.id2], *(list(s1.pos) + [R1[r, c] for r in range(3) for c in range(3)] + list(pos2) +
-                                                                                            [R2[r, c] for r in range(3) for c in range(3)])))
+                rows.append(
+                    struct.pack('<4i24d', i.id1, i.id2, ofBody[i.id1], ofBody[i.id2],
+                                *(list(s1.pos) + [R1[r, c] for r in range(3) for c in range(3)] + list(pos2) + [R2[r, c] for r in range(3) for c in range(3)])))
             f.write(struct.pack('<i', len(rows)))
             f.write(b''.join(rows))
             total += len(rows)

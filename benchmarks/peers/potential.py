@@ -139,8 +139,8 @@ def ppShape(d, r, R, k, half, boundary=False, idx=0, boundPoints=None):
     e = Vector3(*half) * 1.001
     extra = dict(vertices=boundPoints) if boundPoints else {}
     return PotentialParticle(k=k, r=r, R=R, a=PLANES[0], b=PLANES[1], c=PLANES[2], d=list(d), isBoundary=boundary, fixedNormal=boundary,
-                             boundaryNormal=Vector3(0, 0, 1) if boundary else Vector3(0, 0, 0), AabbMinMax=True, minAabb=e, maxAabb=e,
-                             minAabbRotated=e, maxAabbRotated=e, id=idx, **extra)
+                             boundaryNormal=Vector3(0, 0, 1) if boundary else Vector3(0, 0, 0), AabbMinMax=True, minAabb=e, maxAabb=e, minAabbRotated=e,
+                             maxAabbRotated=e, id=idx, **extra)
 
 
 def floorBody(cx, cy, W):
@@ -252,8 +252,10 @@ def main():
             print('  dt %g: %9.1f us/step, %7.1f contacts, stable %s (energy gain %.2g, zmin %.3f, max overlap %.4f)' %
                   (dt, 1e6 * r['secondsPerStep'], r['contacts'], r['stable'], r['energyGain'], r['zmin'], r['maxOverlap']))
     meta = dict(spheroradius=RADIUS, coreEdge=EDGE, samples=a.samples, yermis='not representable: PotentialParticle is convex')
-    keys = ['code', 'shape', 'k', 'ppR', 'shapeError', 'halfWidth', 'mass', 'kn', 'grains', 'window', 'dt', 'steps', 'secondsPerStep', 'contacts', 'stable',
-            'energyGain', 'zmin', 'zmax', 'maxOverlap', 'floorTopDeviation', 'cpuPercent', 'setupSeconds']
+    keys = [
+        'code', 'shape', 'k', 'ppR', 'shapeError', 'halfWidth', 'mass', 'kn', 'grains', 'window', 'dt', 'steps', 'secondsPerStep', 'contacts', 'stable',
+        'energyGain', 'zmin', 'zmax', 'maxOverlap', 'floorTopDeviation', 'cpuPercent', 'setupSeconds'
+    ]
     if rows:
         write(a.out, 'peers_potential', rows, keys, **meta)
     if restRows:

@@ -107,8 +107,13 @@ def child(a, yade, script, extra):
     env = dict(os.environ)
     if yade == a.debian_yade:
         env.pop('YADE_PREFIX', None)
-    cmd = [yade, '-j1', '-n', '-x', os.path.join(HERE, script), '--window=%d:%d' % (a.w0, a.w1), '--dt=%g' % a.dt, '--rest-steps=%d' % a.rest_steps,
-           '--out=' + a.out] + extra
+    cmd = [
+        yade, '-j1', '-n', '-x',
+        os.path.join(HERE, script),
+        '--window=%d:%d' % (a.w0, a.w1),
+        '--dt=%g' % a.dt,
+        '--rest-steps=%d' % a.rest_steps, '--out=' + a.out
+    ] + extra
     print('== ' + ' '.join(cmd))
     sys.stdout.flush()
     t0 = time.time()
@@ -208,17 +213,23 @@ def plot(a, rows, stem):
 def main():
     a = args()
     if not a.plot_only:
-        write(a.out, 'ours_shapes', ours(a), ['code', 'shape', 'dt', 'window', 'verletDist', 'steps', 'secondsPerStep', 'pairs', 'featureContacts', 'stable',
-                                              'energyGain', 'zmin', 'zmax', 'maxOverlap', 'cpuPercent'])
+        write(a.out, 'ours_shapes', ours(a), [
+            'code', 'shape', 'dt', 'window', 'verletDist', 'steps', 'secondsPerStep', 'pairs', 'featureContacts', 'stable', 'energyGain', 'zmin', 'zmax',
+            'maxOverlap', 'cpuPercent'
+        ])
         if a.rest_steps > 0:
             write(a.out, 'ours_shapes_rest', [oursRest(a)], ['code', 'shape', 'floor', 'mass', 'kn', 'damping'] + PEER_REST_KEYS)
         runPeers(a)
     rows, rest = collect(a)
-    keys = ['code', 'shape', 'resolution', 'shapeError', 'dt', 'window', 'msPerStep', 'cpuPercent', 'cpuMsPerStep', 'ratioToOurs', 'cpuRatioToOurs', 'contacts', 'featureContacts', 'stable', 'energyGain', 'zmin',
-            'maxOverlap']
+    keys = [
+        'code', 'shape', 'resolution', 'shapeError', 'dt', 'window', 'msPerStep', 'cpuPercent', 'cpuMsPerStep', 'ratioToOurs', 'cpuRatioToOurs', 'contacts',
+        'featureContacts', 'stable', 'energyGain', 'zmin', 'maxOverlap'
+    ]
     stem = write(a.out, 'peers_shape_error', rows, keys, debianYade=a.debian_yade)
-    write(a.out, 'peers_shape_error_rest', rest, ['code', 'shape', 'resolution', 'floor', 'shapeError', 'cpuMsPerStep', 'forceError', 'heightErrorOwn',
-                                                  'heightErrorExact', 'tiltDegrees', 'speed', 'contacts'])
+    write(a.out, 'peers_shape_error_rest', rest, [
+        'code', 'shape', 'resolution', 'floor', 'shapeError', 'cpuMsPerStep', 'forceError', 'heightErrorOwn', 'heightErrorExact', 'tiltDegrees', 'speed',
+        'contacts'
+    ])
     for r in rows:
         print('%-10s %-6s %-22s error %.4f dt %g: %9.2f ms/step, CPU %9.2f ms/step (x%s of ours), %6.1f contacts, stable %s' %
               (r['code'], r['shape'], r['resolution'], r['shapeError'], r['dt'], r['msPerStep'], r['cpuMsPerStep'],

@@ -15,8 +15,8 @@
 namespace yade {
 
 namespace {
-	using K     = CGAL::Exact_predicates_inexact_constructions_kernel;
-	using Mesh  = CGAL::Surface_mesh<K::Point_3>;
+	using K    = CGAL::Exact_predicates_inexact_constructions_kernel;
+	using Mesh = CGAL::Surface_mesh<K::Point_3>;
 	int root(std::vector<int>& parent, int i)
 	{
 		while (parent[i] != i)

@@ -46,21 +46,23 @@ namespace {
 	using ListKey = std::tuple<const void*, const void*, bool>; // (context, core, coarse)
 	// Used from the GL thread only (YADE draws every view there).
 	std::map<ListKey, ListEntry> displayLists;
-	std::size_t                  sweepAt = 64; // drop the entries of dead cores when the map reaches this
-	long                         heldTriangles = 0; // in the lists of displayLists
+	std::size_t                  sweepAt       = 64; // drop the entries of dead cores when the map reaches this
+	long                         heldTriangles = 0;  // in the lists of displayLists
 
 	int compileList(const SpheroPoly::Core& core, int segments, GLuint& list)
 	{
 		const auto mesh = spheropoly::viewMesh(core, segments);
 		list            = glGenLists(1);
-		glNewList(list, GL_COMPILE);
-		glBegin(GL_TRIANGLES);
-		for (const auto& t : mesh.triangles)
-			for (int k : t) {
-				glNormal3v(mesh.normals[std::size_t(k)]);
-				glVertex3v(mesh.points[std::size_t(k)]);
-			}
-		glEnd();
+		glNewList(list, GL_COMPILE)
+			;
+			glBegin(GL_TRIANGLES)
+				;
+				for (const auto& t : mesh.triangles)
+					for (int k : t) {
+						glNormal3v(mesh.normals[std::size_t(k)]);
+						glVertex3v(mesh.points[std::size_t(k)]);
+					}
+			glEnd();
 		glEndList();
 		return int(mesh.triangles.size());
 	}
@@ -106,7 +108,7 @@ namespace {
 		glGetIntegerv(GL_VIEWPORT, vp);
 		const Real zEye = Real(mv[14]);
 		const Real w    = Real(pr[11]) * zEye + Real(pr[15]); // clip w of the centre: -z for perspective, 1 for ortho
-		if (!(w > 0)) return 0;                                 // at or behind the eye
+		if (!(w > 0)) return 0;                               // at or behind the eye
 		return r * Real(pr[5]) * Real(vp[3]) / (2 * w);
 	}
 
@@ -136,16 +138,18 @@ void Gl1_SpheroPoly::go(const shared_ptr<Shape>& shape, const shared_ptr<State>&
 	if (wire || wire2) {
 		glDisable(GL_LIGHTING);
 		glLineWidth(GLfloat(lineWidth));
-		glBegin(GL_LINES);
-		for (const auto& e : core.edges) {
-			glVertex3v(core.vertices[std::size_t(e[0])]);
-			glVertex3v(core.vertices[std::size_t(e[1])]);
-		}
+		glBegin(GL_LINES)
+			;
+			for (const auto& e : core.edges) {
+				glVertex3v(core.vertices[std::size_t(e[0])]);
+				glVertex3v(core.vertices[std::size_t(e[1])]);
+			}
 		glEnd();
 		glPointSize(GLfloat(std::max<Real>(3, 2 * lineWidth)));
-		glBegin(GL_POINTS);
-		for (int v : core.isolatedVertices)
-			glVertex3v(core.vertices[std::size_t(v)]);
+		glBegin(GL_POINTS)
+			;
+			for (int v : core.isolatedVertices)
+				glVertex3v(core.vertices[std::size_t(v)]);
 		glEnd();
 		glLineWidth(GLfloat(1));
 		return;
@@ -165,7 +169,7 @@ void Gl1_SpheroPolyGeom::go(const shared_ptr<IGeom>& ig, const shared_ptr<Intera
 	Real L = normalLength;
 	if (!(L > 0)) {
 		const Real r1 = roundingRadius(b1), r2 = roundingRadius(b2);
-		L             = std::isfinite(r1) && std::isfinite(r2) ? std::min(r1, r2) : (std::isfinite(r1) ? r1 : r2);
+		L = std::isfinite(r1) && std::isfinite(r2) ? std::min(r1, r2) : (std::isfinite(r1) ? r1 : r2);
 		if (!(L > 0)) return; // no length to draw with
 	}
 	// Over the bodies: a contact lies in the overlap of two bodies, inside both surfaces.
@@ -177,18 +181,20 @@ void Gl1_SpheroPolyGeom::go(const shared_ptr<IGeom>& ig, const shared_ptr<Intera
 			glColor3(1.0, 0.85, 0.1);
 	};
 	glPointSize(GLfloat(pointSize));
-	glBegin(GL_POINTS);
-	for (int i = 0; i < g->size(); ++i) {
-		colour(i);
-		glVertex3v(g->points[std::size_t(i)]);
-	}
+	glBegin(GL_POINTS)
+		;
+		for (int i = 0; i < g->size(); ++i) {
+			colour(i);
+			glVertex3v(g->points[std::size_t(i)]);
+		}
 	glEnd();
-	glBegin(GL_LINES);
-	for (int i = 0; i < g->size(); ++i) {
-		colour(i);
-		glVertex3v(g->points[std::size_t(i)]);
-		glVertex3v(Vector3r(g->points[std::size_t(i)] + L * g->normals[std::size_t(i)]));
-	}
+	glBegin(GL_LINES)
+		;
+		for (int i = 0; i < g->size(); ++i) {
+			colour(i);
+			glVertex3v(g->points[std::size_t(i)]);
+			glVertex3v(Vector3r(g->points[std::size_t(i)] + L * g->normals[std::size_t(i)]));
+		}
 	glEnd();
 	const auto* phys = forces ? dynamic_cast<const SpheroPolyPhys*>(I->phys.get()) : nullptr;
 	if (!phys) {
@@ -197,16 +203,17 @@ void Gl1_SpheroPolyGeom::go(const shared_ptr<IGeom>& ig, const shared_ptr<Intera
 	}
 	const std::size_t n = std::min({ phys->loads.size(), phys->shears.size(), phys->springNormals.size(), phys->springPoints.size() });
 	glColor3(0.9, 0.1, 0.1);
-	glBegin(GL_LINES);
-	for (std::size_t k = 0; k < n; ++k) {
-		const Vector3r F = phys->loads[k] * phys->springNormals[k] + phys->shears[k];
-		const Real     f = F.norm();
-		if (!std::isfinite(f) || f == 0) continue;
-		maxForce         = std::max(maxForce, f);
-		const Real scale = forceScale > 0 ? forceScale : (forceLength > 0 ? forceLength : 4 * L) / maxForce;
-		glVertex3v(phys->springPoints[k]);
-		glVertex3v(Vector3r(phys->springPoints[k] + scale * F));
-	}
+	glBegin(GL_LINES)
+		;
+		for (std::size_t k = 0; k < n; ++k) {
+			const Vector3r F = phys->loads[k] * phys->springNormals[k] + phys->shears[k];
+			const Real     f = F.norm();
+			if (!std::isfinite(f) || f == 0) continue;
+			maxForce         = std::max(maxForce, f);
+			const Real scale = forceScale > 0 ? forceScale : (forceLength > 0 ? forceLength : 4 * L) / maxForce;
+			glVertex3v(phys->springPoints[k]);
+			glVertex3v(Vector3r(phys->springPoints[k] + scale * F));
+		}
 	glEnd();
 	glEnable(GL_DEPTH_TEST);
 }

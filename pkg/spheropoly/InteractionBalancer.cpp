@@ -25,11 +25,11 @@ namespace {
 	// kept pair is one distance query (half a unit); a contact adds the inclusion-exclusion and the
 	// Law2's spring (two units). A potential interaction with no geometry yet ends at the Ig2's
 	// bounding-sphere test. These are relative weights: only the ranking and the sums matter.
-	constexpr Real costNoGeom       = 0.1;
-	constexpr Real costPair         = 1;
-	constexpr Real costPerKeptPair  = 0.5;
-	constexpr Real costPerContact   = 2;
-	constexpr std::size_t minSlice  = 4; // interactions per slice at least
+	constexpr Real        costNoGeom      = 0.1;
+	constexpr Real        costPair        = 1;
+	constexpr Real        costPerKeptPair = 0.5;
+	constexpr Real        costPerContact  = 2;
+	constexpr std::size_t minSlice        = 4; // interactions per slice at least
 
 	struct Shares {
 		Real firstHalf = 0, peak = 0;
@@ -37,9 +37,9 @@ namespace {
 	// How the costs c (in container order) fall on the first half and on `blocks` equal slices.
 	Shares shares(const std::vector<Real>& c, std::size_t blocks)
 	{
-		Shares      s;
-		const auto  n     = c.size();
-		const Real  total = std::accumulate(c.begin(), c.end(), Real(0));
+		Shares     s;
+		const auto n     = c.size();
+		const Real total = std::accumulate(c.begin(), c.end(), Real(0));
 		if (!(total > 0)) return s;
 		for (std::size_t b = 0; b < blocks; ++b) {
 			const Real slice = std::accumulate(c.begin() + n * b / blocks, c.begin() + n * (b + 1) / blocks, Real(0));

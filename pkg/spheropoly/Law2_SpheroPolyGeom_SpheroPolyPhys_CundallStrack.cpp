@@ -54,7 +54,8 @@ namespace {
 	{
 		Real e = 0;
 		for (std::size_t j = 0; j < ph.springKeys.size(); ++j)
-			if ((!used || !(*used)[j]) && lastDepth(ph, j) > lastOffset(ph, j)) e += 0.5 * lastWeight(ph, j) * ph.kn * math::pow(lastDepth(ph, j) - lastOffset(ph, j), 2);
+			if ((!used || !(*used)[j]) && lastDepth(ph, j) > lastOffset(ph, j))
+				e += 0.5 * lastWeight(ph, j) * ph.kn * math::pow(lastDepth(ph, j) - lastOffset(ph, j), 2);
 		return e;
 	}
 	spheropoly::ContactLaw<Real> lawOf(const SpheroPolyPhys& ph, bool allowAttraction)
@@ -70,8 +71,7 @@ namespace {
 	}
 }
 
-void Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::addForces(
-        Body::id_t id1, Body::id_t id2, const Vector3r& f2, const Vector3r& t1, const Vector3r& t2)
+void Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::addForces(Body::id_t id1, Body::id_t id2, const Vector3r& f2, const Vector3r& t1, const Vector3r& t2)
 {
 #ifdef YADE_OPENMP
 	if (threadForces) {
@@ -89,17 +89,17 @@ void Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::addForces(
 
 bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig, shared_ptr<IPhys>& ip, Interaction* I)
 {
-	SpheroPolyGeom& g  = static_cast<SpheroPolyGeom&>(*ig);
-	SpheroPolyPhys& ph = static_cast<SpheroPolyPhys&>(*ip);
-	const Body*     b1 = Body::byId(I->getId1(), scene).get();
-	const Body*     b2 = Body::byId(I->getId2(), scene).get();
-	const State&    s1 = *b1->state;
-	const State&    s2 = *b2->state;
-	const Real      dt = scene->dt;
+	SpheroPolyGeom& g        = static_cast<SpheroPolyGeom&>(*ig);
+	SpheroPolyPhys& ph       = static_cast<SpheroPolyPhys&>(*ip);
+	const Body*     b1       = Body::byId(I->getId1(), scene).get();
+	const Body*     b2       = Body::byId(I->getId2(), scene).get();
+	const State&    s1       = *b1->state;
+	const State&    s2       = *b2->state;
+	const Real      dt       = scene->dt;
 	const Vector3r  shift2   = scene->isPeriodic ? Vector3r(scene->cell->hSize * I->cellDist.cast<Real>()) : Vector3r::Zero();
 	const Vector3r  shiftVel = scene->isPeriodic ? scene->cell->intrShiftVel(I->cellDist) : Vector3r::Zero();
 	const Vector3r  x1 = s1.pos, x2 = s2.pos + shift2;
-	const int       n  = g.size();
+	const int       n = g.size();
 	if (n == 0) { // every contact of the pair has separated: YADE erases the interaction
 		if (scene->trackEnergy) {
 			const Real switched = vanishedPotential(ph, nullptr);
@@ -113,8 +113,8 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 	}
 
 	// ---- the physical contacts: their terms, and the term whose key names each one's spring ----
-	Scratch&   w  = scratch();
-	const int  nc = g.contactCount();
+	Scratch&   w     = scratch();
+	const int  nc    = g.contactCount();
 	const auto zero3 = Vector3r::Zero();
 	w.elastic.assign(nc, zero3);
 	w.push.assign(nc, zero3);
@@ -143,7 +143,8 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 	w.from.assign(nc, -1);
 	w.used.assign(ph.springKeys.size(), 0);
 	// Every contact on last step's spring of the same index, and no other spring: in place.
-	bool inPlace = fastPaths && ph.springKeys.size() == std::size_t(nc) && ph.springs.size() == std::size_t(nc) && ph.springNormals.size() == std::size_t(nc);
+	bool inPlace
+	        = fastPaths && ph.springKeys.size() == std::size_t(nc) && ph.springs.size() == std::size_t(nc) && ph.springNormals.size() == std::size_t(nc);
 	for (int c = 0; c < nc && inPlace; ++c)
 		inPlace = ph.springKeys[c] == g.keys[w.rep[c]] && lastDepth(ph, c) > 0;
 	if (inPlace) {
@@ -216,9 +217,9 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 		// overlapping) are not switches: they push from their first depth, as in YADE's own laws.
 		Real off = 0;
 		if (offsetDeepBirths && w.count[c] == 1 && !ph.springKeys.empty()) {
-			const int      src      = w.from[c];
-			const Vector3r vRel     = (s2.vel + s2.angVel.cross(x - x2)) - (s1.vel + s1.angVel.cross(x - x1)) + shiftVel;
-			const Real     approach = birthTolerance * math::max(Real(0), -nn.dot(vRel)) * dt; // deeper than last step by the approach speed
+			const int      src       = w.from[c];
+			const Vector3r vRel      = (s2.vel + s2.angVel.cross(x - x2)) - (s1.vel + s1.angVel.cross(x - x1)) + shiftVel;
+			const Real     approach  = birthTolerance * math::max(Real(0), -nn.dot(vRel)) * dt; // deeper than last step by the approach speed
 			const bool     continued = src >= 0 && lastDepth(ph, src) > 0;
 			if (continued && !w.fresh[c]) off = lastOffset(ph, src); // the same contact
 			else if (continued) {
@@ -260,8 +261,9 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::go(shared_ptr<IGeom>& ig,
 		const Vector3r xc   = w.count[c] > 1 && w.pointWeight[c] > 0 ? Vector3r(w.point[c] / w.pointWeight[c]) : Vector3r(g.points[r]);
 		const Vector3r vRel = (s2.vel + s2.angVel.cross(xc - x2)) - (s1.vel + s1.angVel.cross(xc - x1)) + shiftVel;
 		const Vector3r push = w.pointWeight[c] > 0 ? w.push[c] : Vector3r(g.depths[r] * g.normals[r]);
-		const auto     resp = spheropoly::contactResponse(law, w.elastic[c], push, vRel, w.spring[c], w.nOld[c], w.nOld[c].dot(s1.angVel + s2.angVel), bool(w.fresh[c]), dt);
-		const Vector3r F    = resp.damper + resp.shear;
+		const auto     resp = spheropoly::contactResponse(
+                        law, w.elastic[c], push, vRel, w.spring[c], w.nOld[c], w.nOld[c].dot(s1.angVel + s2.angVel), bool(w.fresh[c]), dt);
+		const Vector3r F = resp.damper + resp.shear;
 		force += F;
 		torque1 += (xc - x1).cross(-F);
 		torque2 += (xc - x2).cross(F);
@@ -354,20 +356,29 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::continuesSingle(const Sph
 bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::goSingle(
         const SpheroPolyGeom& g, SpheroPolyPhys& ph, const Body& b1, const Body& b2, const Vector3r& x1, const Vector3r& x2, const Vector3r& shiftVel)
 {
-	const State&    s1 = *b1.state;
-	const State&    s2 = *b2.state;
-	const Vector3r& nn = g.normals[0];
-	const Vector3r& x  = g.points[0];
-	const Real      d  = g.depths[0];
-	const Real      wt = g.weight(0); // (1)
-	const Real      off = offsetDeepBirths ? math::min(ph.depthOffsets[0], d) : Real(0); // the same contact keeps its offset
-	const Real      de  = d - off;
-	const Vector3r  Fe  = (wt * ph.kn * de) * nn;
+	const State&    s1   = *b1.state;
+	const State&    s2   = *b2.state;
+	const Vector3r& nn   = g.normals[0];
+	const Vector3r& x    = g.points[0];
+	const Real      d    = g.depths[0];
+	const Real      wt   = g.weight(0);                                                   // (1)
+	const Real      off  = offsetDeepBirths ? math::min(ph.depthOffsets[0], d) : Real(0); // the same contact keeps its offset
+	const Real      de   = d - off;
+	const Vector3r  Fe   = (wt * ph.kn * de) * nn;
 	const Vector3r  vRel = (s2.vel + s2.angVel.cross(x - x2)) - (s1.vel + s1.angVel.cross(x - x1)) + shiftVel;
 	Vector3r        s    = ph.springs[0];
-	const auto      resp = spheropoly::contactResponse(lawOf(ph, allowAttraction), Fe, Vector3r((wt * d) * nn), vRel, s, ph.springNormals[0], ph.springNormals[0].dot(s1.angVel + s2.angVel), false, scene->dt);
-	const Vector3r  Fr   = resp.damper + resp.shear;
-	const Vector3r  F    = Fe + Fr;
+	const auto      resp = spheropoly::contactResponse(
+                lawOf(ph, allowAttraction),
+                Fe,
+                Vector3r((wt * d) * nn),
+                vRel,
+                s,
+                ph.springNormals[0],
+                ph.springNormals[0].dot(s1.angVel + s2.angVel),
+                false,
+                scene->dt);
+	const Vector3r Fr = resp.damper + resp.shear;
+	const Vector3r F  = Fe + Fr;
 	if (ph.forces.size() != 1) ph.forces.resize(1);
 	if (ph.loads.size() != 1) ph.loads.resize(1);
 	if (ph.shears.size() != 1) ph.shears.resize(1);
@@ -385,7 +396,11 @@ bool Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack::goSingle(
 	addForces(b1.id, b2.id, F, Vector3r((x - x1).cross(-Fe) + (x - x1).cross(-Fr)), Vector3r((x - x2).cross(Fe) + (x - x2).cross(Fr)));
 	if (scene->trackEnergy) { // no contact vanished, none switched
 		// The pair's potential, as the general loop books it (less what an offset takes off).
-		scene->energy->add(0.5 * wt * ph.kn * (de * de - d * d) + 0.5 * ph.kn * g.potential + resp.shearEnergy, "elastPotential", elastPotentialIx, /*reset*/ true);
+		scene->energy->add(
+		        0.5 * wt * ph.kn * (de * de - d * d) + 0.5 * ph.kn * g.potential + resp.shearEnergy,
+		        "elastPotential",
+		        elastPotentialIx,
+		        /*reset*/ true);
 		if (resp.viscous != 0) scene->energy->add(resp.viscous, "viscDamp", viscDampIx, /*reset*/ false);
 		if (resp.slip > 0) scene->energy->add(resp.slip, "plastDissip", plastDissipIx, /*reset*/ false);
 	}

@@ -67,8 +67,9 @@ private:
 	// The fast path of a pair whose only term is on last step's only spring's feature pair.
 	static bool continuesSingle(const SpheroPolyGeom& g, const SpheroPolyPhys& ph);
 	// Force f2 on body 2 and -f2 on body 1, torques t1 and t2, into threadForces or O.forces.
-	void        addForces(Body::id_t id1, Body::id_t id2, const Vector3r& f2, const Vector3r& t1, const Vector3r& t2);
-	bool        goSingle(const SpheroPolyGeom& g, SpheroPolyPhys& ph, const Body& b1, const Body& b2, const Vector3r& x1, const Vector3r& x2, const Vector3r& shiftVel);
+	void addForces(Body::id_t id1, Body::id_t id2, const Vector3r& f2, const Vector3r& t1, const Vector3r& t2);
+	bool
+	goSingle(const SpheroPolyGeom& g, SpheroPolyPhys& ph, const Body& b1, const Body& b2, const Vector3r& x1, const Vector3r& x2, const Vector3r& shiftVel);
 };
 REGISTER_SERIALIZABLE(Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack);
 

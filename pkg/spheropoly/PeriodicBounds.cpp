@@ -37,15 +37,16 @@ void Bo1_Wall_PeriodicAabb::go(const shared_ptr<Shape>& shape, shared_ptr<Bound>
 {
 	const Wall& w = static_cast<const Wall&>(*shape);
 	if (!bound) bound = shared_ptr<Bound>(new Aabb);
-	Aabb&      box = static_cast<Aabb&>(*bound);
-	const Real inf = std::numeric_limits<Real>::infinity();
-	box.min        = Vector3r::Constant(-inf);
-	box.max        = Vector3r::Constant(inf);
+	Aabb&      box  = static_cast<Aabb&>(*bound);
+	const Real inf  = std::numeric_limits<Real>::infinity();
+	box.min         = Vector3r::Constant(-inf);
+	box.max         = Vector3r::Constant(inf);
 	box.min[w.axis] = box.max[w.axis] = se3.position[w.axis];
 	if (!scene->isPeriodic) return;
 	if (scene->cell->hasShear()) { // (inside YADE's parallel loop: no exception may leave it)
 		bound.reset();
-		if (skips.add()) LOG_WARN(unboundWarning("Bo1_Wall_PeriodicAabb", body, "is a Wall in a sheared periodic cell, which this functor does not support"));
+		if (skips.add())
+			LOG_WARN(unboundWarning("Bo1_Wall_PeriodicAabb", body, "is a Wall in a sheared periodic cell, which this functor does not support"));
 		return;
 	}
 	// Centred on the cell, one and a bit periods wide along the wall's plane.

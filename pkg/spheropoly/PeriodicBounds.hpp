@@ -24,7 +24,7 @@ void spanWholePeriods(const Scene& scene, Vector3r& lo, Vector3r& hi);
     YADE's periodic collider loops forever on the infinite bounds of Bo1_Wall_Aabb. */
 class Bo1_Wall_PeriodicAabb : public BoundFunctor {
 public:
-	void go(const shared_ptr<Shape>& shape, shared_ptr<Bound>& bound, const Se3r& se3, const Body*) override;
+	void        go(const shared_ptr<Shape>& shape, shared_ptr<Bound>& bound, const Se3r& se3, const Body*) override;
 	SkipCounter skips; // walls met in a sheared cell
 	long        getSkipped() const { return skips.get(); }
 	FUNCTOR1D(Wall);

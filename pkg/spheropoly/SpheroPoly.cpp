@@ -28,8 +28,8 @@ namespace {
 	struct FaceLoopsFromPython {
 		FaceLoopsFromPython()
 		{
-			namespace bp = boost::python;
-			const bp::type_info ti = bp::type_id<std::vector<std::vector<int>>>();
+			namespace bp                           = boost::python;
+			const bp::type_info                ti  = bp::type_id<std::vector<std::vector<int>>>();
 			const bp::converter::registration* reg = bp::converter::registry::query(ti);
 			if (reg && reg->rvalue_chain) return; // someone registered it already
 			bp::converter::registry::push_back(&convertible, &construct, ti);
@@ -46,9 +46,9 @@ namespace {
 		}
 		static void construct(PyObject* obj, boost::python::converter::rvalue_from_python_stage1_data* data)
 		{
-			namespace bp = boost::python;
-			void* storage = ((bp::converter::rvalue_from_python_storage<std::vector<std::vector<int>>>*)data)->storage.bytes;
-			auto* loops   = new (storage) std::vector<std::vector<int>>();
+			namespace bp       = boost::python;
+			void*      storage = ((bp::converter::rvalue_from_python_storage<std::vector<std::vector<int>>>*)data)->storage.bytes;
+			auto*      loops   = new (storage) std::vector<std::vector<int>>();
 			bp::object seq(bp::handle<>(bp::borrowed(obj)));
 			const int  n = int(bp::len(seq));
 			loops->reserve(n);
@@ -73,8 +73,7 @@ namespace {
 	public:
 		using Core = SpheroPoly::Core;
 		// The live core whose geometry is exactly (v, e, f, r), or null.
-		std::shared_ptr<const Core>
-		find(const vector<Vector3r>& v, const vector<Vector2i>& e, const vector<vector<int>>& f, Real r)
+		std::shared_ptr<const Core> find(const vector<Vector3r>& v, const vector<Vector2i>& e, const vector<vector<int>>& f, Real r)
 		{
 			const std::lock_guard<std::mutex> lock(mutex);
 			const auto                        range = cores.equal_range(hash(v, e, f, r));
@@ -87,9 +86,9 @@ namespace {
 		// c, or the live core of c's geometry registered before it.
 		std::shared_ptr<const Core> intern(std::shared_ptr<const Core> c)
 		{
-			const std::size_t h = hash(c->vertices, c->edges, c->faces, c->radius);
+			const std::size_t                 h = hash(c->vertices, c->edges, c->faces, c->radius);
 			const std::lock_guard<std::mutex> lock(mutex);
-			auto range = cores.equal_range(h);
+			auto                              range = cores.equal_range(h);
 			for (auto it = range.first; it != range.second;) {
 				std::shared_ptr<const Core> o = it->second.lock();
 				if (!o) {
@@ -109,14 +108,13 @@ namespace {
 		}
 
 	private:
-		std::mutex                                                    mutex;
+		std::mutex                                                      mutex;
 		std::unordered_multimap<std::size_t, std::weak_ptr<const Core>> cores;
-		std::size_t                                                   swept = 0;
+		std::size_t                                                     swept = 0;
 
-		static void mix(std::size_t& h, std::size_t x) { h ^= x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2); }
-		static void mix(std::size_t& h, Real x) { mix(h, std::hash<double>()(double(x))); }
-		template <class V, class E>
-		static std::size_t hash(const std::vector<V>& v, const std::vector<E>& e, const vector<vector<int>>& f, Real r)
+		static void                                    mix(std::size_t& h, std::size_t x) { h ^= x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2); }
+		static void                                    mix(std::size_t& h, Real x) { mix(h, std::hash<double>()(double(x))); }
+		template <class V, class E> static std::size_t hash(const std::vector<V>& v, const std::vector<E>& e, const vector<vector<int>>& f, Real r)
 		{
 			std::size_t h = v.size();
 			mix(h, r);
@@ -243,9 +241,9 @@ boost::python::dict SpheroPoly::pyTolerances()
 
 boost::python::dict SpheroPoly::pyTopology() const
 {
-	const Core&            p = poly();
-	boost::python::list    kinds, edgeFaces, normals;
-	static const char*     names[] = { "free", "boundary", "convex", "reflex", "flat" }; // by EdgeKind value
+	const Core&         p = poly();
+	boost::python::list kinds, edgeFaces, normals;
+	static const char*  names[] = { "free", "boundary", "convex", "reflex", "flat" }; // by EdgeKind value
 	for (std::size_t e = 0; e < p.edges.size(); ++e) {
 		kinds.append(names[int(p.edgeKinds[e])]);
 		edgeFaces.append(Vector2i(p.edgeFaces[e][0], p.edgeFaces[e][1]));
@@ -267,7 +265,8 @@ void Bo1_SpheroPoly_Aabb::go(const shared_ptr<Shape>& shape, shared_ptr<Bound>& 
 	const SpheroPoly& s = static_cast<const SpheroPoly&>(*shape);
 	if (!s.core) { // no geometry yet (SpheroPoly() with no keywords): no bound, so no contact
 		bound.reset();
-		if (skips.add()) LOG_WARN(unboundWarning("Bo1_SpheroPoly_Aabb", body, "has a SpheroPoly without geometry (SpheroPoly() made with no keywords)"));
+		if (skips.add())
+			LOG_WARN(unboundWarning("Bo1_SpheroPoly_Aabb", body, "has a SpheroPoly without geometry (SpheroPoly() made with no keywords)"));
 		return;
 	}
 	const auto& p = *s.core;
@@ -277,14 +276,13 @@ void Bo1_SpheroPoly_Aabb::go(const shared_ptr<Shape>& shape, shared_ptr<Bound>& 
 	// Not this->scene: YADE caches the functor on the Shape (Shape::boundFunctor), and a script
 	// may give one Shape object to bodies of several scenes, also across O.reset(); a functor
 	// cached in an earlier scene keeps that scene's pointer, dangling once it is gone.
-	const Scene* sc = Omega::instance().getScene().get();
-	Aabb& box = *sb;
-	sb->refOri  = se3.orientation;
-	sb->spinCos = -1; // every rotation, unless a narrower box is made below
+	const Scene* sc  = Omega::instance().getScene().get();
+	Aabb&        box = *sb;
+	sb->refOri       = se3.orientation;
+	sb->spinCos      = -1; // every rotation, unless a narrower box is made below
 
-	const State* st        = body ? body->state.get() : nullptr;
-	const bool   cannotSpin = st && st->angVel.squaredNorm() == 0
-	        && (!body->isDynamic() || (st->blockedDOFs & State::DOF_RXRYRZ) == State::DOF_RXRYRZ);
+	const State* st         = body ? body->state.get() : nullptr;
+	const bool   cannotSpin = st && st->angVel.squaredNorm() == 0 && (!body->isDynamic() || (st->blockedDOFs & State::DOF_RXRYRZ) == State::DOF_RXRYRZ);
 	// The core's extent about the origin in every orientation (the bounding sphere's box).
 	const Real core = p.boundingRadius;
 	Vector3r   lo = Vector3r::Constant(-core), hi = Vector3r::Constant(core);
@@ -328,8 +326,8 @@ void Bo1_SpheroPoly_Aabb::go(const shared_ptr<Shape>& shape, shared_ptr<Bound>& 
 		return;
 	}
 	// Periodic cell: bounds live in the unsheared frame; widen for the shear as Bo1_Sphere_Aabb does.
-	Vector3r half = (hi - lo) / 2;
-	const Vector3r mid = (hi + lo) / 2;
+	Vector3r       half = (hi - lo) / 2;
+	const Vector3r mid  = (hi + lo) / 2;
 	if (sc->cell->hasShear()) {
 		const Vector3r  ref = half;
 		const Vector3r& cos = sc->cell->getCos();

@@ -31,20 +31,20 @@ public:
 	// validation: it was validated when built), else a new one, validated and registered. On
 	// invalid input restore the last valid attributes and throw std::invalid_argument (ValueError
 	// in Python) naming the problem.
-	void                    rebuild();
+	void rebuild();
 	// A new shape with this one's attributes and colour, holding the same core (not rebuilt); its
 	// colour, wire, highlight and attributes are its own from then on.
-	shared_ptr<SpheroPoly>  sharedCopy() const;
-	bool                    sharesCore(const SpheroPoly& other) const { return core && core == other.core; }
-	std::size_t             coreId() const { return reinterpret_cast<std::size_t>(core.get()); }
-	const Core&             poly() const;
-	Real                    boundingRadius() const { return poly().boundingRadius + radius; }
-	boost::python::dict     pyMassProperties(Real density, Real relTol) const;
-	boost::python::dict     pyTopology() const;
+	shared_ptr<SpheroPoly>      sharedCopy() const;
+	bool                        sharesCore(const SpheroPoly& other) const { return core && core == other.core; }
+	std::size_t                 coreId() const { return reinterpret_cast<std::size_t>(core.get()); }
+	const Core&                 poly() const;
+	Real                        boundingRadius() const { return poly().boundingRadius + radius; }
+	boost::python::dict         pyMassProperties(Real density, Real relTol) const;
+	boost::python::dict         pyTopology() const;
 	static boost::python::tuple pyConvexHull(const vector<Vector3r>& points);
 	static std::string          pyFaceProblem(const vector<Vector3r>& vertices, const vector<int>& loop);
 	static boost::python::dict  pyTolerances();
-	int                     nVertices() const { return int(vertices.size()); }
+	int                         nVertices() const { return int(vertices.size()); }
 
 	// clang-format off
 	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(SpheroPoly,Shape,

@@ -9,8 +9,8 @@
 
 namespace yade {
 
-YADE_PLUGIN((SpheroPolyGeom)(Ig2_SpheroPoly_Base)(Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom)(Ig2_Sphere_SpheroPoly_SpheroPolyGeom)(
-        Ig2_Wall_SpheroPoly_SpheroPolyGeom)(Ig2_Facet_SpheroPoly_SpheroPolyGeom));
+YADE_PLUGIN((
+        SpheroPolyGeom)(Ig2_SpheroPoly_Base)(Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom)(Ig2_Sphere_SpheroPoly_SpheroPolyGeom)(Ig2_Wall_SpheroPoly_SpheroPolyGeom)(Ig2_Facet_SpheroPoly_SpheroPolyGeom));
 CREATE_LOGGER(Ig2_SpheroPoly_Base);
 
 SpheroPolyGeom::~SpheroPolyGeom() { }
@@ -76,7 +76,10 @@ namespace {
 	// contact, no frame conversion; the same numbers as the general path.
 
 	// A one-vertex body's vertex relative to its position (at the origin, the factories' spheres: no rotation).
-	Vector3r vertexOffset(const SpheroPoly::Core& c, const Quaternionr& ori) { return c.vertices[0].isZero() ? Vector3r::Zero() : Vector3r(ori * c.vertices[0]); }
+	Vector3r vertexOffset(const SpheroPoly::Core& c, const Quaternionr& ori)
+	{
+		return c.vertices[0].isZero() ? Vector3r::Zero() : Vector3r(ori * c.vertices[0]);
+	}
 
 	// The contact of the vertices x1 of A and x2 of B, l the line of the bodies' positions.
 	void vertexContact(const SpheroPoly::Core& A, const SpheroPoly::Core& B, const Vector3r& x1, const Vector3r& x2, const Vector3r& l, SpheroPolyGeom& g)
@@ -124,7 +127,8 @@ namespace {
 		if (!v.empty()) prefetchLines(v.data(), std::min<std::size_t>(v.size() * sizeof(v[0]), 128));
 	}
 	template <class T> void prefetchObject(const T& x) { prefetchLines(&x, sizeof(T)); }
-	static_assert(sizeof(spheropoly::CandidateCacheHot<Real>) <= 8 * cacheLine, "CandidateCacheHot outgrew 8 cache lines, all of which prefetchGeom asks for");
+	static_assert(
+	        sizeof(spheropoly::CandidateCacheHot<Real>) <= 8 * cacheLine, "CandidateCacheHot outgrew 8 cache lines, all of which prefetchGeom asks for");
 	// What a call reads of the geometry: its first line, the cache's per-call fields (its
 	// CandidateCacheHot base), the contact lists' headers. (Addresses only: nothing is read here.)
 	void prefetchGeom(const SpheroPolyGeom* g)
@@ -188,7 +192,7 @@ bool Ig2_SpheroPoly_Base::collide(
 	// The cache pays off for bodies with many features (hoppers, rough plates); for small ones
 	// selecting the candidates anew is cheaper than testing the wider cached set.
 	const bool cached = !cullFeatures || (candidateMargin > 0 && A.featureCount() + B.featureCount() >= cacheMinFeatures);
-	g.cache.margin      = cullFeatures ? candidateMargin * reach : std::numeric_limits<Real>::infinity(); // infinite: every feature, selected once
+	g.cache.margin    = cullFeatures ? candidateMargin * reach : std::numeric_limits<Real>::infinity(); // infinite: every feature, selected once
 	if (g.cache.keepCandidates != cached) g.cache.valid = false;
 	g.cache.keepCandidates = cached; // not cached: the cache only lends its buffers (no allocation per step)
 	g.cache.keepTerms      = cullFeatures && termMargin > 0;
@@ -242,17 +246,20 @@ void Ig2_SpheroPoly_Base::reportDeep(const SpheroPolyGeom& g)
 	if (g.deepContacts == 0) return;
 	deepCount += g.deepContacts;
 	if (warnDeep && !warned.exchange(true)) { // once per functor: the counter keeps the tally
-		LOG_WARN("spheropoly: a contact depth reached the spheroradius (" << g.deepContacts
-		                                                                   << " contacts this step): the cores may pass through each other; reduce O.dt. "
-		                                                                      "Further cases are counted in Ig2 deepOverlaps.");
+		LOG_WARN(
+		        "spheropoly: a contact depth reached the spheroradius (" << g.deepContacts
+		                                                                 << " contacts this step): the cores may pass through each other; reduce O.dt. "
+		                                                                    "Further cases are counted in Ig2 deepOverlaps.");
 	}
 }
 
 bool Ig2_SpheroPoly_Base::skip(const Interaction& I, const std::string& why)
 {
 	if (skips.add())
-		LOG_WARN(getClassName() << ": bodies " << I.getId1() << " and " << I.getId2() << ": " << why
-		                        << "; the pair is skipped (no contact) and the run goes on. Further cases are counted in " << getClassName() << ".skipped.");
+		LOG_WARN(
+		        getClassName() << ": bodies " << I.getId1() << " and " << I.getId2() << ": " << why
+		                       << "; the pair is skipped (no contact) and the run goes on. Further cases are counted in " << getClassName()
+		                       << ".skipped.");
 	return false;
 }
 
@@ -290,7 +297,17 @@ bool Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom::go(
 	}
 	const Vector3r pos2 = state2.pos + shift2;
 	if (!I->geom && (pos2 - state1.pos).norm() > A.boundingRadius + B.boundingRadius + A.radius + B.radius) return force;
-	return collide(A, B, state1.pos, state1.ori, pos2, state2.ori, geomOf(I), force || I->isReal(), !bothFixed(state1, state2), I->phys.get()); // a real interaction is ended by the Law2
+	return collide(
+	        A,
+	        B,
+	        state1.pos,
+	        state1.ori,
+	        pos2,
+	        state2.ori,
+	        geomOf(I),
+	        force || I->isReal(),
+	        !bothFixed(state1, state2),
+	        I->phys.get()); // a real interaction is ended by the Law2
 }
 
 bool Ig2_Sphere_SpheroPoly_SpheroPolyGeom::go(
@@ -302,8 +319,8 @@ bool Ig2_Sphere_SpheroPoly_SpheroPolyGeom::go(
         const bool&                    force,
         const shared_ptr<Interaction>& I)
 {
-	const Real  r    = static_cast<const Sphere&>(*s1).radius;
-	const auto& b    = static_cast<const SpheroPoly&>(*s2);
+	const Real  r = static_cast<const Sphere&>(*s1).radius;
+	const auto& b = static_cast<const SpheroPoly&>(*s2);
 	if (!b.core) return skip(*I, noGeometry);
 	const auto&    B    = *b.core;
 	const Vector3r pos2 = state2.pos + shift2;
@@ -314,7 +331,16 @@ bool Ig2_Sphere_SpheroPoly_SpheroPolyGeom::go(
 		g.proxy       = std::make_shared<const SpheroPoly::Core>(SpheroPoly::Core::build({ Vector3r::Zero() }, {}, {}, r)); // (valid: r checked)
 		g.proxyRadius = r;
 	}
-	return collide(*g.proxy, B, state1.pos, state1.ori, pos2, state2.ori, g, force || I->isReal(), !bothFixed(state1, state2)); // a real interaction is ended by the Law2
+	return collide(
+	        *g.proxy,
+	        B,
+	        state1.pos,
+	        state1.ori,
+	        pos2,
+	        state2.ori,
+	        g,
+	        force || I->isReal(),
+	        !bothFixed(state1, state2)); // a real interaction is ended by the Law2
 }
 
 bool Ig2_Wall_SpheroPoly_SpheroPolyGeom::go(
@@ -326,24 +352,24 @@ bool Ig2_Wall_SpheroPoly_SpheroPolyGeom::go(
         const bool&                    force,
         const shared_ptr<Interaction>& I)
 {
-	const Wall& w    = static_cast<const Wall&>(*s1);
-	const auto& b    = static_cast<const SpheroPoly&>(*s2);
+	const Wall& w = static_cast<const Wall&>(*s1);
+	const auto& b = static_cast<const SpheroPoly&>(*s2);
 	if (!b.core) return skip(*I, noGeometry);
-	const auto& B    = *b.core;
-	const int   ax   = w.axis;
+	const auto&    B    = *b.core;
+	const int      ax   = w.axis;
 	const Vector3r pos2 = state2.pos + shift2;
-	const Real  off  = pos2[ax] - state1.pos[ax];
-	const Real  side = w.sense != 0 ? Real(w.sense) : (off >= 0 ? Real(1) : Real(-1));
+	const Real     off  = pos2[ax] - state1.pos[ax];
+	const Real     side = w.sense != 0 ? Real(w.sense) : (off >= 0 ? Real(1) : Real(-1));
 	if (!I->geom && side * off > B.boundingRadius + B.radius) return force;
 	SpheroPolyGeom& g = geomOf(I);
 	g.clear();
-	g.deepContacts = 0;
-	Vector3r n     = Vector3r::Zero();
-	n[ax]          = side;
+	g.deepContacts   = 0;
+	Vector3r n       = Vector3r::Zero();
+	n[ax]            = side;
 	const Matrix3r R = state2.ori.toRotationMatrix();
 	for (int v = 0; v < int(B.vertices.size()); ++v) {
-		const Vector3r x = pos2 + R * B.vertices[v];
-		const Real     h = side * (x[ax] - state1.pos[ax]); // height of the vertex above the plane
+		const Vector3r x     = pos2 + R * B.vertices[v];
+		const Real     h     = side * (x[ax] - state1.pos[ax]); // height of the vertex above the plane
 		const Real     depth = B.radius - h;
 		if (!(depth > 0)) continue;
 		Vector3r foot = x;
@@ -352,7 +378,9 @@ bool Ig2_Wall_SpheroPoly_SpheroPolyGeom::go(
 		g.points.push_back(foot);
 		g.normals.push_back(n);
 		g.depths.push_back(depth);
-		g.keys.push_back(Vector2i(int(spheropoly::FeatureId::pack(spheropoly::FeatureType::Face, 0)), int(spheropoly::FeatureId::pack(spheropoly::FeatureType::Vertex, v))));
+		g.keys.push_back(Vector2i(
+		        int(spheropoly::FeatureId::pack(spheropoly::FeatureType::Face, 0)),
+		        int(spheropoly::FeatureId::pack(spheropoly::FeatureType::Vertex, v))));
 		g.weights.push_back(1); // a plane: each vertex's term is its only one, its own contact
 		g.components.push_back(int(g.components.size()));
 		g.potential += depth * depth;
@@ -371,8 +399,8 @@ bool Ig2_Facet_SpheroPoly_SpheroPolyGeom::go(
         const bool&                    force,
         const shared_ptr<Interaction>& I)
 {
-	const Facet& f    = static_cast<const Facet&>(*s1);
-	const auto&  b    = static_cast<const SpheroPoly&>(*s2);
+	const Facet& f = static_cast<const Facet&>(*s1);
+	const auto&  b = static_cast<const SpheroPoly&>(*s2);
 	if (!b.core) return skip(*I, noGeometry);
 	const auto&    B    = *b.core;
 	const Vector3r pos2 = state2.pos + shift2;
@@ -389,7 +417,16 @@ bool Ig2_Facet_SpheroPoly_SpheroPolyGeom::go(
 		}
 	}
 	SpheroPolyGeom& g = geomOf(I);
-	return collide(*g.proxy, B, state1.pos, state1.ori, pos2, state2.ori, g, force || I->isReal(), !bothFixed(state1, state2)); // a real interaction is ended by the Law2
+	return collide(
+	        *g.proxy,
+	        B,
+	        state1.pos,
+	        state1.ori,
+	        pos2,
+	        state2.ori,
+	        g,
+	        force || I->isReal(),
+	        !bothFixed(state1, state2)); // a real interaction is ended by the Law2
 }
 
 } // namespace yade

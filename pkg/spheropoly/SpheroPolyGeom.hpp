@@ -47,12 +47,12 @@ public:
 	// Proxies of non-SpheroPoly shapes (Sphere, Facet), built once per interaction.
 	std::shared_ptr<const SpheroPoly::Core> proxy;
 	Real                                    proxyRadius = -1;
-	spheropoly::CandidateCache<Real>              cache;   // candidate features, reused while the pair moves less than its margin
-	long                                          cacheRefreshes() const { return cache.refresh; }
-	long                                          cacheReuses() const { return cache.reuse; }
-	long                                          gapRejections() const { return cache.rejected; }
-	long                                          termRefreshes() const { return cache.termRefresh; }
-	long                                          termReuses() const { return cache.termReuse; }
+	spheropoly::CandidateCache<Real>        cache; // candidate features, reused while the pair moves less than its margin
+	long                                    cacheRefreshes() const { return cache.refresh; }
+	long                                    cacheReuses() const { return cache.reuse; }
+	long                                    gapRejections() const { return cache.rejected; }
+	long                                    termRefreshes() const { return cache.termRefresh; }
+	long                                    termReuses() const { return cache.termReuse; }
 
 	// clang-format off
 	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(SpheroPolyGeom,IGeom,
@@ -89,15 +89,15 @@ REGISTER_SERIALIZABLE(SpheroPolyGeom);
 class Ig2_SpheroPoly_Base : public IGeomFunctor {
 public:
 	spheropoly::ContactSet set() const { return setId; }
-	spheropoly::ContactSet setId     = spheropoly::ContactSet::Unique; // from contactSet
-	Real                   lastBlend = spheropoly::ContactTolerances::exclusionBlend; // the last valid handoverBlend
-	Real                   lastTermMargin = spheropoly::ContactTolerances::termMargin; // the last valid termMargin
+	spheropoly::ContactSet setId          = spheropoly::ContactSet::Unique;                // from contactSet
+	Real                   lastBlend      = spheropoly::ContactTolerances::exclusionBlend; // the last valid handoverBlend
+	Real                   lastTermMargin = spheropoly::ContactTolerances::termMargin;     // the last valid termMargin
 	void                   postLoad(Ig2_SpheroPoly_Base&);
 	int                    getDeep() const { return deepCount.get(); }
 	void                   resetDeep() { deepCount.reset(); }
 	OpenMPAccumulator<int> deepCount;
 	std::atomic<bool>      warned { false }; // the deep-overlap warning was given
-	SkipCounter            skips;             // pairs skipped: a body in a state no functor handles
+	SkipCounter            skips;            // pairs skipped: a body in a state no functor handles
 	long                   getSkipped() const { return skips.get(); }
 	// Non-symmetric functors: put the interaction in the functor's order, then dispatch.
 	bool goReverse(
@@ -113,8 +113,8 @@ protected:
 	// Run the narrow phase of A (pose 1) against B (pose 2) and store world-frame contacts in g.
 	// Computes in the frame of the much larger body, or else of the one with more vertices
 	// (spheropoly::poseInFirst); the other one is transformed.
-	bool collide(
-	        const SpheroPoly::Core& A,
+	bool
+	collide(const SpheroPoly::Core& A,
 	        const SpheroPoly::Core& B,
 	        const Vector3r&         pos1,
 	        const Quaternionr&      ori1,

@@ -62,7 +62,7 @@ void ThreadForces::flush(ForceContainer& forces)
 		forces.addTorqueUnsynced(Body::id_t(id), t);
 	}
 #else
-	(void)forces; // a serial YADE: the law never sums here (see SpheroPolyInteractionLoop::action)
+	(void)forces;              // a serial YADE: the law never sums here (see SpheroPolyInteractionLoop::action)
 #endif
 	++round;
 }

@@ -75,7 +75,7 @@ public:
 	static void pyCheckBodies(const std::string& who);
 
 private:
-	ThreadForces sums;
+	ThreadForces      sums;
 	BodyCheckSchedule checks; // when the bodies are checked again (checkBodies)
 
 public:

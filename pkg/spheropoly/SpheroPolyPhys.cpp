@@ -20,10 +20,13 @@ SpheroPolyPhys::~SpheroPolyPhys() { }
 void Ip2_FrictMat_FrictMat_SpheroPolyPhys::postLoad(Ip2_FrictMat_FrictMat_SpheroPolyPhys&)
 {
 	Real* const attrs[6] = { &kn, &ks, &mu, &en, &gammaN, &gammaT };
-	const bool  ok[6]    = { math::isnan(kn) || (kn > 0 && math::isfinite(kn)),       math::isnan(ks) || (ks >= 0 && math::isfinite(ks)),
-                                 math::isnan(mu) || (mu >= 0 && math::isfinite(mu)),       math::isnan(en) || (en > 0 && en <= 1),
-                                 math::isnan(gammaN) || (gammaN >= 0 && math::isfinite(gammaN)), gammaT >= 0 && math::isfinite(gammaT) };
-	const char* what[6] = { "kn must be finite and > 0 (or NaN)", "ks must be finite and >= 0 (or NaN)", "mu must be finite and >= 0 (or NaN)",
+	const bool  ok[6]    = { math::isnan(kn) || (kn > 0 && math::isfinite(kn)),
+		                 math::isnan(ks) || (ks >= 0 && math::isfinite(ks)),
+		                 math::isnan(mu) || (mu >= 0 && math::isfinite(mu)),
+		                 math::isnan(en) || (en > 0 && en <= 1),
+		                 math::isnan(gammaN) || (gammaN >= 0 && math::isfinite(gammaN)),
+		                 gammaT >= 0 && math::isfinite(gammaT) };
+	const char* what[6] = { "kn must be finite and > 0 (or NaN)",          "ks must be finite and >= 0 (or NaN)",     "mu must be finite and >= 0 (or NaN)",
 		                "en (restitution) must be in (0, 1] (or NaN)", "gammaN must be finite and >= 0 (or NaN)", "gammaT must be finite and >= 0" };
 	std::string bad;
 	for (int i = 0; i < 6 && bad.empty(); ++i)
@@ -63,7 +66,7 @@ void Ip2_FrictMat_FrictMat_SpheroPolyPhys::go(const shared_ptr<Material>& m1, co
 	if (math::isnan(l2)) l2 = l1;
 
 	const Real kn1 = a.young * l1, kn2 = b.young * l2;
-	const Real k   = math::isnan(kn) ? harmonic(kn1, kn2) : kn;
+	const Real k = math::isnan(kn) ? harmonic(kn1, kn2) : kn;
 	Real       kt;
 	if (!math::isnan(ks)) kt = ks;
 	else if (math::isnan(kn))
@@ -75,10 +78,10 @@ void Ip2_FrictMat_FrictMat_SpheroPolyPhys::go(const shared_ptr<Material>& m1, co
 	if (!math::isnan(gammaN)) gamma = gammaN;
 	else if (!math::isnan(en) && en < 1) {
 		const Real m1e = b1->isDynamic() ? b1->state->mass : Real(0), m2e = b2->isDynamic() ? b2->state->mass : Real(0);
-		const Real me  = (m1e > 0 && m2e > 0) ? m1e * m2e / (m1e + m2e) : math::max(m1e, m2e);
-		const Real le  = math::log(en);
+		const Real me   = (m1e > 0 && m2e > 0) ? m1e * m2e / (m1e + m2e) : math::max(m1e, m2e);
+		const Real le   = math::log(en);
 		const Real zeta = -le / math::sqrt(Mathr::PI * Mathr::PI + le * le);
-		gamma          = 2 * zeta * math::sqrt(k * me);
+		gamma           = 2 * zeta * math::sqrt(k * me);
 	}
 	// A pair of YADE's sphere geometry (a YADE sphere against a sphere, a wall, a facet, a box)
 	// with damping: YADE's linear spring-dashpot, Law2_ScGeom_ViscElPhys_Basic, with the same

@@ -33,20 +33,20 @@ Example::
     O.dt = spheropoly.timeStep()
     O.run(1000, True)
 """
-from .shapes import (sphere, rice, tetra, cube, box, yermis, riceFromAspect, yermisFromAspect, polyline, polygon,
-                     polyhedron, convexHull, massProperties, fromCore, aspectRatio, clearShapeCache, shapeCacheInfo,
-                     setShapeCacheLimit)
+from .shapes import (sphere, rice, tetra, cube, box, yermis, riceFromAspect, yermisFromAspect, polyline, polygon, polyhedron, convexHull, massProperties,
+                     fromCore, aspectRatio, clearShapeCache, shapeCacheInfo, setShapeCacheLimit)
 from .scene import engines, timeStep, checkTimeStep, TimeStepWarning, contactsOf, load, LoadError
 
 __all__ = [
-    'sphere', 'rice', 'tetra', 'cube', 'box', 'yermis', 'riceFromAspect', 'yermisFromAspect', 'polyline', 'polygon',
-    'polyhedron', 'convexHull', 'massProperties', 'fromCore', 'aspectRatio', 'clearShapeCache', 'shapeCacheInfo',
-    'setShapeCacheLimit', 'engines', 'timeStep', 'checkTimeStep', 'TimeStepWarning', 'contactsOf', 'load', 'LoadError'
+    'sphere', 'rice', 'tetra', 'cube', 'box', 'yermis', 'riceFromAspect', 'yermisFromAspect', 'polyline', 'polygon', 'polyhedron', 'convexHull',
+    'massProperties', 'fromCore', 'aspectRatio', 'clearShapeCache', 'shapeCacheInfo', 'setShapeCacheLimit', 'engines', 'timeStep', 'checkTimeStep',
+    'TimeStepWarning', 'contactsOf', 'load', 'LoadError'
 ]
 
 # The paper's three experiments as scene builders (hopper, true triaxial test, rough block).
 from . import experiments  # noqa: E402
 from .experiments import Hopper, Triaxial, RoughBlock  # noqa: E402
+
 __all__ += ['experiments', 'Hopper', 'Triaxial', 'RoughBlock', 'experimentsFromTree']
 
 
@@ -69,9 +69,11 @@ def experimentsFromTree(root):
 # ParaView export and pictures: the recorder engine, the one-off writers, PNG pictures.
 from . import surface, vtkexport  # noqa: E402
 from .vtkexport import VTKRecorder, picture  # noqa: E402
+
 __all__ += ['surface', 'vtkexport', 'VTKRecorder', 'picture']
 
 # YADE's 3-D view from a script (needs YADE's GUI and a display).
 from . import view  # noqa: E402
 from .view import snapshot, ViewError  # noqa: E402
+
 __all__ += ['view', 'snapshot', 'ViewError']

@@ -40,6 +40,7 @@ def inRange(x, name, lo, hi, loOpen=False, hiOpen=False):
         raise ValueError('%s must be in %s%g, %g%s (got %r)' % (name, '(' if loOpen else '[', lo, hi, ')' if hiOpen else ']', x))
     return v
 
+
 def count(x, name, minimum=1):
     """``x`` as an int >= ``minimum``, else ValueError (TypeError if not an integer)."""
     if isinstance(x, bool) or not (isinstance(x, int) or (isinstance(x, float) and x.is_integer())):

@@ -20,12 +20,21 @@ import subprocess
 import sys
 import xml.etree.ElementTree as ET
 
-VIEWS = {'iso': (1.0, -1.6, 0.9), 'front': (0.0, -1.0, 0.0), 'side': (1.0, 0.0, 0.0), 'top': (0.0, 0.0, 1.0),
-         'x': (1.0, 0.0, 0.0), '-x': (-1.0, 0.0, 0.0), 'y': (0.0, 1.0, 0.0), '-y': (0.0, -1.0, 0.0), 'z': (0.0, 0.0, 1.0), '-z': (0.0, 0.0, -1.0)}
+VIEWS = {
+    'iso': (1.0, -1.6, 0.9),
+    'front': (0.0, -1.0, 0.0),
+    'side': (1.0, 0.0, 0.0),
+    'top': (0.0, 0.0, 1.0),
+    'x': (1.0, 0.0, 0.0),
+    '-x': (-1.0, 0.0, 0.0),
+    'y': (0.0, 1.0, 0.0),
+    '-y': (0.0, -1.0, 0.0),
+    'z': (0.0, 0.0, 1.0),
+    '-z': (0.0, 0.0, -1.0)
+}
 COLORS = ('body', 'shape', 'id', 'velocity')
 # distinct colours for --color shape (Paul Tol's bright scheme)
-PALETTE = [(0.27, 0.47, 0.67), (0.93, 0.40, 0.47), (0.13, 0.53, 0.20), (0.80, 0.73, 0.27), (0.40, 0.80, 0.93), (0.67, 0.20, 0.47),
-           (0.73, 0.73, 0.73)]
+PALETTE = [(0.27, 0.47, 0.67), (0.93, 0.40, 0.47), (0.13, 0.53, 0.20), (0.80, 0.73, 0.27), (0.40, 0.80, 0.93), (0.67, 0.20, 0.47), (0.73, 0.73, 0.73)]
 
 
 def lastStep(pvd):
@@ -172,8 +181,8 @@ def _fit(cam, bounds, direction, aspect, zoom):
 FITS = ('all', 'moving')
 
 
-def render(bodies, out, contacts=None, size=(800, 600), color='body', view='iso', opacity=None, fixedOpacity=0.25, title='', zoom=1.0,
-           contactRadius=None, background=(1.0, 1.0, 1.0), fit='all', bounds=None):
+def render(bodies, out, contacts=None, size=(800, 600), color='body', view='iso', opacity=None, fixedOpacity=0.25, title='', zoom=1.0, contactRadius=None,
+           background=(1.0, 1.0, 1.0), fit='all', bounds=None):
     """Render the bodies file ``bodies`` (``.vtp`` or ``.pvd``: its last step), and the contacts file
     ``contacts`` if given, to the PNG ``out``. Returns ``out``.
 
@@ -397,8 +406,8 @@ def main(argv=None):
     if rc is not None:
         return rc
     try:
-        render(a.bodies, a.out, contacts=a.contacts, size=a.size, color=a.color, view=a.view, opacity=a.opacity, fixedOpacity=a.fixed_opacity,
-               title=a.title, zoom=a.zoom, fit=a.fit, bounds=a.bounds, contactRadius=a.contact_radius)
+        render(a.bodies, a.out, contacts=a.contacts, size=a.size, color=a.color, view=a.view, opacity=a.opacity, fixedOpacity=a.fixed_opacity, title=a.title,
+               zoom=a.zoom, fit=a.fit, bounds=a.bounds, contactRadius=a.contact_radius)
     except ValueError as e:
         sys.stderr.write('rendering: %s\n' % e)
         return 2

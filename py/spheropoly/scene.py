@@ -5,12 +5,11 @@ import warnings
 
 from yade.minieigenHP import Vector3
 
-from yade.wrapper import (Omega, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator,
-                          Bo1_SpheroPoly_Aabb, Bo1_Sphere_Aabb, Bo1_Wall_PeriodicAabb, Bo1_Facet_Aabb, Bo1_Box_Aabb,
-                          Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom, Ig2_Sphere_SpheroPoly_SpheroPolyGeom,
-                          Ig2_Wall_SpheroPoly_SpheroPolyGeom, Ig2_Facet_SpheroPoly_SpheroPolyGeom,
-                          Ip2_FrictMat_FrictMat_SpheroPolyPhys, Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack,
-                          InteractionBalancer, SpheroPolyCollider, SpheroPolyInteractionLoop, SpheroPoly, Sphere, SpheroPolyPhys)
+from yade.wrapper import (Omega, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator, Bo1_SpheroPoly_Aabb, Bo1_Sphere_Aabb,
+                          Bo1_Wall_PeriodicAabb, Bo1_Facet_Aabb, Bo1_Box_Aabb, Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom, Ig2_Sphere_SpheroPoly_SpheroPolyGeom,
+                          Ig2_Wall_SpheroPoly_SpheroPolyGeom, Ig2_Facet_SpheroPoly_SpheroPolyGeom, Ip2_FrictMat_FrictMat_SpheroPolyPhys,
+                          Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack, InteractionBalancer, SpheroPolyCollider, SpheroPolyInteractionLoop, SpheroPoly,
+                          Sphere, SpheroPolyPhys)
 
 O = Omega()
 
@@ -66,14 +65,14 @@ def _uncoveredPairs(withSpheres):
             if not meet or (a in _KINDS and b in _KINDS and _pair(a, b) in covered):
                 continue
             ida = firstDynamic.get(a, first[a])
-            idb = firstDynamic.get(b, first[b]) if a != b else next(x.id for x in O.bodies if x is not None and x.shape is not None
-                                                                    and type(x.shape).__name__ == a and x.id != ida)
+            idb = firstDynamic.get(b, first[b]) if a != b else next(x.id for x in O.bodies
+                                                                    if x is not None and x.shape is not None and type(x.shape).__name__ == a and x.id != ida)
             out.append((a, b, ida, idb))
     return out
 
 
-def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks=None, mu=None, en=None, gammaN=None,
-            resetSprings=True, verletDist=None, withSpheres=True, balancePeriod=200, spinSteps=50):
+def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks=None, mu=None, en=None, gammaN=None, resetSprings=True, verletDist=None,
+            withSpheres=True, balancePeriod=200, spinSteps=50):
     """The engine list of a spheropolytope scene, to assign to ``O.engines``; every engine and
     the law functors carry a label (``O.labeledEngine(label)``, or the label as a name in scripts)::
 
@@ -150,14 +149,18 @@ def engines(gravity=(0, 0, -9.81), damping=0.0, contactSet='unique', kn=None, ks
         a, b, ida, idb = uncovered[0]
         hint = (' (withSpheres=True covers YADE spheres)' if 'Sphere' in (a, b) and not withSpheres else '')
         raise ValueError('spheropoly.engines(): no contact functor for %s-%s pairs (e.g. bodies %d and %d): they would pass '
-                         'through each other%s%s' % (a, b, ida, idb, hint, '; also uncovered: ' + ', '.join('%s-%s' % p[:2] for p in uncovered[1:])
-                                                                        if len(uncovered) > 1 else ''))
+                         'through each other%s%s' %
+                         (a, b, ida, idb, hint, '; also uncovered: ' + ', '.join('%s-%s' % p[:2] for p in uncovered[1:]) if len(uncovered) > 1 else ''))
     ip2 = Ip2_FrictMat_FrictMat_SpheroPolyPhys(label='spheroPolyIp2')
     for name, value in (('kn', kn), ('ks', ks), ('mu', mu), ('en', en), ('gammaN', gammaN)):
         if value is not None:
             setattr(ip2, name, float(value))
-    ig2 = [Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom(contactSet=contactSet), Ig2_Sphere_SpheroPoly_SpheroPolyGeom(contactSet=contactSet),
-           Ig2_Wall_SpheroPoly_SpheroPolyGeom(), Ig2_Facet_SpheroPoly_SpheroPolyGeom(contactSet=contactSet)]
+    ig2 = [
+        Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom(contactSet=contactSet),
+        Ig2_Sphere_SpheroPoly_SpheroPolyGeom(contactSet=contactSet),
+        Ig2_Wall_SpheroPoly_SpheroPolyGeom(),
+        Ig2_Facet_SpheroPoly_SpheroPolyGeom(contactSet=contactSet)
+    ]
     ip2s = [ip2]
     law2 = [Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack(resetSprings=resetSprings, label='spheroPolyLaw')]
     if withSpheres:
@@ -301,8 +304,9 @@ def checkTimeStep(dt=None):
         raise ValueError('dt must be finite and > 0 (got %r)' % (dt, ))
     ratio = dt / timeStep(safety=1)
     if ratio > 1:
-        warnings.warn('time step %g is %.3g x the stable estimate spheropoly.timeStep(safety=1) = %g: the integration is unstable; '
-                      'use O.dt = spheropoly.timeStep()' % (dt, ratio, dt / ratio), TimeStepWarning, stacklevel=2)
+        warnings.warn(
+            'time step %g is %.3g x the stable estimate spheropoly.timeStep(safety=1) = %g: the integration is unstable; '
+            'use O.dt = spheropoly.timeStep()' % (dt, ratio, dt / ratio), TimeStepWarning, stacklevel=2)
     return ratio
 
 
@@ -326,9 +330,10 @@ def contactsOf(interaction):
     def at(seq, k, default=None):
         return seq[k] if k < len(seq) else default
 
-    return [dict(point=g.points[k], normal=g.normals[k], depth=g.depths[k], key=tuple(g.keys[k]), force=at(forces, k),
-                 weight=weights[k], offset=at(offsets, labels[k], 0.0), contact=labels[k], load=at(loads, labels[k]),
-                 shear=at(shears, labels[k])) for k in range(n)]
+    return [
+        dict(point=g.points[k], normal=g.normals[k], depth=g.depths[k], key=tuple(g.keys[k]), force=at(forces, k), weight=weights[k],
+             offset=at(offsets, labels[k], 0.0), contact=labels[k], load=at(loads, labels[k]), shear=at(shears, labels[k])) for k in range(n)
+    ]
 
 
 class LoadError(RuntimeError):
@@ -353,5 +358,4 @@ def load(path):
         O.load(path)
     except (RuntimeError, MemoryError, ValueError, TypeError) as e:
         O.stringToScene(saved, '_spheropolyLoadBackup')
-        raise LoadError('spheropoly.load: %r is not a YADE scene that loads (%s: %s); the scene was left as it was' %
-                        (path, type(e).__name__, e)) from None
+        raise LoadError('spheropoly.load: %r is not a YADE scene that loads (%s: %s); the scene was left as it was' % (path, type(e).__name__, e)) from None

@@ -120,8 +120,8 @@ def _checkMaterial(mat):
         raise ValueError('material %r: frictionAngle must be in [0, pi/2) rad (got %r)' % (mat.label, phi))
 
 
-def fromCore(vertices, edges=(), faces=(), radius=None, center=(0, 0, 0), orientation=None, material=-1, fixed=False,
-             color=None, mask=1, relTol=1e-6, principalFrame=None):
+def fromCore(vertices, edges=(), faces=(), radius=None, center=(0, 0, 0), orientation=None, material=-1, fixed=False, color=None, mask=1, relTol=1e-6,
+             principalFrame=None):
     """A body from an explicit core: ``vertices`` (design frame), ``edges`` (index pairs),
     ``faces`` (index loops, planar and convex, counter-clockwise seen from outside) and the
     spheroradius ``radius``. The factories below all end here.
@@ -163,12 +163,10 @@ def fromCore(vertices, edges=(), faces=(), radius=None, center=(0, 0, 0), orient
     key = (tuple(tuple(v) for v in verts), tuple(edgeList), tuple(faceList), float(radius), float(relTol), principal)
     cached = _shapeCache.get(key)
     if cached is None:
-        design = SpheroPoly(vertices=verts, edges=[list(e) for e in edgeList], faces=[list(f) for f in faceList],
-                            radius=float(radius))
+        design = SpheroPoly(vertices=verts, edges=[list(e) for e in edgeList], faces=[list(f) for f in faceList], radius=float(radius))
         mp = design.massProperties(1.0, float(relTol))
         axes, c = (mp['principalAxes'], mp['centroid']) if principal else (Matrix3.Identity, mp['centroid'])
-        shape = SpheroPoly(vertices=[axes.transpose() * (v - c) for v in design.vertices], edges=design.edges,
-                           faces=design.faces, radius=float(radius))
+        shape = SpheroPoly(vertices=[axes.transpose() * (v - c) for v in design.vertices], edges=design.edges, faces=design.faces, radius=float(radius))
         moments = mp['principalMoments'] if principal else Vector3(*[mp['inertia'][i, i] for i in range(3)])
         cached = (shape, mp, moments)
         if _shapeCacheLimit > 0:
@@ -272,8 +270,8 @@ def yermisFromAspect(aspect, volume, relTol=1e-6, **kw):
     k = (a, relTol)
     if k not in _yermisUnitVolume:
         h = lOverR / 2
-        unit = SpheroPoly(vertices=[(0, 0, 0), (h, 0, 0), (-h, 0, 0), (0, h, 0), (0, -h, 0), (0, 0, h), (0, 0, -h)],
-                          edges=[(0, i) for i in range(1, 7)], faces=[], radius=1.0)
+        unit = SpheroPoly(vertices=[(0, 0, 0), (h, 0, 0), (-h, 0, 0), (0, h, 0), (0, -h, 0), (0, 0, h), (0, 0, -h)], edges=[(0, i) for i in range(1, 7)],
+                          faces=[], radius=1.0)
         _yermisUnitVolume[k] = unit.massProperties(1.0, relTol)['volume']
     s = (V / _yermisUnitVolume[k])**(1.0 / 3.0)
     return yermis(lOverR * s, s, relTol=relTol, **kw)
@@ -641,8 +639,7 @@ def polyhedron(vertices, faces, radius, closed=True, **kw):
                 what.append('%d open edge%s (used by one face): %s' % (len(openEdges), 's' if len(openEdges) > 1 else '', listed(openEdges)))
             if overUsed:
                 what.append('%d edge%s used by more than two faces: %s' % (len(overUsed), 's' if len(overUsed) > 1 else '', listed(overUsed)))
-            raise ValueError('polyhedron: the mesh is not closed: %s; pass closed=False for an open surface (a wall, a plate)' %
-                             '; '.join(what))
+            raise ValueError('polyhedron: the mesh is not closed: %s; pass closed=False for an open surface (a wall, a plate)' % '; '.join(what))
         used = set(v for f in faces for v in f)
         loose = [v for v in range(len(P)) if v not in used]
         if loose:

@@ -71,8 +71,7 @@ def _segments(segments):
 def _shapeKey(shape):
     kind = type(shape).__name__
     if kind == 'SpheroPoly':
-        return (kind, tuple(tuple(v) for v in shape.vertices), tuple(tuple(e) for e in shape.edges), tuple(tuple(f) for f in shape.faces),
-                float(shape.radius))
+        return (kind, tuple(tuple(v) for v in shape.vertices), tuple(tuple(e) for e in shape.edges), tuple(tuple(f) for f in shape.faces), float(shape.radius))
     if kind == 'Sphere':
         return (kind, float(shape.radius))
     if kind == 'Box':
@@ -128,9 +127,11 @@ def _shapeMesh(key, segments):
 def _rotations(q):
     """Rotation matrices (n, 3, 3) of the unit quaternions q (n, 4) as (x, y, z, w)."""
     x, y, z, w = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
-    return np.stack([np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], -1),
-                     np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], -1),
-                     np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1)], -2)
+    return np.stack([
+        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], -1),
+        np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], -1),
+        np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1)
+    ], -2)
 
 
 class _MeshCache(object):
@@ -274,8 +275,8 @@ def _addWalls(out, walls, contacts, neighbours, cache):
         out['points'] = np.vstack([out['points'], corners])
         out['normals'] = np.vstack([out['normals'], np.repeat([n], 4, axis=0)])
         out['triangles'] = np.vstack([out['triangles'], np.array([[0, 1, 2], [0, 2, 3]]) + base])
-        for k, val in (('id', b.id), ('contacts', contacts.get(b.id, 0)), ('neighbours', neighbours.get(b.id, 0)), ('fixed', 0 if b.dynamic else 1),
-                       ('shape', -1)):
+        for k, val in (('id', b.id), ('contacts', contacts.get(b.id, 0)), ('neighbours', neighbours.get(b.id,
+                                                                                                        0)), ('fixed', 0 if b.dynamic else 1), ('shape', -1)):
             out[k] = np.concatenate([out[k], [val, val]])
         for k, val in (('velocity', tuple(b.state.vel)), ('angularVelocity', tuple(b.state.angVel)), ('color', tuple(b.shape.color))):
             out[k] = np.vstack([out[k].reshape(-1, 3), [val, val]])
@@ -446,8 +447,8 @@ def record(fileName, segments=DEFAULT_SEGMENTS, contacts=True, compression='lz4'
     from yade.wrapper import Omega
     O = Omega()
     written = []
-    for what, on, write in (('bodies', True, lambda p: writeBodies(p, segments, compression=compression)),
-                            ('contacts', contacts, lambda p: writeContacts(p, compression))):
+    for what, on, write in (('bodies', True, lambda p: writeBodies(p, segments, compression=compression)), ('contacts', contacts,
+                                                                                                            lambda p: writeContacts(p, compression))):
         if not on:
             continue
         path = '%s%s.%08d.vtp' % (fileName, what, O.iter)
@@ -457,8 +458,8 @@ def record(fileName, segments=DEFAULT_SEGMENTS, contacts=True, compression='lz4'
     return written
 
 
-def VTKRecorder(fileName='vtk/', iterPeriod=0, virtPeriod=0.0, realPeriod=0.0, segments=DEFAULT_SEGMENTS, contacts=True, compression='lz4',
-                initRun=True, label='vtkRecorder'):
+def VTKRecorder(fileName='vtk/', iterPeriod=0, virtPeriod=0.0, realPeriod=0.0, segments=DEFAULT_SEGMENTS, contacts=True, compression='lz4', initRun=True,
+                label='vtkRecorder'):
     """A ``PyRunner`` that writes the scene for ParaView every ``iterPeriod`` steps (or
     ``virtPeriod`` simulated / ``realPeriod`` wall seconds): ``<fileName>bodies.<iter>.vtp``,
     ``<fileName>contacts.<iter>.vtp`` and the series ``<fileName>bodies.pvd``,
@@ -490,8 +491,7 @@ def VTKRecorder(fileName='vtk/', iterPeriod=0, virtPeriod=0.0, realPeriod=0.0, s
         raise ValueError('VTKRecorder: give iterPeriod, virtPeriod or realPeriod > 0')
     command = ('from yade.spheropoly import vtkexport as _spheropolyVtk; _spheropolyVtk.record(%r, segments=%d, contacts=%r, compression=%r)' %
                (fileName, segments, bool(contacts), compression))
-    return PyRunner(command=command, iterPeriod=int(iterPeriod), virtPeriod=float(virtPeriod), realPeriod=float(realPeriod), initRun=bool(initRun),
-                    label=label)
+    return PyRunner(command=command, iterPeriod=int(iterPeriod), virtPeriod=float(virtPeriod), realPeriod=float(realPeriod), initRun=bool(initRun), label=label)
 
 
 # ---------------------------------------------------------------- pictures
@@ -503,8 +503,8 @@ def _python():
     return '/usr/bin/python3'
 
 
-def picture(path, contacts=False, segments=DEFAULT_SEGMENTS, bodies=None, color='body', view='iso', size=(800, 600), opacity=None,
-            fixedOpacity=0.25, title='', zoom=1.0, fit='all', bounds=None, contactRadius=None):
+def picture(path, contacts=False, segments=DEFAULT_SEGMENTS, bodies=None, color='body', view='iso', size=(800, 600), opacity=None, fixedOpacity=0.25, title='',
+            zoom=1.0, fit='all', bounds=None, contactRadius=None):
     """Render the current scene to the PNG ``path`` (off-screen, under Xvfb when there is no
     display): the bodies' surfaces, and the feature contacts as red spheres with ``contacts``.
     The scene is exported with :func:`writeBodies` / :func:`writeContacts` into a temporary folder
@@ -533,8 +533,14 @@ def picture(path, contacts=False, segments=DEFAULT_SEGMENTS, bodies=None, color=
     w, h = (int(size[0]), int(size[1]))
     tmp = tempfile.mkdtemp(prefix='spheropoly-picture-')
     try:
-        args = [_python(), os.path.abspath(_picture.__file__), writeBodies(os.path.join(tmp, 'bodies.vtp'), segments, bodies), '-o', path, '--color', color,
-                '--view=' + viewArg, '--size', '%dx%d' % (w, h), '--fixed-opacity', '%g' % fixedOpacity, '--zoom', '%g' % zoom]
+        args = [
+            _python(),
+            os.path.abspath(_picture.__file__),
+            writeBodies(os.path.join(tmp, 'bodies.vtp'), segments, bodies), '-o', path, '--color', color, '--view=' + viewArg, '--size',
+            '%dx%d' % (w, h), '--fixed-opacity',
+            '%g' % fixedOpacity, '--zoom',
+            '%g' % zoom
+        ]
         if contacts:
             args += ['--contacts', writeContacts(os.path.join(tmp, 'contacts.vtp'))]
         if opacity is not None:

@@ -40,8 +40,13 @@ std::vector<std::pair<int, int>> everyPair(const Boxes& o, const Boxes& i, doubl
 std::vector<std::pair<int, int>> gridPairs(BoxPairGrid<double>& g, const Boxes& o, const Boxes& i, double pad)
 {
 	return g.pairs(
-	        o.size(), [&](int k, int d) { return o.lo[k][d]; }, [&](int k, int d) { return o.hi[k][d]; }, i.size(), [&](int k, int d) { return i.lo[k][d]; },
-	        [&](int k, int d) { return i.hi[k][d]; }, pad);
+	        o.size(),
+	        [&](int k, int d) { return o.lo[k][d]; },
+	        [&](int k, int d) { return o.hi[k][d]; },
+	        i.size(),
+	        [&](int k, int d) { return i.lo[k][d]; },
+	        [&](int k, int d) { return i.hi[k][d]; },
+	        pad);
 }
 
 // n boxes: corner uniform in [c - s, c + s]^3 (per axis s), sizes uniform in [0, size] (0: points).
@@ -92,14 +97,25 @@ TEST(BoxPairs, SameAsEveryPair)
 	};
 	std::vector<Case> cases;
 	// Two rough plates: thin tall boxes spread over a plane (the asperities of doc/benchmarks.md).
-	cases.push_back({ "plates", randomBoxes(rng, 400, V3(0, 0, 0.1), V3(1.5, 1.5, 0.002), 0.03), randomBoxes(rng, 560, V3(0.6, 0, 0.05), V3(2.1, 1.5, 0.002), 0.03), 0.1 });
+	cases.push_back({ "plates",
+	                  randomBoxes(rng, 400, V3(0, 0, 0.1), V3(1.5, 1.5, 0.002), 0.03),
+	                  randomBoxes(rng, 560, V3(0.6, 0, 0.05), V3(2.1, 1.5, 0.002), 0.03),
+	                  0.1 });
 	cases.push_back({ "points", randomBoxes(rng, 300, V3::Zero(), V3(1, 1, 1), 0), randomBoxes(rng, 300, V3::Zero(), V3(1, 1, 1), 0), 0.05 });
-	cases.push_back({ "one cluster", randomBoxes(rng, 200, V3::Zero(), V3(1e-6, 1e-6, 1e-6), 1e-7), randomBoxes(rng, 200, V3::Zero(), V3(1e-6, 1e-6, 1e-6), 0), 2e-7 });
-	cases.push_back({ "far from the origin", randomBoxes(rng, 250, V3(1e6, -2e6, 3e5), V3(1, 1, 0), 0.1), randomBoxes(rng, 250, V3(1e6, -2e6, 3e5), V3(1, 1, 0), 0.1), 0.02 });
+	cases.push_back({ "one cluster",
+	                  randomBoxes(rng, 200, V3::Zero(), V3(1e-6, 1e-6, 1e-6), 1e-7),
+	                  randomBoxes(rng, 200, V3::Zero(), V3(1e-6, 1e-6, 1e-6), 0),
+	                  2e-7 });
+	cases.push_back({ "far from the origin",
+	                  randomBoxes(rng, 250, V3(1e6, -2e6, 3e5), V3(1, 1, 0), 0.1),
+	                  randomBoxes(rng, 250, V3(1e6, -2e6, 3e5), V3(1, 1, 0), 0.1),
+	                  0.02 });
 	cases.push_back({ "disjoint", randomBoxes(rng, 100, V3::Zero(), V3(1, 1, 1), 0.1), randomBoxes(rng, 100, V3(5, 0, 0), V3(1, 1, 1), 0.1), 0.5 });
 	cases.push_back({ "one inner", randomBoxes(rng, 500, V3::Zero(), V3(1, 1, 1), 0.05), randomBoxes(rng, 1, V3::Zero(), V3(0.2, 0.2, 0.2), 0.3), 0.01 });
 	{ // a few huge boxes among small ones, in both lists (a face's box among edges)
-		Case c { "huge among small", randomBoxes(rng, 300, V3::Zero(), V3(2, 2, 0.1), 0.05), randomBoxes(rng, 300, V3::Zero(), V3(2, 2, 0.1), 0.05), 0.05 };
+		Case c {
+			"huge among small", randomBoxes(rng, 300, V3::Zero(), V3(2, 2, 0.1), 0.05), randomBoxes(rng, 300, V3::Zero(), V3(2, 2, 0.1), 0.05), 0.05
+		};
 		c.o.add(V3(-2, -2, -0.1), V3(2, 2, 0.1));
 		c.i.add(V3(-1, -3, 0), V3(0.5, 3, 0));
 		cases.push_back(c);
@@ -117,11 +133,12 @@ TEST(BoxPairs, SameAsEveryPair)
 	long                total = 0;
 	for (const Case& c : cases)
 		for (bool swap : { false, true }) {
-			const Boxes& o = swap ? c.i : c.o;
-			const Boxes& i = swap ? c.o : c.i;
+			const Boxes& o      = swap ? c.i : c.o;
+			const Boxes& i      = swap ? c.o : c.i;
 			const auto   expect = everyPair(o, i, c.pad);
 			const auto   got    = gridPairs(g, o, i, c.pad);
-			ASSERT_EQ(got, expect) << c.name << (swap ? " (swapped)" : "") << ": " << got.size() << " pairs found, " << expect.size() << " expected";
+			ASSERT_EQ(got, expect) << c.name << (swap ? " (swapped)" : "") << ": " << got.size() << " pairs found, " << expect.size()
+			                       << " expected";
 			total += long(expect.size());
 			if (c.name == "disjoint") {
 				EXPECT_TRUE(expect.empty());

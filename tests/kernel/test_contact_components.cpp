@@ -53,15 +53,15 @@ std::map<int, Contact> physicalContacts(const std::vector<FeatureContact<double>
 
 TEST(ContactComponents, LabelsRunInOrderOfFirstTerm)
 {
-	std::mt19937 rng(3);
-	const Poly   A = spheropoly_test::box(1, 1, 1, 0.1), B = spheropoly_test::box(1, 1, 1, 0.1);
+	std::mt19937                           rng(3);
+	const Poly                             A = spheropoly_test::box(1, 1, 1, 0.1), B = spheropoly_test::box(1, 1, 1, 0.1);
 	std::uniform_real_distribution<double> U(-1, 1);
-	int seen = 0;
+	int                                    seen = 0;
 	for (int k = 0; k < 3000; ++k) {
-		const Mat3 R = randomRotation(rng);
+		const Mat3 R   = randomRotation(rng);
 		const V3   dir = V3(U(rng), U(rng), U(rng)).normalized();
 		// Just touching along dir: scan outwards until the cores are apart by about R1 + R2.
-		const auto cs = featureContacts<double>(A, B, R, dir * (0.9 + 0.9 * (U(rng) + 1) / 2));
+		const auto cs   = featureContacts<double>(A, B, R, dir * (0.9 + 0.9 * (U(rng) + 1) / 2));
 		int        next = 0;
 		for (const auto& c : cs) {
 			ASSERT_LE(c.component, next) << k;
@@ -79,7 +79,7 @@ TEST(ContactComponents, EveryNegativeTermBelongsToAContactThatPushes)
 	std::uniform_real_distribution<double> U(0, 1);
 	const double                           R = 0.1;
 	const Poly                             A = spheropoly_test::box(1, 1, 1, R), B = spheropoly_test::box(1, 1, 1, R);
-	int poses = 0, withNegative = 0, multiTerm = 0;
+	int                                    poses = 0, withNegative = 0, multiTerm = 0;
 	double worstTermSumRatio = 0; // sum over w > 0 of w delta / |sum w delta n|, per pair (a Coulomb limit on the terms' summed loads)
 	double worstContactRatio = 0; // the same per physical contact
 	int    pullingContacts = 0, contacts = 0;
@@ -90,8 +90,8 @@ TEST(ContactComponents, EveryNegativeTermBelongsToAContactThatPushes)
 		const double depth = 0.15 * 2 * R * U(rng);
 		double       lo = 0, hi = 4;
 		for (int i = 0; i < 40; ++i) {
-			const double mid = 0.5 * (lo + hi);
-			const auto   cs  = featureContacts<double>(A, B, Rb, dir * mid);
+			const double mid  = 0.5 * (lo + hi);
+			const auto   cs   = featureContacts<double>(A, B, Rb, dir * mid);
 			double       dmax = 0;
 			for (const auto& c : cs)
 				dmax = std::max(dmax, c.depth);
@@ -100,8 +100,8 @@ TEST(ContactComponents, EveryNegativeTermBelongsToAContactThatPushes)
 		const auto cs = featureContacts<double>(A, B, Rb, dir * hi);
 		if (cs.empty()) continue;
 		bool   coreTouch = false, negative = false;
-		V3     total     = V3::Zero();
-		double pos       = 0;
+		V3     total = V3::Zero();
+		double pos   = 0;
 		for (const auto& c : cs) {
 			coreTouch = coreTouch || c.coreContact;
 			negative  = negative || c.weight < 0;
@@ -121,9 +121,17 @@ TEST(ContactComponents, EveryNegativeTermBelongsToAContactThatPushes)
 			pullingContacts += !(p.elastic.dot(p.push) > 0); // the net elastic force pushes along the positive terms' normals
 		}
 	}
-	std::printf("poses %d, with negative weights %d (%.1f %%), physical contacts %d (%d of several terms), pulling %d;\n"
-	            "largest sum_{w>0} w delta / |sum w delta n|: per pair %.2f, per physical contact %.3f\n",
-	            poses, withNegative, 100.0 * withNegative / poses, contacts, multiTerm, pullingContacts, worstTermSumRatio, worstContactRatio);
+	std::printf(
+	        "poses %d, with negative weights %d (%.1f %%), physical contacts %d (%d of several terms), pulling %d;\n"
+	        "largest sum_{w>0} w delta / |sum w delta n|: per pair %.2f, per physical contact %.3f\n",
+	        poses,
+	        withNegative,
+	        100.0 * withNegative / poses,
+	        contacts,
+	        multiTerm,
+	        pullingContacts,
+	        worstTermSumRatio,
+	        worstContactRatio);
 	EXPECT_GT(poses, 7500);
 	EXPECT_GT(withNegative, poses / 100); // the generator reaches poses with negative weights
 	EXPECT_EQ(pullingContacts, 0);

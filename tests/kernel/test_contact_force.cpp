@@ -39,7 +39,7 @@ Vec3 randomUnit(std::mt19937& rng)
 double simulatedRestitution(double m, double gammaN, bool attraction, double dt)
 {
 	const ContactLaw<double> l = law(gammaN, 0.0, attraction);
-	const double             R = 0.1; // spheroradius: contact while the gap x < R
+	const double             R = 0.1;         // spheroradius: contact while the gap x < R
 	double                   x = R, v = -1.0; // height above the wall, velocity (leap-frog: v at half steps)
 	Vec3                     spring = Vec3::Zero();
 	for (int step = 0; step < 1000000; ++step) {
@@ -47,8 +47,8 @@ double simulatedRestitution(double m, double gammaN, bool attraction, double dt)
 		double f = 0;
 		if (x < R) {
 			const double delta = R - x;
-			const auto   r     = contactResponse(l, Vec3(0, 0, l.kn * delta), Vec3(0, 0, delta), Vec3(0, 0, v), spring, Vec3(0, 0, 1), 0.0, false, dt);
-			f                  = l.kn * delta + r.damper.z();
+			const auto   r = contactResponse(l, Vec3(0, 0, l.kn * delta), Vec3(0, 0, delta), Vec3(0, 0, v), spring, Vec3(0, 0, 1), 0.0, false, dt);
+			f              = l.kn * delta + r.damper.z();
 		} else if (v > 0)
 			return v;
 		v += f / m * dt;
@@ -66,11 +66,11 @@ double exactRestitution(double m, double gammaN, bool clamp)
 	const auto   u  = [&](double t) { return std::exp(-zeta * w * t) * std::sin(wd * t) / wd; };
 	const auto   du = [&](double t) { return std::exp(-zeta * w * t) * (std::cos(wd * t) - zeta * w / wd * std::sin(wd * t)); };
 	if (!clamp) return std::exp(-zeta * M_PI / std::sqrt(1 - zeta * zeta));
-	double lo = 0.5 * M_PI / wd, hi = M_PI / wd; // the force is positive at the top (u' = 0 near it) and negative at u = 0
+	double     lo = 0.5 * M_PI / wd, hi = M_PI / wd; // the force is positive at the top (u' = 0 near it) and negative at u = 0
 	const auto force = [&](double t) { return k * u(t) + gammaN * du(t); };
 	if (force(lo) < 0) lo = 1e-9 / wd; // strong damping: the top is early
 	for (int i = 0; i < 200; ++i) {
-		const double mid = 0.5 * (lo + hi);
+		const double mid           = 0.5 * (lo + hi);
 		(force(mid) > 0 ? lo : hi) = mid;
 	}
 	return -du(0.5 * (lo + hi));
@@ -80,23 +80,23 @@ double exactRestitution(double m, double gammaN, bool clamp)
 
 TEST(ContactForce, CoulombOnTheContactsOwnLoadAndNoPull)
 {
-	std::mt19937 rng(7);
+	std::mt19937                           rng(7);
 	std::uniform_real_distribution<double> U(0, 1);
-	int slid = 0, clamped = 0;
+	int                                    slid = 0, clamped = 0;
 	for (int k = 0; k < 20000; ++k) {
-		const auto   l       = law(50 * U(rng), U(rng));
-		const Vec3   n       = randomUnit(rng);
+		const auto l = law(50 * U(rng), U(rng));
+		const Vec3 n = randomUnit(rng);
 		// The net elastic force of a contact's terms: mostly along the pushing direction, sometimes not.
-		const Vec3   elastic = l.kn * 0.01 * U(rng) * (n + 0.8 * U(rng) * randomUnit(rng));
-		const Vec3   push    = n * (0.5 + U(rng));
-		Vec3         spring  = 1e-3 * U(rng) * randomUnit(rng);
-		const Vec3   vRel    = 3 * U(rng) * randomUnit(rng);
+		const Vec3 elastic = l.kn * 0.01 * U(rng) * (n + 0.8 * U(rng) * randomUnit(rng));
+		const Vec3 push    = n * (0.5 + U(rng));
+		Vec3       spring  = 1e-3 * U(rng) * randomUnit(rng);
+		const Vec3 vRel    = 3 * U(rng) * randomUnit(rng);
 		// Last step's normal: turned by up to 0.01.
-		const Vec3   nNow    = elastic.dot(push) > 0 ? Vec3(elastic.normalized()) : Vec3(push.normalized()); // the contact's normal
-		const Vec3   nOld    = (nNow + 0.01 * U(rng) * randomUnit(rng)).normalized();
-		const bool   fresh   = U(rng) < 0.5;
+		const Vec3 nNow  = elastic.dot(push) > 0 ? Vec3(elastic.normalized()) : Vec3(push.normalized()); // the contact's normal
+		const Vec3 nOld  = (nNow + 0.01 * U(rng) * randomUnit(rng)).normalized();
+		const bool fresh = U(rng) < 0.5;
 		if (!fresh) spring -= spring.dot(nOld) * nOld; // a carried spring lies in last step's plane
-		const auto   r       = contactResponse(l, elastic, push, vRel, spring, nOld, U(rng), fresh, 1e-4);
+		const auto r = contactResponse(l, elastic, push, vRel, spring, nOld, U(rng), fresh, 1e-4);
 		EXPECT_GE(r.load, 0.0);
 		EXPECT_LE(r.shear.norm(), l.mu * r.load * (1 + 1e-12) + 1e-300) << k;
 		EXPECT_NEAR(r.shear.dot(r.normal), 0.0, 1e-12 * (1 + r.shear.norm()));
@@ -120,7 +120,7 @@ TEST(ContactForce, CoulombOnTheContactsOwnLoadAndNoPull)
 
 TEST(ContactForce, AttractionAllowedIsTheUnclampedDashpot)
 {
-	const auto l = law(30, 0.5, true);
+	const auto l      = law(30, 0.5, true);
 	Vec3       spring = Vec3::Zero();
 	const auto r      = contactResponse(l, Vec3(0, 0, 10), Vec3(0, 0, 1), Vec3(0, 0, 2), spring, Vec3(0, 0, 1), 0.0, false, 1e-4);
 	EXPECT_DOUBLE_EQ(r.load, 10 - 30 * 2.0);

@@ -117,10 +117,24 @@ int countJumps(ContactSet set, int paths, unsigned seed)
 				if (std::abs(phi_ - plo) > 1e-7 * scale) {
 					++jumps;
 					if (std::getenv("SHOW_JUMPS")) {
-						std::printf("jump %g (scale %g) shapes %zu %zu at s=%.17g\n", phi_ - plo, scale, A.vertices.size(), B.vertices.size(), lo);
+						std::printf(
+						        "jump %g (scale %g) shapes %zu %zu at s=%.17g\n",
+						        phi_ - plo,
+						        scale,
+						        A.vertices.size(),
+						        B.vertices.size(),
+						        lo);
 						for (double s2 : { lo, hi })
 							for (const auto& c : at(A, B, p, s2, set))
-								std::printf("  s=%.17g key %u:%d %u:%d w %g depth %.12g\n", s2, unsigned(FeatureId::type(c.key.a)), FeatureId::index(c.key.a), unsigned(FeatureId::type(c.key.b)), FeatureId::index(c.key.b), c.weight, c.depth);
+								std::printf(
+								        "  s=%.17g key %u:%d %u:%d w %g depth %.12g\n",
+								        s2,
+								        unsigned(FeatureId::type(c.key.a)),
+								        FeatureId::index(c.key.a),
+								        unsigned(FeatureId::type(c.key.b)),
+								        FeatureId::index(c.key.b),
+								        c.weight,
+								        c.depth);
 					}
 				}
 			}
@@ -154,7 +168,7 @@ TEST(ContactPotential, ForcesAreTheGradient)
 			const Poly& B = sh[rng() % sh.size()];
 			const Path  p = randomPath(A, B, rng);
 			for (int i = 0; i < 20; ++i) {
-				const double s  = (i + 0.5) / 20, h = 1e-6;
+				const double s = (i + 0.5) / 20, h = 1e-6;
 				const auto   cs = at(A, B, p, s, set);
 				if (cs.empty()) continue;
 				const double f0 = potentialAt(A, B, p, s, set), fm = potentialAt(A, B, p, s - h, set), fp = potentialAt(A, B, p, s + h, set);

@@ -25,9 +25,9 @@ using Faces = std::vector<std::vector<int>>;
 namespace {
 
 using spheropoly_test::box;
-using spheropoly_test::tetra;
 using spheropoly_test::point;
 using spheropoly_test::rice;
+using spheropoly_test::tetra;
 Poly plate(double size, double R) { return spheropoly_test::plate(size, size, R); }
 
 std::vector<FeatureContact<double>> contacts(const Poly& A, const Poly& B, const Mat3& R, const V3& t, ContactSet s = ContactSet::Unique)
@@ -97,7 +97,8 @@ TEST(Polytope, RejectsInvalidInputWithNamedErrors)
 	expectError(
 	        [&] {
 		        const double a = 1 / (2 * std::sqrt(2.0));
-		        Poly::build({ { a, a, a }, { a, -a, -a }, { -a, a, -a }, { -a, -a, a } }, {}, { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 } }, 0.1);
+		        Poly::build(
+		                { { a, a, a }, { a, -a, -a }, { -a, a, -a }, { -a, -a, a } }, {}, { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 } }, 0.1);
 	        },
 	        "inwards");
 }
@@ -120,11 +121,11 @@ TEST(Polytope, TopologyOfStandardShapes)
 	EXPECT_NO_THROW(box(1e-6, 2e-6, 3e-6, 1e-7));
 	// A reflex edge: an L-shaped prism (non-convex mesh of convex faces).
 	const std::vector<V3> L { { 0, 0, 0 }, { 2, 0, 0 }, { 2, 1, 0 }, { 1, 1, 0 }, { 1, 2, 0 }, { 0, 2, 0 },
-		                    { 0, 0, 1 }, { 2, 0, 1 }, { 2, 1, 1 }, { 1, 1, 1 }, { 1, 2, 1 }, { 0, 2, 1 } };
-	const Faces lf { { 0, 3, 2, 1 }, { 0, 5, 4, 3 }, { 6, 7, 8, 9 }, { 6, 9, 10, 11 }, { 0, 1, 7, 6 }, { 1, 2, 8, 7 }, { 2, 3, 9, 8 },
-		         { 3, 4, 10, 9 }, { 4, 5, 11, 10 }, { 5, 0, 6, 11 } };
-	const Poly lp = Poly::build(L, {}, lf, 0.1);
-	int        reflex = 0;
+		                  { 0, 0, 1 }, { 2, 0, 1 }, { 2, 1, 1 }, { 1, 1, 1 }, { 1, 2, 1 }, { 0, 2, 1 } };
+	const Faces           lf { { 0, 3, 2, 1 }, { 0, 5, 4, 3 }, { 6, 7, 8, 9 },  { 6, 9, 10, 11 }, { 0, 1, 7, 6 },
+                         { 1, 2, 8, 7 }, { 2, 3, 9, 8 }, { 3, 4, 10, 9 }, { 4, 5, 11, 10 }, { 5, 0, 6, 11 } };
+	const Poly            lp     = Poly::build(L, {}, lf, 0.1);
+	int                   reflex = 0;
 	for (auto k : lp.edgeKinds)
 		reflex += k == EdgeKind::Reflex;
 	EXPECT_EQ(reflex, 1); // the inner vertical edge (3,9); the bottom/top diagonals (0,3),(6,9) are flat
@@ -144,14 +145,14 @@ TEST(Contacts, RestingCountsOnPlate)
 		int    expected;
 	};
 	// Tetra resting on its face (1,3,2): rotate so that face normal points down.
-	const Poly t = tetra(1.0, 0.1);
-	const V3 nf = t.faceNormals[3];
-	const Mat3 Rt = Eigen::Quaterniond::FromTwoVectors(nf, V3(0, 0, -1)).toRotationMatrix();
+	const Poly   t    = tetra(1.0, 0.1);
+	const V3     nf   = t.faceNormals[3];
+	const Mat3   Rt   = Eigen::Quaterniond::FromTwoVectors(nf, V3(0, 0, -1)).toRotationMatrix();
 	const double tLow = -(Rt * t.vertices[1]).z();
 	for (const Mat3& spin : { Mat3(Mat3::Identity()), rot(0.7, V3(0, 0, 1)) }) {
 		const std::vector<Case> cs { { point(0.2), 0, 1 }, { rice(1.0, 0.1), 0, 2 }, { box(1, 1, 1, 0.1), 0.5, 4 } };
 		for (const auto& c : cs) {
-			const V3 pos(0.3, -0.2, c.lowest + c.body.radius + Rp - d);
+			const V3   pos(0.3, -0.2, c.lowest + c.body.radius + Rp - d);
 			const auto r = contacts(pl, c.body, spin, pos);
 			EXPECT_EQ(int(r.size()), c.expected);
 			for (const auto& x : r) {
@@ -161,7 +162,7 @@ TEST(Contacts, RestingCountsOnPlate)
 			// The paper's sum counts more (vertex-face fallbacks and edge-edge duplicates) or the same.
 			EXPECT_GE(int(contacts(pl, c.body, spin, pos, ContactSet::Paper).size()), c.expected);
 		}
-		const V3 pos(0.1, 0.2, tLow + 0.1 + Rp - d);
+		const V3   pos(0.1, 0.2, tLow + 0.1 + Rp - d);
 		const auto r = contacts(pl, t, spin * Rt, pos);
 		EXPECT_EQ(r.size(), 3u);
 		EXPECT_NEAR(totalForce(r).z(), 3 * d, 1e-9);
@@ -174,10 +175,10 @@ TEST(Contacts, RestingCountsOnPlate)
 TEST(Contacts, SphereProbeAtFaceEdgeVertex)
 {
 	const double R = 0.1, r = 0.2;
-	const Poly   cube = box(1, 1, 1, R);
-	const Poly   probe = point(r);
-	const V3   dirs[3] = { V3(0, 0, 1), V3(1, 0, 1).normalized(), V3(1, 1, 1).normalized() };
-	const V3   feet[3] = { V3(0.1, -0.2, 0.5), V3(0.5, 0.3, 0.5), V3(0.5, 0.5, 0.5) };
+	const Poly   cube    = box(1, 1, 1, R);
+	const Poly   probe   = point(r);
+	const V3     dirs[3] = { V3(0, 0, 1), V3(1, 0, 1).normalized(), V3(1, 1, 1).normalized() };
+	const V3     feet[3] = { V3(0.1, -0.2, 0.5), V3(0.5, 0.3, 0.5), V3(0.5, 0.5, 0.5) };
 	for (const Mat3& frame : { Mat3(Mat3::Identity()), rot(1.1, V3(1, 2, 3)) })
 		for (int k = 0; k < 3; ++k)
 			for (double gap : { 0.05, 0.0, -0.01, -0.05 }) {
@@ -206,7 +207,7 @@ TEST(Contacts, SphereProbeAtFaceEdgeVertex)
 TEST(Contacts, VertexSlidingOverConvexEdgeIsContinuous)
 {
 	const double R = 0.1, r = 0.1, delta = 0.01;
-	const Poly   cube = box(1, 1, 1, R);
+	const Poly   cube  = box(1, 1, 1, R);
 	const Poly   probe = point(r);
 	// The largest change of the total force between neighbouring samples of n along the path.
 	const auto slide = [&](int n, double eta) {
@@ -289,15 +290,15 @@ TEST(Contacts, CapsuleCapsuleMatchesAnalyticDistance)
 	const Poly                             a = rice(1.0, 0.3), b = rice(0.8, 0.25);
 	int                                    checked = 0, single = 0;
 	for (int k = 0; k < 2000; ++k) {
-		const Mat3 R = rot(M_PI * u(rng), V3(u(rng), u(rng), u(rng)));
-		const V3 t(0.6 * u(rng), 0.6 * u(rng), 0.6 * u(rng));
-		const auto                   paper = contacts(a, b, R, t, ContactSet::Paper);
+		const Mat3                          R = rot(M_PI * u(rng), V3(u(rng), u(rng), u(rng)));
+		const V3                            t(0.6 * u(rng), 0.6 * u(rng), 0.6 * u(rng));
+		const auto                          paper = contacts(a, b, R, t, ContactSet::Paper);
 		std::vector<FeatureContact<double>> unique;
 		FeatureContactFinder<double>        finder(a, b, R, t, ContactSet::Unique);
 		finder.find(unique);
 		// Analytic: minimise |P(s) - Q(t)| over the unit square by dense sampling + refinement.
 		const V3 p0 = a.vertices[0], p1 = a.vertices[1], q0 = R * b.vertices[0] + t, q1 = R * b.vertices[1] + t;
-		double     best = 1e9;
+		double   best = 1e9;
 		for (int i = 0; i <= 200; ++i)
 			for (int j = 0; j <= 200; ++j)
 				best = std::min(best, ((p0 + (p1 - p0) * (i / 200.0)) - (q0 + (q1 - q0) * (j / 200.0))).norm());
@@ -340,12 +341,12 @@ TEST(Contacts, CandidateCacheChangesNothing)
 		v.push_back(base + V3(0.05 * u(rng), 0.05 * u(rng), 0.2));
 		e.push_back({ int(v.size()) - 2, int(v.size()) - 1 });
 	}
-	const Poly                 rough = Poly::build(v, e, { { 0, 1, 2, 3 } }, 0.05);
-	const Poly                 c     = box(0.5, 0.5, 0.5, 0.05);
-	CandidateCache<double>     cache;
+	const Poly             rough = Poly::build(v, e, { { 0, 1, 2, 3 } }, 0.05);
+	const Poly             c     = box(0.5, 0.5, 0.5, 0.05);
+	CandidateCache<double> cache;
 	cache.margin = 0.1;
 	V3   pos(-1.5, -1.2, 0.45);
-	Mat3 R = Mat3::Identity();
+	Mat3 R     = Mat3::Identity();
 	int  total = 0;
 	for (int step = 0; step < 3000; ++step) {
 		pos += V3(0.001, 0.0008, 0.0002 * std::sin(step * 0.01));
@@ -360,7 +361,7 @@ TEST(Contacts, CandidateCacheChangesNothing)
 		}
 		total += int(with.size());
 	}
-	EXPECT_GT(total, 100);                       // the cube did touch asperities
+	EXPECT_GT(total, 100);                     // the cube did touch asperities
 	EXPECT_GT(cache.reuse, 5 * cache.refresh); // and the candidates were mostly reused
 }
 
@@ -372,8 +373,8 @@ TEST(Contacts, GridMatchesEveryPair)
 {
 	std::mt19937                           rng(12);
 	std::uniform_real_distribution<double> u(-1, 1);
-	const Poly A = roughPlate(rng), B = roughPlate(rng);
-	long       compared = 0;
+	const Poly                             A = roughPlate(rng), B = roughPlate(rng);
+	long                                   compared = 0;
 	for (int pose = 0; pose < 12; ++pose) {
 		const Mat3 R = rot(3.141592653589793, V3(1, 0, 0)) * rot(0.3 * u(rng), V3(0, 0, 1)); // B upside down, asperities facing A's
 		const V3   t(0.5 * u(rng), 0.5 * u(rng), 0.3 + 0.05 * u(rng));
@@ -405,7 +406,7 @@ TEST(Contacts, KeptPairsChangeNothing)
 	const Poly             A = roughPlate(rng), B = roughPlate(rng);
 	CandidateCache<double> cache;
 	cache.margin = 0.06; // as Ig2 sets it: candidateMargin (1) x (R_A + R_B)
-	Mat3 R = rot(3.141592653589793, V3(1, 0, 0));
+	Mat3 R       = rot(3.141592653589793, V3(1, 0, 0));
 	V3   t(-0.3, 0.1, 0.29);
 	long compared = 0;
 	for (int step = 0; step < 400; ++step) {
@@ -424,7 +425,7 @@ TEST(Contacts, KeptPairsChangeNothing)
 			compared += long(fresh.size());
 		}
 	}
-	EXPECT_GT(compared, 2000);                           // the plates touched all along
+	EXPECT_GT(compared, 2000);                         // the plates touched all along
 	EXPECT_GT(cache.pairReuse, 5 * cache.pairRefresh); // the kept pairs were mostly reused
 	EXPECT_GT(cache.pairRefresh, 2 * cache.refresh);   // and found anew between candidate selections
 }
@@ -440,13 +441,13 @@ TEST(Contacts, KeptPairsChangeNothing)
 TEST(Contacts, KeptTermsChangeNothing)
 {
 	std::mt19937 rng(8);
-	const Poly   cube = box(1, 1, 1, 0.25), brick = box(1.4, 0.8, 0.5, 0.1), tet = tetra(1.2, 0.2), grain = rice(1.0, 0.2), cross = spheropoly_test::yermis(1.2, 0.15),
-	           ball = point(0.4), floor = plate(6, 0.2), rough = roughPlate(rng);
+	const Poly   cube = box(1, 1, 1, 0.25), brick = box(1.4, 0.8, 0.5, 0.1), tet = tetra(1.2, 0.2), grain = rice(1.0, 0.2),
+	           cross = spheropoly_test::yermis(1.2, 0.15), ball = point(0.4), floor = plate(6, 0.2), rough = roughPlate(rng);
 	const struct {
 		const Poly* a;
 		const Poly* b;
-	} pairs[] = { { &cube, &cube }, { &brick, &tet }, { &tet, &tet }, { &cube, &grain }, { &cross, &cross }, { &cross, &cube }, { &grain, &grain }, { &floor, &cube },
-		      { &ball, &cube }, { &ball, &ball }, { &floor, &tet }, { &rough, &cube } };
+	} pairs[]                       = { { &cube, &cube },   { &brick, &tet },  { &tet, &tet },   { &cube, &grain }, { &cross, &cross }, { &cross, &cube },
+		                            { &grain, &grain }, { &floor, &cube }, { &ball, &cube }, { &ball, &ball },  { &floor, &tet },   { &rough, &cube } };
 	long                   compared = 0, replays = 0, searches = 0;
 	CandidateCache<double> workspace; // the buffers of the calls, shared by all pairs
 	for (const auto& p : pairs)
@@ -467,22 +468,27 @@ TEST(Contacts, KeptTermsChangeNothing)
 					const V3     t(0.4 * std::sin(3 * s), 0.3 * s - 0.15, top * (1 - 0.9 * std::sin(3.141592653589793 * s)));
 					R = rot(0.004, V3(std::cos(s), 1, 0.3)) * R;
 					std::vector<FeatureContact<double>> kept, full;
-					FeatureContactFinder<double>        k(A, B, R, t, set, &cache, &workspace), f(A, B, R, t, set); // one workspace for every pair, as the Ig2 does
+					FeatureContactFinder<double>        k(A, B, R, t, set, &cache, &workspace),
+					        f(A, B, R, t, set); // one workspace for every pair, as the Ig2 does
 					k.find(kept);
 					f.find(full);
-					ASSERT_EQ(kept.size(), full.size()) << "pair " << &p - pairs << " set " << int(set) << " candidate margin " << candidateMargin << " step " << step;
+					ASSERT_EQ(kept.size(), full.size())
+					        << "pair " << &p - pairs << " set " << int(set) << " candidate margin " << candidateMargin << " step " << step;
 					ASSERT_EQ(k.potential(), f.potential()) << "pair " << &p - pairs << " step " << step;
 					for (std::size_t i = 0; i < full.size(); ++i) {
 						const auto &c = kept[i], &e = full[i];
-						ASSERT_TRUE(c.key == e.key && c.depth == e.depth && c.weight == e.weight && c.pointA == e.pointA && c.pointB == e.pointB && c.normal == e.normal)
-						        << "pair " << &p - pairs << " set " << int(set) << " candidate margin " << candidateMargin << " step " << step << " contact " << i;
+						ASSERT_TRUE(
+						        c.key == e.key && c.depth == e.depth && c.weight == e.weight && c.pointA == e.pointA
+						        && c.pointB == e.pointB && c.normal == e.normal)
+						        << "pair " << &p - pairs << " set " << int(set) << " candidate margin " << candidateMargin << " step "
+						        << step << " contact " << i;
 					}
 					compared += long(full.size());
 				}
 				replays += cache.termReuse;
 				searches += cache.termRefresh;
 			}
-	EXPECT_GT(compared, 20000);      // the paths did make contacts
+	EXPECT_GT(compared, 20000);       // the paths did make contacts
 	EXPECT_GT(replays, 2 * searches); // and the kept terms were mostly replayed
 	std::printf("kept terms: %ld contacts compared, %ld replays, %ld searches\n", compared, replays, searches);
 }
@@ -502,8 +508,8 @@ TEST(Contacts, ReplaysSkipPairsFoundOutOfTouch)
 	cache.keepCandidates = false;
 	cache.keepTerms      = true;
 	cache.termMargin     = 0.05;
-	const double theta = 0.04;
-	const Mat3   R     = rot(theta, V3(0, 1, 0));
+	const double theta   = 0.04;
+	const Mat3   R       = rot(theta, V3(0, 1, 0));
 	const V3     t0(0.2, 0.1, 0.98 + 0.5 * (std::cos(theta) + std::sin(theta))); // lowest core vertex 0.48 above A's core
 	long         poseOnly = 0, touched = 0;
 	for (int step = 0; step <= 20; ++step) {
@@ -549,8 +555,8 @@ TEST(Contacts, SmallBodyOnLargePlateKeepsItsTerms)
 			const double theta = 0.03 + 1e-3 * step; // a slow tilt about y, one edge on the plate
 			const Mat3   R     = rot(theta, V3(0, 1, 0));
 			const V3     t(3, -2, 0.5 * (std::cos(theta) + std::sin(theta)) + 0.45); // the low edge 0.05 into the plate's reach
-			const Mat3   rotB = frame == 0 ? R : Mat3(R.transpose());
-			const V3     posB = frame == 0 ? t : V3(-(R.transpose() * t));
+			const Mat3   rotB   = frame == 0 ? R : Mat3(R.transpose());
+			const V3     posB   = frame == 0 ? t : V3(-(R.transpose() * t));
 			const Poly&  first  = frame == 0 ? A : B;
 			const Poly&  second = frame == 0 ? B : A;
 			std::vector<FeatureContact<double>> kept, full;
@@ -558,7 +564,8 @@ TEST(Contacts, SmallBodyOnLargePlateKeepsItsTerms)
 			FeatureContactFinder<double>(first, second, rotB, posB, ContactSet::Unique).find(full);
 			ASSERT_EQ(kept.size(), full.size()) << "frame " << frame << " step " << step;
 			for (std::size_t i = 0; i < full.size(); ++i)
-				ASSERT_TRUE(kept[i].key == full[i].key && kept[i].depth == full[i].depth && kept[i].weight == full[i].weight) << "frame " << frame << " step " << step;
+				ASSERT_TRUE(kept[i].key == full[i].key && kept[i].depth == full[i].depth && kept[i].weight == full[i].weight)
+				        << "frame " << frame << " step " << step;
 			touched += long(full.size());
 		}
 		refreshes[frame] = cache.termRefresh;
@@ -579,14 +586,14 @@ TEST(Contacts, CachesFollowTheShapeNotItsAddress)
 	const Poly          floor = plate(6, 0.2);
 	std::optional<Poly> slot;
 	slot.emplace(box(1, 1, 1, 0.25));
-	const Poly* address = &*slot;
+	const Poly*            address = &*slot;
 	CandidateCache<double> cache, workspace;
 	cache.keepTerms  = true;
 	cache.termMargin = 0.1 * 0.45;
 	cache.margin     = 0.45;
 	for (bool keepCandidates : { false, true }) {
 		cache.keepCandidates = keepCandidates;
-		const Mat3 R = rot(0.3, V3(1, 1, 0));
+		const Mat3 R         = rot(0.3, V3(1, 1, 0));
 		const V3   t(0.1, 0.05, 0.5);
 		for (int shape = 0; shape < 3; ++shape) {
 			if (shape == 1) slot.emplace(tetra(1.2, 0.25));
@@ -594,13 +601,15 @@ TEST(Contacts, CachesFollowTheShapeNotItsAddress)
 			ASSERT_EQ(&*slot, address); // the same storage
 			for (int call = 0; call < 3; ++call) {
 				std::vector<FeatureContact<double>> kept, full;
-				FeatureContactFinder<double>        k(floor, *slot, R, t, ContactSet::Unique, &cache, &workspace), f(floor, *slot, R, t, ContactSet::Unique);
+				FeatureContactFinder<double>        k(floor, *slot, R, t, ContactSet::Unique, &cache, &workspace),
+				        f(floor, *slot, R, t, ContactSet::Unique);
 				k.find(kept);
 				f.find(full);
 				ASSERT_EQ(kept.size(), full.size()) << "shape " << shape << " call " << call;
 				ASSERT_EQ(k.potential(), f.potential()) << "shape " << shape;
 				for (std::size_t i = 0; i < full.size(); ++i)
-					ASSERT_TRUE(kept[i].key == full[i].key && kept[i].depth == full[i].depth && kept[i].weight == full[i].weight) << "shape " << shape << " contact " << i;
+					ASSERT_TRUE(kept[i].key == full[i].key && kept[i].depth == full[i].depth && kept[i].weight == full[i].weight)
+					        << "shape " << shape << " contact " << i;
 				ASSERT_GT(full.size(), 0u) << "shape " << shape;
 			}
 		}
@@ -620,10 +629,10 @@ TEST(Contacts, CachesFollowTheShapeNotItsAddress)
 // workspace instead of the pair's cache.
 TEST(Contacts, TwoThreadsSwappingPairsChangeNothing)
 {
-	const Poly   cube = box(1, 1, 1, 0.25), tet = tetra(1, 0.25);
-	const Poly*  shapes[][2] = { { &cube, &cube }, { &tet, &tet }, { &cube, &tet } };
-	const int    nPairs = 48, nSteps = 150;
-	std::mt19937 rng(20);
+	const Poly                             cube = box(1, 1, 1, 0.25), tet = tetra(1, 0.25);
+	const Poly*                            shapes[][2] = { { &cube, &cube }, { &tet, &tet }, { &cube, &tet } };
+	const int                              nPairs = 48, nSteps = 150;
+	std::mt19937                           rng(20);
 	std::uniform_real_distribution<double> u(-1, 1);
 	struct Pair {
 		const Poly *           a, *b;
@@ -634,8 +643,14 @@ TEST(Contacts, TwoThreadsSwappingPairsChangeNothing)
 	};
 	std::vector<Pair> start;
 	for (int i = 0; i < nPairs; ++i) {
-		Pair p { shapes[i % 3][0], shapes[i % 3][1], rot(3 * u(rng), V3(u(rng), u(rng), 1)), V3(u(rng), u(rng), u(rng) + 2).normalized(), V3(u(rng), 1, u(rng)), 3 * u(rng), {} };
-		const double reach = p.a->radius + p.b->radius;
+		Pair         p { shapes[i % 3][0],
+                         shapes[i % 3][1],
+                         rot(3 * u(rng), V3(u(rng), u(rng), 1)),
+                         V3(u(rng), u(rng), u(rng) + 2).normalized(),
+                         V3(u(rng), 1, u(rng)),
+                         3 * u(rng),
+                         {} };
+		const double reach     = p.a->radius + p.b->radius;
 		p.cache.keepCandidates = false; // as the Ig2 for pairs below cacheMinFeatures
 		p.cache.keepTerms      = true;
 		p.cache.termMargin     = ContactTolerances::termMargin * reach;
@@ -646,10 +661,10 @@ TEST(Contacts, TwoThreadsSwappingPairsChangeNothing)
 	const auto pose = [&](const Pair& p, int s, Mat3& R, V3& t) {
 		const double th = 0.05 * s + p.phase;
 		R               = rot(0.2 * std::sin(th), p.spin) * p.r0;
-		t               = (0.8 * (p.a->boundingRadius + p.b->boundingRadius) + 0.1 * std::cos(th)) * p.dir + 0.1 * std::sin(th) * p.dir.unitOrthogonal();
+		t = (0.8 * (p.a->boundingRadius + p.b->boundingRadius) + 0.1 * std::cos(th)) * p.dir + 0.1 * std::sin(th) * p.dir.unitOrthogonal();
 	};
-	using Record = std::vector<std::vector<FeatureContact<double>>>; // [pair * nSteps + step]
-	using Sums   = std::vector<double>;
+	using Record        = std::vector<std::vector<FeatureContact<double>>>; // [pair * nSteps + step]
+	using Sums          = std::vector<double>;
 	const auto evaluate = [&](std::vector<Pair>& pairs, CandidateCache<double>& workspace, int s, int begin, int end, Record& rec, Sums& pot) {
 		for (int i = begin; i < end; ++i) {
 			Mat3 R;
@@ -670,7 +685,7 @@ TEST(Contacts, TwoThreadsSwappingPairsChangeNothing)
 			const int half = (1 + s) % 2;
 			evaluate(two, workspaces[1], s, half * nPairs / 2, (half + 1) * nPairs / 2, recTwo, potTwo);
 		});
-		const int half = s % 2;
+		const int   half = s % 2;
 		evaluate(two, workspaces[0], s, half * nPairs / 2, (half + 1) * nPairs / 2, recTwo, potTwo);
 		other.join();
 	}
@@ -680,12 +695,15 @@ TEST(Contacts, TwoThreadsSwappingPairsChangeNothing)
 		ASSERT_EQ(recOne[k].size(), recTwo[k].size()) << "pair " << k / nSteps << " step " << k % nSteps;
 		for (std::size_t c = 0; c < recOne[k].size(); ++c) {
 			const auto &x = recOne[k][c], &y = recTwo[k][c];
-			ASSERT_TRUE(x.key == y.key && x.depth == y.depth && x.weight == y.weight && x.pointA == y.pointA && x.pointB == y.pointB && x.normal == y.normal)
+			ASSERT_TRUE(
+			        x.key == y.key && x.depth == y.depth && x.weight == y.weight && x.pointA == y.pointA && x.pointB == y.pointB
+			        && x.normal == y.normal)
 			        << "pair " << k / nSteps << " step " << k % nSteps << " contact " << c;
 		}
 		touching += !recOne[k].empty();
 	}
-	for (const Pair& p : two) replays += p.cache.termReuse;
+	for (const Pair& p : two)
+		replays += p.cache.termReuse;
 	EXPECT_GT(touching, long(recOne.size()) / 2); // the paths did touch
 	EXPECT_GT(replays, long(recOne.size()) / 2);  // and the kept terms were replayed, from either workspace
 	std::printf("two threads: %ld of %zu pair-steps touching, %ld replays\n", touching, recOne.size(), replays);

@@ -33,10 +33,11 @@ Poly quadPlate(double s = 1) { return Poly::build({ { -s, -s, 0 }, { s, -s, 0 },
 Poly twoTrianglePlate(double s = 1) { return Poly::build({ { -s, -s, 0 }, { s, -s, 0 }, { s, s, 0 }, { -s, s, 0 } }, {}, { { 0, 1, 2 }, { 0, 2, 3 } }, R * s); }
 Poly fanPlate(double s = 1)
 {
-	return Poly::build({ { -s, -s, 0 }, { s, -s, 0 }, { s, 0, 0 }, { s, s, 0 }, { -s, s, 0 }, { -s, 0, 0 }, { 0, 0, 0 } },
-	                   {},
-	                   { { 0, 1, 6 }, { 1, 2, 6 }, { 2, 3, 6 }, { 3, 4, 6 }, { 4, 5, 6 }, { 5, 0, 6 } },
-	                   R * s);
+	return Poly::build(
+	        { { -s, -s, 0 }, { s, -s, 0 }, { s, 0, 0 }, { s, s, 0 }, { -s, s, 0 }, { -s, 0, 0 }, { 0, 0, 0 } },
+	        {},
+	        { { 0, 1, 6 }, { 1, 2, 6 }, { 2, 3, 6 }, { 3, 4, 6 }, { 4, 5, 6 }, { 5, 0, 6 } },
+	        R * s);
 }
 
 int countKind(const Poly& p, EdgeKind k)
@@ -62,9 +63,9 @@ std::vector<Resting> restingBodies()
 {
 	const double d = 0.01, a = 0.8 / (2 * std::sqrt(2.0));
 	return {
-		{ "rice lying across", spheropoly_test::rice(1.0, R), V3(0.2, 0.2, 2 * R - d), Mat3::Identity() }, // crosses y = x and y = -x
+		{ "rice lying across", spheropoly_test::rice(1.0, R), V3(0.2, 0.2, 2 * R - d), Mat3::Identity() },     // crosses y = x and y = -x
 		{ "cube resting", spheropoly_test::box(0.6, 0.6, 0.6, R), V3(0.5, 0.45, 0.3 + 2 * R - d), yaw(0.35) }, // its bottom edges cross y = x
-		{ "tetra edge-down", spheropoly_test::tetra(0.8, R), V3(0.1, 0.3, a + 2 * R - d), yaw(0.17) }, // its lowest edge crosses y = x
+		{ "tetra edge-down", spheropoly_test::tetra(0.8, R), V3(0.1, 0.3, a + 2 * R - d), yaw(0.17) },         // its lowest edge crosses y = x
 	};
 }
 
@@ -79,8 +80,8 @@ Outcome outcome(const Poly& plate, const Poly& body, const Mat3& rot, const V3& 
 {
 	std::vector<FeatureContact<double>> out;
 	const Mat3                          inv = rot.transpose();
-	FeatureContactFinder<double>        f = plateFirst ? FeatureContactFinder<double>(plate, body, rot, pos, set)
-	                                                   : FeatureContactFinder<double>(body, plate, inv, -(inv * pos), set);
+	FeatureContactFinder<double>        f
+	        = plateFirst ? FeatureContactFinder<double>(plate, body, rot, pos, set) : FeatureContactFinder<double>(body, plate, inv, -(inv * pos), set);
 	f.find(out);
 	V3 force = V3::Zero();
 	for (const auto& c : out)
@@ -103,18 +104,31 @@ TEST(FlatEdges, EdgesBetweenCoplanarFacesAreFlat)
 	EXPECT_EQ(countKind(two, EdgeKind::Flat), 1); // the diagonal
 	EXPECT_EQ(countKind(fan, EdgeKind::Boundary), 6);
 	EXPECT_EQ(countKind(fan, EdgeKind::Flat), 6); // the spokes
-	EXPECT_TRUE(fan.vertexIsConvex(6)); // flat edges are not reflex
+	EXPECT_TRUE(fan.vertexIsConvex(6));           // flat edges are not reflex
 	// Scale-free: the same fan in micrometres.
 	EXPECT_EQ(countKind(fanPlate(1e-6), EdgeKind::Flat), 6);
 	// A closed mesh: a cube whose top face is two triangles, and the L-shaped prism (two convex
 	// quads top and bottom): convex edges stay convex, the reflex one reflex, the splits are flat.
 	const std::vector<V3> cube { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
-	const Poly            c = Poly::build(cube, {}, { { 0, 3, 2, 1 }, { 4, 5, 6 }, { 4, 6, 7 }, { 0, 1, 5, 4 }, { 1, 2, 6, 5 }, { 2, 3, 7, 6 }, { 3, 0, 4, 7 } }, R);
+	const Poly c = Poly::build(cube, {}, { { 0, 3, 2, 1 }, { 4, 5, 6 }, { 4, 6, 7 }, { 0, 1, 5, 4 }, { 1, 2, 6, 5 }, { 2, 3, 7, 6 }, { 3, 0, 4, 7 } }, R);
 	EXPECT_EQ(countKind(c, EdgeKind::Flat), 1);
 	EXPECT_EQ(countKind(c, EdgeKind::Convex), 12);
 	const std::vector<V3> L { { 0, 0, 0 }, { 2, 0, 0 }, { 2, 1, 0 }, { 1, 1, 0 }, { 1, 2, 0 }, { 0, 2, 0 },
-		                    { 0, 0, 1 }, { 2, 0, 1 }, { 2, 1, 1 }, { 1, 1, 1 }, { 1, 2, 1 }, { 0, 2, 1 } };
-	const Poly lp = Poly::build(L, {}, { { 0, 3, 2, 1 }, { 0, 5, 4, 3 }, { 6, 7, 8, 9 }, { 6, 9, 10, 11 }, { 0, 1, 7, 6 }, { 1, 2, 8, 7 }, { 2, 3, 9, 8 }, { 3, 4, 10, 9 }, { 4, 5, 11, 10 }, { 5, 0, 6, 11 } }, R);
+		                  { 0, 0, 1 }, { 2, 0, 1 }, { 2, 1, 1 }, { 1, 1, 1 }, { 1, 2, 1 }, { 0, 2, 1 } };
+	const Poly            lp = Poly::build(
+                L,
+                {},
+                { { 0, 3, 2, 1 },
+	                     { 0, 5, 4, 3 },
+	                     { 6, 7, 8, 9 },
+	                     { 6, 9, 10, 11 },
+	                     { 0, 1, 7, 6 },
+	                     { 1, 2, 8, 7 },
+	                     { 2, 3, 9, 8 },
+	                     { 3, 4, 10, 9 },
+	                     { 4, 5, 11, 10 },
+	                     { 5, 0, 6, 11 } },
+                R);
 	EXPECT_EQ(countKind(lp, EdgeKind::Flat), 2); // the diagonals (0, 3) and (6, 9)
 	EXPECT_EQ(countKind(lp, EdgeKind::Reflex), 1);
 	EXPECT_EQ(countKind(lp, EdgeKind::Convex), 17);
@@ -184,12 +198,14 @@ TEST(FlatEdges, KeptTermsHoldNoFlatEdgePair)
 			ASSERT_EQ(kept.size(), full.size()) << "step " << step;
 			ASSERT_EQ(full.size(), one.size()) << "step " << step;
 			for (std::size_t i = 0; i < full.size(); ++i)
-				ASSERT_TRUE(kept[i].key == full[i].key && kept[i].depth == full[i].depth && kept[i].weight == full[i].weight) << "step " << step;
+				ASSERT_TRUE(kept[i].key == full[i].key && kept[i].depth == full[i].depth && kept[i].weight == full[i].weight)
+				        << "step " << step;
 		}
 		EXPECT_GT(cache.termReuse, 0);
 		ASSERT_GT(cache.terms.size(), 0u);
 		for (const auto& t : cache.terms)
-			EXPECT_FALSE(t.family() == 2 && fan.edgeKinds[std::size_t(t.first())] == EdgeKind::Flat); // EdgeEdge: an edge of the fan (A), the rice's (B)
+			EXPECT_FALSE(
+			        t.family() == 2 && fan.edgeKinds[std::size_t(t.first())] == EdgeKind::Flat); // EdgeEdge: an edge of the fan (A), the rice's (B)
 	}
 }
 
@@ -232,9 +248,9 @@ TEST(FlatEdges, VertexTermsOfFlatFeatures)
 // 2 x 3000 comparisons differ (over 2 x 20000 poses: by up to 108 %, 785 % and 50 % of the force).
 TEST(FlatEdges, RandomPosesOnSplitPlates)
 {
-	const Poly                             plates[] = { quadPlate(), twoTrianglePlate(), fanPlate() };
-	const Poly                             bodies[] = { spheropoly_test::rice(0.6, R), spheropoly_test::box(0.4, 0.3, 0.2, R), spheropoly_test::tetra(0.5, R) };
-	std::mt19937                           rng(7);
+	const Poly   plates[] = { quadPlate(), twoTrianglePlate(), fanPlate() };
+	const Poly   bodies[] = { spheropoly_test::rice(0.6, R), spheropoly_test::box(0.4, 0.3, 0.2, R), spheropoly_test::tetra(0.5, R) };
+	std::mt19937 rng(7);
 	std::uniform_real_distribution<double> u(-1, 1);
 	for (int s = 0; s < 3; ++s) {
 		SCOPED_TRACE(setNames[s]);

@@ -32,10 +32,10 @@ double scaleFactor()
 }
 
 using spheropoly_test::box;
-using spheropoly_test::tetra;
 using spheropoly_test::plate;
 using spheropoly_test::point;
 using spheropoly_test::rice;
+using spheropoly_test::tetra;
 using spheropoly_test::yermis;
 // A sliver tetrahedron: one vertex barely above the opposite face.
 Poly sliver(double e, double R, double h)
@@ -81,7 +81,7 @@ V3 corePoint(const Poly& a, std::mt19937& rng, int mode)
 {
 	std::uniform_real_distribution<double> u(0, 1);
 	if (mode == 1 && !a.edges.empty()) {
-		const auto& e = a.edges[rng() % a.edges.size()];
+		const auto&  e = a.edges[rng() % a.edges.size()];
 		const double t = (rng() % 3 == 0) ? 0.5 : u(rng);
 		return a.vertices[e[0]] + t * (a.vertices[e[1]] - a.vertices[e[0]]);
 	}
@@ -101,7 +101,7 @@ struct Stats {
 
 ::testing::AssertionResult checkContacts(const Poly& A, const Poly& B, const std::vector<FeatureContact<double>>& cs)
 {
-	const double sumR = A.radius + B.radius;
+	const double sumR  = A.radius + B.radius;
 	auto         range = [](std::uint32_t id, const Poly& P) {
                 const int i = FeatureId::index(id);
                 switch (FeatureId::type(id)) {
@@ -140,7 +140,8 @@ void runPair(const Poly& A, const Poly& B, const Mat3& R, const V3& t, Stats& st
 		FeatureContactFinder<double>        finder(A, B, R, t, set);
 		finder.find(cs);
 		// The pair's potential (/ k/2): finite, >= 0, and 0 without contacts.
-		EXPECT_TRUE(std::isfinite(finder.potential()) && finder.potential() >= 0 && (!cs.empty() || finder.potential() == 0)) << what << " potential " << finder.potential();
+		EXPECT_TRUE(std::isfinite(finder.potential()) && finder.potential() >= 0 && (!cs.empty() || finder.potential() == 0))
+		        << what << " potential " << finder.potential();
 		++st.cases;
 		st.contacts += long(cs.size());
 		for (const auto& c : cs)
@@ -154,8 +155,8 @@ void runPair(const Poly& A, const Poly& B, const Mat3& R, const V3& t, Stats& st
 int randomPose(const Poly& A, const Poly& B, double s, std::mt19937& rng, Mat3& R, V3& t)
 {
 	std::uniform_real_distribution<double> u(-1, 1), u01(0, 1);
-	const int    kind  = int(rng() % 7);
-	const double reach = A.boundingRadius + B.boundingRadius + A.radius + B.radius;
+	const int                              kind  = int(rng() % 7);
+	const double                           reach = A.boundingRadius + B.boundingRadius + A.radius + B.radius;
 	switch (kind) {
 		case 0: // random pose, near or overlapping
 			R = randomRotation(rng);
@@ -166,14 +167,14 @@ int randomPose(const Poly& A, const Poly& B, double s, std::mt19937& rng, Mat3& 
 			t = V3::Zero();
 			break;
 		case 2: { // a vertex / edge point / face centre of B exactly on a core point of A
-			R        = (rng() & 1) ? randomRotation(rng) : quarterTurns(rng);
+			R           = (rng() & 1) ? randomRotation(rng) : quarterTurns(rng);
 			const V3 pa = corePoint(A, rng, int(rng() % 3));
 			const V3 pb = corePoint(B, rng, int(rng() % 3));
-			t        = pa - R * pb;
+			t           = pa - R * pb;
 			break;
 		}
 		case 3: { // cores touching: B's point on A's point offset by a tiny gap along a random direction
-			R        = randomRotation(rng);
+			R = randomRotation(rng);
 			V3 dir(u(rng), u(rng), u(rng));
 			if (dir.norm() == 0) dir = V3::UnitZ();
 			dir.normalize();
@@ -192,7 +193,7 @@ int randomPose(const Poly& A, const Poly& B, double s, std::mt19937& rng, Mat3& 
 			break;
 		}
 		default: { // at contact distance: depth near 0 or near R1+R2
-			R        = randomRotation(rng);
+			R = randomRotation(rng);
 			V3 dir(u(rng), u(rng), u(rng));
 			dir.normalize();
 			t = dir * reach * u01(rng);
@@ -209,11 +210,11 @@ template <class Fn> void forRandomPoses(std::mt19937& rng, std::initializer_list
 	for (double s : scales) {
 		const std::vector<Poly> shapes = shapesAt(s);
 		for (int round = 0; round < rounds; ++round) {
-			const Poly& A = shapes[rng() % shapes.size()];
-			const Poly& B = shapes[rng() % shapes.size()];
-			Mat3        R;
-			V3          t;
-			const int   kind = randomPose(A, B, s, rng, R, t);
+			const Poly&        A = shapes[rng() % shapes.size()];
+			const Poly&        B = shapes[rng() % shapes.size()];
+			Mat3               R;
+			V3                 t;
+			const int          kind = randomPose(A, B, s, rng, R, t);
 			std::ostringstream what;
 			what << "scale " << s << " round " << round << " kind " << kind;
 			fn(A, B, R, t, what.str());
@@ -228,8 +229,11 @@ TEST(Fuzz, FeatureContactsRandomAndDegeneratePoses)
 {
 	std::mt19937 rng(20261213);
 	Stats        st;
-	forRandomPoses(rng, { 1e-6, 1e-3, 1.0, 1e3, 1e6 }, int(400000 * scaleFactor()),
-	               [&](const Poly& A, const Poly& B, const Mat3& R, const V3& t, const std::string& what) { runPair(A, B, R, t, st, what); });
+	forRandomPoses(
+	        rng,
+	        { 1e-6, 1e-3, 1.0, 1e3, 1e6 },
+	        int(400000 * scaleFactor()),
+	        [&](const Poly& A, const Poly& B, const Mat3& R, const V3& t, const std::string& what) { runPair(A, B, R, t, st, what); });
 	if (::testing::Test::HasFatalFailure()) return;
 	RecordProperty("cases", int(st.cases));
 	std::printf("fuzz contacts: %ld cases, %ld contacts, %ld core contacts\n", st.cases, st.contacts, st.coreContacts);
@@ -248,29 +252,31 @@ TEST(Fuzz, CullingChangesNoContact)
 	long                   contacts = 0, rejected = 0;
 	CandidateCache<double> work;
 	work.keepCandidates = false;
-	forRandomPoses(rng, { 1e-3, 1.0, 1e3 }, int(60000 * scaleFactor()), [&](const Poly& A, const Poly& B, const Mat3& R, const V3& t, const std::string& what) {
-		for (ContactSet set : { ContactSet::Unique, ContactSet::Paper, ContactSet::Voronoi }) {
-			CandidateCache<double> all;
-			all.margin = std::numeric_limits<double>::infinity();
-			std::vector<FeatureContact<double>> culled, reused, every;
-			FeatureContactFinder<double>(A, B, R, t, set).find(culled);
-			const long before = work.rejected;
-			FeatureContactFinder<double>(A, B, R, t, set, &work).find(reused);
-			rejected += work.rejected - before;
-			FeatureContactFinder<double>(A, B, R, t, set, &all).find(every);
-			ASSERT_EQ(all.rejected, 0);
-			for (const auto* cs : { &culled, &reused }) {
-				ASSERT_EQ(cs->size(), every.size()) << what << " set " << int(set);
-				for (std::size_t k = 0; k < every.size(); ++k) {
-					const auto &c = (*cs)[k], &e = every[k];
-					ASSERT_TRUE(c.key == e.key && c.depth == e.depth && c.distance == e.distance && c.pointA == e.pointA && c.pointB == e.pointB
-					            && c.normal == e.normal && c.coreContact == e.coreContact)
-					        << what << " set " << int(set) << " contact " << k;
-				}
-			}
-			contacts += long(every.size());
-		}
-	});
+	forRandomPoses(
+	        rng, { 1e-3, 1.0, 1e3 }, int(60000 * scaleFactor()), [&](const Poly& A, const Poly& B, const Mat3& R, const V3& t, const std::string& what) {
+		        for (ContactSet set : { ContactSet::Unique, ContactSet::Paper, ContactSet::Voronoi }) {
+			        CandidateCache<double> all;
+			        all.margin = std::numeric_limits<double>::infinity();
+			        std::vector<FeatureContact<double>> culled, reused, every;
+			        FeatureContactFinder<double>(A, B, R, t, set).find(culled);
+			        const long before = work.rejected;
+			        FeatureContactFinder<double>(A, B, R, t, set, &work).find(reused);
+			        rejected += work.rejected - before;
+			        FeatureContactFinder<double>(A, B, R, t, set, &all).find(every);
+			        ASSERT_EQ(all.rejected, 0);
+			        for (const auto* cs : { &culled, &reused }) {
+				        ASSERT_EQ(cs->size(), every.size()) << what << " set " << int(set);
+				        for (std::size_t k = 0; k < every.size(); ++k) {
+					        const auto &c = (*cs)[k], &e = every[k];
+					        ASSERT_TRUE(
+					                c.key == e.key && c.depth == e.depth && c.distance == e.distance && c.pointA == e.pointA
+					                && c.pointB == e.pointB && c.normal == e.normal && c.coreContact == e.coreContact)
+					                << what << " set " << int(set) << " contact " << k;
+				        }
+			        }
+			        contacts += long(every.size());
+		        }
+	        });
 	std::printf("culling: %ld contacts compared, %ld calls rejected by the support gap\n", contacts, rejected);
 	EXPECT_GT(contacts, 10000);
 	EXPECT_GT(rejected, 1000); // the rejection is exercised
@@ -282,12 +288,12 @@ TEST(Fuzz, DistanceQueriesDegenerate)
 {
 	std::mt19937                           rng(97);
 	std::uniform_real_distribution<double> u(-1, 1);
-	const int                              n = int(3000000 * scaleFactor());
+	const int                              n       = int(3000000 * scaleFactor());
 	const int                              loop[4] = { 0, 1, 2, 3 };
 	for (int k = 0; k < n; ++k) {
-		const double s = std::pow(10.0, -6 + 12 * (u(rng) + 1) / 2);
-		const V3     a0 = V3(u(rng), u(rng), u(rng)) * s;
-		V3           a1 = a0 + V3(u(rng), u(rng), u(rng)) * s;
+		const double s    = std::pow(10.0, -6 + 12 * (u(rng) + 1) / 2);
+		const V3     a0   = V3(u(rng), u(rng), u(rng)) * s;
+		V3           a1   = a0 + V3(u(rng), u(rng), u(rng)) * s;
 		const int    kind = k % 5;
 		V3           b0 = V3(u(rng), u(rng), u(rng)) * s, b1 = b0 + V3(u(rng), u(rng), u(rng)) * s;
 		if (kind == 0) { // collinear
@@ -314,7 +320,7 @@ TEST(Fuzz, DistanceQueriesDegenerate)
 		ASSERT_TRUE(std::isfinite(ps.sqrDistance) && ps.closest.allFinite() && ps.t >= 0 && ps.t <= 1) << k;
 
 		// A square of side s in a random plane; the point on it, on an edge, at a vertex, or off it.
-		const Mat3 R  = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+		const Mat3 R     = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
 		const V3   sq[4] = { R * V3(0, 0, 0) * s, R * V3(s, 0, 0), R * V3(s, s, 0), R * V3(0, s, 0) };
 		const V3   nrm   = R * V3::UnitZ();
 		V3         p;

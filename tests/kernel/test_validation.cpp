@@ -49,7 +49,7 @@ std::string massError(const Core& c)
 
 // factor < 1: inside the tolerance (the core is valid); > 1: outside (broken rule `rule`).
 struct Family {
-	std::string                        rule; // words of the message when rejected
+	std::string                        rule;       // words of the message when rejected
 	bool                               validBelow; // the core is valid for factors below 1
 	std::function<Core(double factor)> make;
 };
@@ -86,7 +86,9 @@ std::vector<Family> families()
 	// there is -e against |a||b| = 1/4 + e^2: convex while e <= convexity / 4 (nearly).
 	f.push_back({ "not convex", true, [](double k) {
 		             const double e = k * T::convexity / 4;
-		             return Core { "dented pentagon", { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0.5, 1 - e, 0 }, { 0, 1, 0 } }, {}, { { 0, 1, 2, 3, 4 } } };
+		             return Core {
+			             "dented pentagon", { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0.5, 1 - e, 0 }, { 0, 1, 0 } }, {}, { { 0, 1, 2, 3, 4 } }
+		             };
 	             } });
 	return f;
 }
@@ -131,7 +133,7 @@ TEST(Validation, TurningTheCoreChangesNothing)
 	for (const Core& c : cores)
 		for (const Vec& axis : axes)
 			for (double angle : { 0.3, 0.7853981633974483, 1.2 }) {
-				const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+				const Eigen::Matrix3d R      = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
 				Core                  turned = c;
 				for (Vec& v : turned.vertices)
 					v = R * v;

@@ -47,15 +47,16 @@ double coreDistance(const Poly& P, const V3& p)
 		best = std::min(best, std::sqrt(distPointSegment<double>(p, P.vertices[std::size_t(e[0])], P.vertices[std::size_t(e[1])]).sqrDistance));
 	for (std::size_t f = 0; f < P.faces.size(); ++f)
 		best = std::min(
-		        best, std::sqrt(distPointPolygon<double>(p, P.vertices.data(), P.faces[f].data(), int(P.faces[f].size()), P.faceNormals[f]).sqrDistance));
+		        best,
+		        std::sqrt(distPointPolygon<double>(p, P.vertices.data(), P.faces[f].data(), int(P.faces[f].size()), P.faceNormals[f]).sqrDistance));
 	return best;
 }
 
 // Distance from p to the nearest triangle of the mesh.
 double meshDistance(const ViewMesh<double>& m, const V3& p)
 {
-	double          best = HUGE_VAL;
-	const int       loop[3] = { 0, 1, 2 };
+	double    best    = HUGE_VAL;
+	const int loop[3] = { 0, 1, 2 };
 	for (const auto& t : m.triangles) {
 		const V3 c[3] = { m.points[std::size_t(t[0])], m.points[std::size_t(t[1])], m.points[std::size_t(t[2])] };
 		const V3 n    = (c[1] - c[0]).cross(c[2] - c[0]);
@@ -73,7 +74,8 @@ bool insideSolid(const Poly& P, const V3& p)
 	double omega = 0;
 	for (const auto& loop : P.faces)
 		for (std::size_t k = 1; k + 1 < loop.size(); ++k) {
-			const V3     a = P.vertices[std::size_t(loop[0])] - p, b = P.vertices[std::size_t(loop[k])] - p, c = P.vertices[std::size_t(loop[k + 1])] - p;
+			const V3 a = P.vertices[std::size_t(loop[0])] - p, b = P.vertices[std::size_t(loop[k])] - p,
+			         c      = P.vertices[std::size_t(loop[k + 1])] - p;
 			const double la = a.norm(), lb = b.norm(), lc = c.norm();
 			omega += 2 * std::atan2(a.dot(b.cross(c)), la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la);
 		}
@@ -97,7 +99,7 @@ std::vector<V3> surfaceSamples(const Poly& P, int wanted, std::mt19937& rng)
 		dir.normalize();
 		if (kind == 0) q = P.vertices[std::size_t(u01(rng) * double(P.vertices.size())) % P.vertices.size()];
 		else if (kind == 1 && !P.edges.empty()) {
-			const auto& e = P.edges[std::size_t(u01(rng) * double(P.edges.size())) % P.edges.size()];
+			const auto&  e = P.edges[std::size_t(u01(rng) * double(P.edges.size())) % P.edges.size()];
 			const double t = u01(rng);
 			q              = (1 - t) * P.vertices[std::size_t(e[0])] + t * P.vertices[std::size_t(e[1])];
 			// perpendicular to the edge (else q is never the closest point)
@@ -131,8 +133,8 @@ struct Case {
 std::vector<Case> cases()
 {
 	using namespace spheropoly_test;
-	return { { "cube", box(1, 1, 1, 0.1) }, { "tetra", tetra(1.2, 0.2) }, { "plate", plate(2, 1, 0.05) }, { "rice", rice(1.0, 0.2) },
-		 { "sphere", point(0.5) },        { "yermis", yermis(1.2, 0.15) }, { "L-prism", lPrism(0.1) } };
+	return { { "cube", box(1, 1, 1, 0.1) }, { "tetra", tetra(1.2, 0.2) },    { "plate", plate(2, 1, 0.05) }, { "rice", rice(1.0, 0.2) },
+		 { "sphere", point(0.5) },      { "yermis", yermis(1.2, 0.15) }, { "L-prism", lPrism(0.1) } };
 }
 
 } // namespace
@@ -152,8 +154,13 @@ TEST(ViewMesh, ExactSurfaceIsWithinTheStatedBoundOfTheMesh)
 			for (const V3& p : ps)
 				worst = std::max(worst, meshDistance(m, p));
 			EXPECT_LE(worst, bound) << c.name << " at " << segments << " segments";
-			std::printf("%-8s %2d segments: %5zu triangles, worst distance %.3g R Delta^2 (bound %.3g)\n", c.name.c_str(), segments, m.triangles.size(),
-			            worst / (R * delta * delta), bound / (R * delta * delta));
+			std::printf(
+			        "%-8s %2d segments: %5zu triangles, worst distance %.3g R Delta^2 (bound %.3g)\n",
+			        c.name.c_str(),
+			        segments,
+			        m.triangles.size(),
+			        worst / (R * delta * delta),
+			        bound / (R * delta * delta));
 		}
 }
 

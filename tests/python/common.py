@@ -25,8 +25,7 @@ def tmpfile(suffix):
 def plate(size=10.0, radius=0.05, z=0.0, material=-1):
     """A static square plate (one face) whose top surface is at height z + radius."""
     h = size / 2
-    return spheropoly.polygon([(-h, -h, 0), (h, -h, 0), (h, h, 0), (-h, h, 0)], radius, center=(0, 0, z), fixed=True,
-                              material=material)
+    return spheropoly.polygon([(-h, -h, 0), (h, -h, 0), (h, h, 0), (-h, h, 0)], radius, center=(0, 0, z), fixed=True, material=material)
 
 
 def faceDown(body):

@@ -21,8 +21,8 @@ def snapshot():
             shapes.append((b.id, [tuple(v) for v in s.vertices], [tuple(e) for e in s.edges], [list(f) for f in s.faces], s.radius))
         else:
             shapes.append((b.id, type(s).__name__))
-    return dict(nBodies=len(O.bodies), engines=[type(e).__name__ for e in O.engines], nMaterials=len(O.materials), dt=O.dt,
-                iter=O.iter, shapes=shapes, pos=[tuple(b.state.pos) for b in O.bodies])
+    return dict(nBodies=len(O.bodies), engines=[type(e).__name__ for e in O.engines], nMaterials=len(O.materials), dt=O.dt, iter=O.iter, shapes=shapes,
+                pos=[tuple(b.state.pos) for b in O.bodies])
 
 
 class SceneKept(unittest.TestCase):
@@ -93,10 +93,9 @@ class TestMalformedShapes(SceneKept):
     def test_assignment_keeps_shape(self):
         """Assigning invalid geometry to a shape in the scene restores its previous geometry."""
         s = O.bodies[1].shape
-        for attr, value, words in (('radius', -1.0, 'radius'), ('radius', 0.0, 'radius'), ('radius', NAN, 'radius'),
-                                   ('radius', INF, 'radius'), ('vertices', [Vector3(0, 0, 0)] * 8, 'degenerate'),
-                                   ('vertices', [Vector3(NAN, 0, 0)] + list(s.vertices)[1:], 'finite'), ('edges', [(0, 99)], 'out of range'),
-                                   ('faces', [[0, 1]], 'at least 3'), ('faces', [[0, 1, 2, 3]] * 3, 'same direction')):
+        for attr, value, words in (('radius', -1.0, 'radius'), ('radius', 0.0, 'radius'), ('radius', NAN, 'radius'), ('radius', INF, 'radius'),
+                                   ('vertices', [Vector3(0, 0, 0)] * 8, 'degenerate'), ('vertices', [Vector3(NAN, 0, 0)] + list(s.vertices)[1:], 'finite'),
+                                   ('edges', [(0, 99)], 'out of range'), ('faces', [[0, 1]], 'at least 3'), ('faces', [[0, 1, 2, 3]] * 3, 'same direction')):
             with self.subTest(attr=attr, value=value):
                 self.bad(ValueError, words, setattr, s, attr, value)
 
@@ -228,9 +227,8 @@ class TestFunctors(SceneKept):
     """Ip2 and Ig2 parameters out of range: ValueError on assignment and in the constructor, and
     the old value is kept (also the functors inside O.engines)."""
 
-    IP2_BAD = [('kn', 0.0, 'kn'), ('kn', -1.0, 'kn'), ('kn', INF, 'kn'), ('ks', -1.0, 'ks'), ('mu', -0.1, 'mu'), ('mu', INF, 'mu'),
-               ('en', 0.0, 'en'), ('en', -0.5, 'en'), ('en', 1.01, 'en'), ('en', INF, 'en'), ('gammaN', -1.0, 'gammaN'),
-               ('gammaT', -1.0, 'gammaT'), ('gammaT', NAN, 'gammaT')]
+    IP2_BAD = [('kn', 0.0, 'kn'), ('kn', -1.0, 'kn'), ('kn', INF, 'kn'), ('ks', -1.0, 'ks'), ('mu', -0.1, 'mu'), ('mu', INF, 'mu'), ('en', 0.0, 'en'),
+               ('en', -0.5, 'en'), ('en', 1.01, 'en'), ('en', INF, 'en'), ('gammaN', -1.0, 'gammaN'), ('gammaT', -1.0, 'gammaT'), ('gammaT', NAN, 'gammaT')]
 
     def ip2(self):
         return O.engines[2].physDispatcher.functors[0]
@@ -403,8 +401,8 @@ class TestFiles(SceneKept):
         truncated = tmpfile('.xml')
         O.save(truncated)
         data = open(truncated, 'rb').read()
-        cases = [('.xml', b'this is not <a yade> file'), ('.yade.gz', b'\x1f\x8bgarbage'), ('.xml.bz2', b'BZh9 nonsense'),
-                 ('.yade', b'\x00\x01\x02\x03' * 64), ('.xml', data[:len(data) // 2])]
+        cases = [('.xml', b'this is not <a yade> file'), ('.yade.gz', b'\x1f\x8bgarbage'), ('.xml.bz2', b'BZh9 nonsense'), ('.yade', b'\x00\x01\x02\x03' * 64),
+                 ('.xml', data[:len(data) // 2])]
         for suffix, content in cases:
             path = tmpfile(suffix)
             with open(path, 'wb') as f:

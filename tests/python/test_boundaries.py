@@ -178,6 +178,7 @@ class TestShapeSharedAcrossScenes(unittest.TestCase):
     destroyed scene it was made for."""
 
     def test_bound_follows_current_scene(self):
+
         def oneCube(periodic):
             reset()
             O.materials.append(FrictMat(density=1.0, frictionAngle=0))

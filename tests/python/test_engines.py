@@ -97,8 +97,8 @@ class TestCoverage(Base):
         spheropoly.engines(withSpheres=True)  # covered
 
     def test_what_is_covered(self):
-        for b in (utils.wall(0, axis=2), utils.facet([(-1, -1, 0), (1, -1, 0), (1, 1, 0)], fixed=True),
-                  utils.box((0, 0, -1), (1, 1, 0.5), fixed=True), utils.sphere((0, 0, 1), R), utils.sphere((1, 0, 1), R)):
+        for b in (utils.wall(0, axis=2), utils.facet([(-1, -1, 0), (1, -1, 0), (1, 1, 0)], fixed=True), utils.box(
+            (0, 0, -1), (1, 1, 0.5), fixed=True), utils.sphere((0, 0, 1), R), utils.sphere((1, 0, 1), R)):
             O.bodies.append(b)
         spheropoly.engines()  # spheres meet everything; static boundaries need no functor between themselves
         cube = O.bodies.append(spheropoly.cube(edge=0.5, radius=0.05, center=(2, 0, 1)))

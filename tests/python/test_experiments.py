@@ -18,11 +18,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 # This tree's experiments (they may be newer than the installed copy).
 ex = spheropoly.experimentsFromTree(os.path.join(HERE, '..', '..'))
 
-
 # The short scenes (also what doc/experiments/*.md calls the CI versions).
 HOPPER = dict(n=27, top=5.0, opening=3.0, angle=35.0, fillTime=1.5, maxTime=4.0, jamTime=1.0, seed=3, quiet=True)
-TRIAXIAL = dict(aspect=0.3, n=27, pressure=100.0, strainRate=0.1, maxStrain=0.06, consolidationTime=3.0, tolerance=0.03, seed=2,
-                quiet=True)
+TRIAXIAL = dict(aspect=0.3, n=27, pressure=100.0, strainRate=0.1, maxStrain=0.06, consolidationTime=3.0, tolerance=0.03, seed=2, quiet=True)
 ROUGH = dict(asperities=200, speed=0.2, travel=1.0, settleTime=0.3, samples=1500, seed=1, quiet=True)
 
 
@@ -185,9 +183,9 @@ class TestTriaxial(unittest.TestCase):
 
     def test_bad_parameters(self):
         assertRejected(self, ex.Triaxial, [(dict(path='shear'), ValueError, 'path'), (dict(aspect=1.5), ValueError, 'aspect'),
-                                           (dict(aspect=0), ValueError, 'aspect'), (dict(pressure=0), ValueError, 'pressure'),
-                                           (dict(n=4), ValueError, 'n'), (dict(loadedFraction=1), ValueError, 'loadedFraction'),
-                                           (dict(contactSet='voronoi'), ValueError, 'contactSet'), (dict(confining=100), TypeError, None)])
+                                           (dict(aspect=0), ValueError, 'aspect'), (dict(pressure=0), ValueError, 'pressure'), (dict(n=4), ValueError, 'n'),
+                                           (dict(loadedFraction=1), ValueError, 'loadedFraction'), (dict(contactSet='voronoi'), ValueError, 'contactSet'),
+                                           (dict(confining=100), TypeError, None)])
         # integralGain is kept for the shear; the servo starts proportional only
         t = ex.Triaxial(integralGain=0.1)
         self.assertEqual(t.integralGainShear, 0.1)
@@ -243,10 +241,13 @@ class TestTriaxial(unittest.TestCase):
         self.assertIn('inertialNumber', str(c.exception))
 
     def test_group_runs(self):
-        rows = [dict(path='compression', aspect=0.3, n=125, inertialNumber=1e-3, safety=0.5, phi=p, phiCritical=p - 5, psi=float('nan'), peakEta=1.0, criticalEta=0.9)
-                for p in (30.0, 32.0, 34.0)]
-        rows.append(dict(path='compression', aspect=0.3, n=250, inertialNumber=1e-3, safety=0.5, phi=31.0, phiCritical=float('nan'), psi=10.0, peakEta=1.0,
-                         criticalEta=0.9))
+        rows = [
+            dict(path='compression', aspect=0.3, n=125, inertialNumber=1e-3, safety=0.5, phi=p, phiCritical=p - 5, psi=float('nan'), peakEta=1.0,
+                 criticalEta=0.9) for p in (30.0, 32.0, 34.0)
+        ]
+        rows.append(
+            dict(path='compression', aspect=0.3, n=250, inertialNumber=1e-3, safety=0.5, phi=31.0, phiCritical=float('nan'), psi=10.0, peakEta=1.0,
+                 criticalEta=0.9))
         # the same set-up at a smaller time step is a group of its own
         rows.append(dict(rows[0], safety=0.25, phi=40.0))
         g = ex.triaxial.groupRuns(rows)

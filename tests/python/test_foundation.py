@@ -4,9 +4,9 @@ import math
 import unittest
 
 from common import O, reset, tmpfile, spheropoly, utils, Vector3, Quaternion
-from yade.wrapper import (SpheroPoly, Bo1_SpheroPoly_Aabb, ForceResetter, InsertionSortCollider, InteractionLoop,
-                          NewtonIntegrator, Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom, Ip2_FrictMat_FrictMat_SpheroPolyPhys,
-                          Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack, FrictMat)
+from yade.wrapper import (SpheroPoly, Bo1_SpheroPoly_Aabb, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator,
+                          Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom, Ip2_FrictMat_FrictMat_SpheroPolyPhys, Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack,
+                          FrictMat)
 
 
 def ballisticScene(dt=1e-3):
@@ -32,7 +32,8 @@ class TestFoundation(unittest.TestCase):
         # Dispatch by name and Python wrappers exist exactly like built-in YADE classes.
         for name in ('SpheroPoly', 'Bo1_SpheroPoly_Aabb', 'SpheroPolyGeom', 'SpheroPolyPhys', 'Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom',
                      'Ig2_Sphere_SpheroPoly_SpheroPolyGeom', 'Ig2_Wall_SpheroPoly_SpheroPolyGeom', 'Ig2_Facet_SpheroPoly_SpheroPolyGeom',
-                     'Ip2_FrictMat_FrictMat_SpheroPolyPhys', 'Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack', 'SpheroPolyCollider', 'SpheroPolyAabb', 'SpheroPolyInteractionLoop'):
+                     'Ip2_FrictMat_FrictMat_SpheroPolyPhys', 'Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack', 'SpheroPolyCollider', 'SpheroPolyAabb',
+                     'SpheroPolyInteractionLoop'):
             import yade.wrapper
             self.assertTrue(hasattr(yade.wrapper, name), name)
         self.assertIn('Spheropolytope', SpheroPoly.__doc__)
@@ -113,10 +114,8 @@ class TestValidation(unittest.TestCase):
         sq = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0)]
         self.assertRaisesNamed(['out of range'], SpheroPoly, vertices=sq, faces=[[0, 1, 7]], radius=0.1)
         self.assertRaisesNamed(['edge 0', 'out of range'], SpheroPoly, vertices=sq, edges=[(0, 9)], radius=0.1)
-        self.assertRaisesNamed(['not planar'], SpheroPoly, vertices=[(0, 0, 0), (1, 0, 0), (1, 1, 0.2), (0, 1, 0)], faces=[[0, 1, 2, 3]],
-                               radius=0.1)
-        self.assertRaisesNamed(['not convex'], SpheroPoly, vertices=[(0, 0, 0), (2, 0, 0), (1, 0.2, 0), (1, 2, 0)], faces=[[0, 1, 2, 3]],
-                               radius=0.1)
+        self.assertRaisesNamed(['not planar'], SpheroPoly, vertices=[(0, 0, 0), (1, 0, 0), (1, 1, 0.2), (0, 1, 0)], faces=[[0, 1, 2, 3]], radius=0.1)
+        self.assertRaisesNamed(['not convex'], SpheroPoly, vertices=[(0, 0, 0), (2, 0, 0), (1, 0.2, 0), (1, 2, 0)], faces=[[0, 1, 2, 3]], radius=0.1)
         self.assertRaisesNamed(['radius'], SpheroPoly, vertices=sq, radius=0.0)
         self.assertRaisesNamed(['radius'], SpheroPoly, vertices=sq, radius=-1.0)
         self.assertRaisesNamed(['non-finite'], SpheroPoly, vertices=[(0, 0, float('nan'))], radius=0.1)

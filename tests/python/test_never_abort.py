@@ -9,10 +9,10 @@ import unittest
 
 from common import O, reset, spheropoly, Vector3, Matrix3
 from yade import utils
-from yade.wrapper import (Body, Facet, FrictMat, SpheroPoly, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator,
-                          Bo1_SpheroPoly_Aabb, Bo1_Facet_Aabb, Bo1_Wall_PeriodicAabb, Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom,
-                          Ig2_Facet_SpheroPoly_SpheroPolyGeom, Ig2_Wall_SpheroPoly_SpheroPolyGeom, Ip2_FrictMat_FrictMat_SpheroPolyPhys,
-                          Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack, SpheroPolyInteractionLoop)
+from yade.wrapper import (Body, Facet, FrictMat, SpheroPoly, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator, Bo1_SpheroPoly_Aabb,
+                          Bo1_Facet_Aabb, Bo1_Wall_PeriodicAabb, Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom, Ig2_Facet_SpheroPoly_SpheroPolyGeom,
+                          Ig2_Wall_SpheroPoly_SpheroPolyGeom, Ip2_FrictMat_FrictMat_SpheroPolyPhys, Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack,
+                          SpheroPolyInteractionLoop)
 
 STEPS = 3000  # 0.6 s at O.dt = 2e-4: the cubes land (or meet) and bounce
 
@@ -130,6 +130,7 @@ class TestShapeWithoutGeometry(Base):
                 O.step()  # the run goes on once the body is gone
 
     def test_skipped_inside_the_loop(self):
+
         def engines():
             bo1 = Bo1_SpheroPoly_Aabb()
             return plainEngines([bo1], [Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom()]), bo1
@@ -181,6 +182,7 @@ class TestZeroAreaFacet(Base):
         self.refused(O.step, 'body %d' % bad, 'zero area')
 
     def test_skipped_inside_the_loop(self):
+
         def engines():
             ig2 = Ig2_Facet_SpheroPoly_SpheroPolyGeom()
             return plainEngines([Bo1_SpheroPoly_Aabb(), Bo1_Facet_Aabb()], [ig2]), ig2
@@ -216,10 +218,11 @@ class TestWallInShearedCell(Base):
         self.refused(O.step, 'body %d' % bad, 'sheared')
 
     def test_skipped_inside_the_loop(self):
+
         def engines():
             bo1 = Bo1_Wall_PeriodicAabb()
-            return plainEngines([Bo1_SpheroPoly_Aabb(), bo1], [Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom(), Ig2_Wall_SpheroPoly_SpheroPolyGeom()],
-                                gravity=(0, 0, 0)), bo1
+            return plainEngines([Bo1_SpheroPoly_Aabb(), bo1],
+                                [Ig2_SpheroPoly_SpheroPoly_SpheroPolyGeom(), Ig2_Wall_SpheroPoly_SpheroPolyGeom()], gravity=(0, 0, 0)), bo1
 
         self.skippedRun(self.scene, engines, [0, 1])
         self.assertLess(O.bodies[0].state.vel[0], 0.0)  # the cubes met and rebounded

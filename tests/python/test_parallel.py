@@ -50,8 +50,6 @@ class TestPeriodic(unittest.TestCase):
             self.assertLess((t1 - t2).norm(), 1e-9 * (1 + t2.norm()))
             self.assertLess((u1 - u2).norm(), 1e-9 * (1 + u2.norm()))
 
-
-
     def test_images(self):
         """The periodic cell (plain and sheared) against the same bodies surrounded by their
         images in an aperiodic scene: the same forces, torques and positions at every step."""
@@ -110,10 +108,14 @@ def imagesScene(periodic, shear):
     if periodic:
         O.periodic = True
         O.cell.hSize = H
+
     def four(offset):
-        return [spheropoly.cube(0.4, 0.05, center=offset + Vector3(0.35, 1.2, 1.2)), spheropoly.tetra(0.55, 0.05, center=offset + Vector3(2.17, 1.22, 1.15)),
-                spheropoly.rice(0.5, 0.08, center=offset + Vector3(1.2, 0.32, 1.2)),
-                spheropoly.cube(0.4, 0.05, center=offset + Vector3(1.2 + shear * L, 2.22, 1.25))]
+        return [
+            spheropoly.cube(0.4, 0.05, center=offset + Vector3(0.35, 1.2, 1.2)),
+            spheropoly.tetra(0.55, 0.05, center=offset + Vector3(2.17, 1.22, 1.15)),
+            spheropoly.rice(0.5, 0.08, center=offset + Vector3(1.2, 0.32, 1.2)),
+            spheropoly.cube(0.4, 0.05, center=offset + Vector3(1.2 + shear * L, 2.22, 1.25))
+        ]
 
     bodies = four(Vector3(0, 0, 0))
     for k, (b, v) in enumerate(zip(bodies, ((-1, 0, 0), (1, 0.05, 0.1), (0.02, -1, 0), (0, 1, -0.05)))):
@@ -146,8 +148,10 @@ def mirror(images):
 def runFloor(floor, verletDist, steps, collider):
     """scenes/periodic_floor.py in its own YADE (a hang fails the test by its timeout)."""
     out = tmpfile('.txt')
-    subprocess.run([YADE, '-j1', '-n', '-x', os.path.join(HERE, 'scenes', 'periodic_floor.py'), out, floor, repr(verletDist), str(steps), collider],
-                   check=True, timeout=120, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    subprocess.run(
+        [YADE, '-j1', '-n', '-x',
+         os.path.join(HERE, 'scenes', 'periodic_floor.py'), out, floor,
+         repr(verletDist), str(steps), collider], check=True, timeout=120, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     with open(out) as f:
         rows = [line.split() for line in f]
     return {r[0]: (int(r[1]), int(r[2]), [float(z) for z in r[3:]]) for r in rows}
@@ -191,8 +195,9 @@ def runPile(threads, steps, balancePeriod=200, reorders=False, loop='sums'):
     """scenes/pile.py in a child `yade -jN`: the final poses (and the balancer's reorders); loop:
     sums, calls or yade (see pile.py)."""
     out = tmpfile('.txt')
-    subprocess.run([YADE, '-j%d' % threads, '-n', '-x', os.path.join(HERE, 'scenes', 'pile.py'), out, str(steps), str(balancePeriod), loop], check=True,
-                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    subprocess.run([YADE, '-j%d' % threads, '-n', '-x',
+                    os.path.join(HERE, 'scenes', 'pile.py'), out,
+                    str(steps), str(balancePeriod), loop], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     with open(out) as f:
         lines = f.read().splitlines()
     poses = [[float(x) for x in line.split()] for line in lines[:-1]]
@@ -250,8 +255,8 @@ def forcesRun(threadForces, steps=300):
             ids.append(O.bodies.append(c))
 
     def read():
-        seen.append([tuple(O.forces.f(i)) + tuple(O.forces.t(i)) for i in ids[:3]] +
-                    [tuple(O.forces.f(ids[3])) + tuple(O.forces.t(ids[3])) if len(ids) > 3 else (0.0, ) * 6])
+        seen.append([tuple(O.forces.f(i)) + tuple(O.forces.t(i))
+                     for i in ids[:3]] + [tuple(O.forces.f(ids[3])) + tuple(O.forces.t(ids[3])) if len(ids) > 3 else (0.0, ) * 6])
 
     import __main__
     __main__.readForces, __main__.pushForces = read, push
@@ -433,8 +438,7 @@ class TestBalancer(unittest.TestCase):
                 reads += 1
         finally:
             O.pause()
-        print('\n  %d reads of O.interactions during %d reorders: %d empty slots, %d wrong counts' %
-              (reads, bal.reorders - reorders, empty, miscounted))
+        print('\n  %d reads of O.interactions during %d reorders: %d empty slots, %d wrong counts' % (reads, bal.reorders - reorders, empty, miscounted))
         self.assertGreater(bal.reorders - reorders, 20)
         self.assertGreater(reads, 20)
         self.assertEqual((empty, miscounted), (0, 0))

@@ -141,15 +141,14 @@ class TestMass(MassCase):
         times = {}
         for name, fn in (('sphere', lambda: spheropoly.sphere(0.3 + rnd.random())), ('rice', lambda: spheropoly.rice(1 + rnd.random(), 0.1)),
                          ('tetra', lambda: spheropoly.tetra(1 + rnd.random(), 0.1)), ('cube', lambda: spheropoly.cube(1 + rnd.random(), 0.1)),
-                         ('yermis', lambda: spheropoly.yermis(1 + rnd.random(), 0.15)),
-                         ('convexHull-160pts', lambda: spheropoly.convexHull(sphere, 0.05 + 0.01 * rnd.random()))):
+                         ('yermis', lambda: spheropoly.yermis(1 + rnd.random(), 0.15)), ('convexHull-160pts',
+                                                                                         lambda: spheropoly.convexHull(sphere, 0.05 + 0.01 * rnd.random()))):
             t0 = time.time()
             body = fn()
             times[name] = time.time() - t0
         faces = len(body.shape.faces)
         self.assertGreater(faces, 250)
         print('\n  factory times [s]: ' + ', '.join('%s %.4f' % kv for kv in times.items()) + ' (hull: %d faces)' % faces)
-
 
 
 class TestOwnShapes(MassCase):
@@ -230,7 +229,6 @@ class TestOwnShapes(MassCase):
             spheropoly.setShapeCacheLimit(previous)
 
 
-
 # ---------------------------------------------------------------- meshes: welding, closure
 CORNERS = [(x, y, z) for x in (0, 1) for y in (0, 1) for z in (0, 1)]
 QUADS = [(0, 2, 6, 4), (1, 5, 7, 3), (0, 4, 5, 1), (2, 3, 7, 6), (0, 1, 3, 2), (4, 6, 7, 5)]  # outward
@@ -249,12 +247,13 @@ def roundedCube(a, r):
     h = a / 2
     J = h * h * PI * r * r / 4 + 2 * h * r**3 / 3 + PI * r**4 / 16
     V = a**3 + 6 * a * a * r + 3 * PI * a * r * r + 4.0 / 3.0 * PI * r**3
-    I = (a**5 / 6  # the core
-         + 2 * r * a**4 / 6  # the slabs on the two faces normal to the axis
-         + 4 * (a * a * ((h + r)**3 - h**3) / 3 + r * a**4 / 12)  # the four slabs parallel to it
-         + 4 * 2 * a * J  # the edges parallel to the axis
-         + 8 * (a**3 / 12 * PI * r * r / 4 + a * J)  # the edges across it
-         + 8 * 2 * (h * h * PI * r**3 / 6 + 2 * h * PI * r**4 / 16 + PI * r**5 / 30))  # the corners
+    I = (
+        a**5 / 6  # the core
+        + 2 * r * a**4 / 6  # the slabs on the two faces normal to the axis
+        + 4 * (a * a * ((h + r)**3 - h**3) / 3 + r * a**4 / 12)  # the four slabs parallel to it
+        + 4 * 2 * a * J  # the edges parallel to the axis
+        + 8 * (a**3 / 12 * PI * r * r / 4 + a * J)  # the edges across it
+        + 8 * 2 * (h * h * PI * r**3 / 6 + 2 * h * PI * r**4 / 16 + PI * r**5 / 30))  # the corners
     return V, I
 
 

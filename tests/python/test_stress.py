@@ -29,8 +29,8 @@ class TestShortStress(unittest.TestCase):
     def setUpClass(cls):
         yade = os.environ.get('SPHEROPOLY_YADE', os.path.join(HERE, '..', '..', 'build', 'bin', 'yade'))
         out = tempfile.mkdtemp(prefix='spheropoly-stress-')
-        p = subprocess.run([yade, '-j1', '-n', '-x', os.path.join(HERE, '..', '..', 'stress', 'run.py'), '--short', '--out', out],
-                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True, timeout=600)
+        p = subprocess.run([yade, '-j1', '-n', '-x', os.path.join(HERE, '..', '..', 'stress', 'run.py'), '--short', '--out', out], stdout=subprocess.PIPE,
+                           stderr=subprocess.STDOUT, universal_newlines=True, timeout=600)
         cls.log = p.stdout
         path = os.path.join(out, 'stress-short.csv')
         if not os.path.exists(path):

@@ -140,8 +140,7 @@ class TestAgreement(unittest.TestCase):
             if not f:
                 continue
             shape, _ = shapeAccepts(v, e, f)
-            for factory, call in (('polygon', lambda: spheropoly.polygon(v, R)),
-                                  ('polyhedron', lambda: spheropoly.polyhedron(v, f, R, closed=False))):
+            for factory, call in (('polygon', lambda: spheropoly.polygon(v, R)), ('polyhedron', lambda: spheropoly.polyhedron(v, f, R, closed=False))):
                 with self.subTest(core=name, factor=k, factory=factory):
                     ok, body = outcome(call)
                     accepted, nFaces, nVertices = meshExpectation(factory, name, shape)

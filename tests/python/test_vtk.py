@@ -164,8 +164,8 @@ class TestExport(unittest.TestCase):
         self.assertTrue(all(os.path.exists(os.path.join(self.dir, f)) for t, f in spheropoly.vtkexport.readSeries(prefix + 'bodies.pvd')))
 
     def test_bad_arguments(self):
-        for kw in (dict(), dict(iterPeriod=-1), dict(iterPeriod=2.5), dict(iterPeriod=10, segments=2), dict(iterPeriod=10, fileName=''),
-                   dict(virtPeriod=float('nan'))):
+        for kw in (dict(), dict(iterPeriod=-1), dict(iterPeriod=2.5), dict(iterPeriod=10, segments=2), dict(iterPeriod=10,
+                                                                                                            fileName=''), dict(virtPeriod=float('nan'))):
             with self.assertRaises(ValueError, msg=str(kw)):
                 spheropoly.VTKRecorder(**kw)
         with self.assertRaises(ValueError):

@@ -73,9 +73,9 @@ public:
 private:
 	std::vector<Vec3>                oLo_, oHr_, oHi_, iLo_, iHr_, iHi_; // boxes: lower, upper and upper widened by the pad
 	Real                             pad2_ = 0;
-	Vec3                             origin_, invH_;         // of the grid: cell of x on axis d = (x - origin) * invH
-	int                              n_[3] = { 1, 1, 1 };    // cells per axis
-	Vec3                             oMin_, oMax_, iMin_, iMax_; // lowest lower and highest (widened) upper sides of each list
+	Vec3                             origin_, invH_;                                  // of the grid: cell of x on axis d = (x - origin) * invH
+	int                              n_[3] = { 1, 1, 1 };                             // cells per axis
+	Vec3                             oMin_, oMax_, iMin_, iMax_;                      // lowest lower and highest (widened) upper sides of each list
 	std::vector<int>                 cellStart_, cellItems_, stamp_, found_, ranges_; // ranges_: cells of each inner box (range())
 	std::vector<std::pair<int, int>> pairs_;
 	long                             looked_ = 0;
@@ -126,8 +126,8 @@ private:
 		for (int d = 0; d < 3; ++d) {
 			// (disjoint lists, span < 0: one cell; the boxes' own tests in file() and visit() reject them)
 			const double span = domLo[d] <= domHi[d] ? double(domHi[d] - domLo[d]) : 0.0, h = double(h0[d]);
-			count[d]          = h > 0 ? std::min(std::ceil(span / h), maxCells) : maxCells;
-			count[d]          = std::max(1.0, span > 0 ? count[d] : 1.0);
+			count[d] = h > 0 ? std::min(std::ceil(span / h), maxCells) : maxCells;
+			count[d] = std::max(1.0, span > 0 ? count[d] : 1.0);
 			total *= count[d];
 		}
 		if (total > maxCells) { // coarser cells, the same factor on every axis of more than one cell
@@ -144,7 +144,7 @@ private:
 			}
 		}
 		for (int d = 0; d < 3; ++d) {
-			n_[d]          = int(count[d]);
+			n_[d]           = int(count[d]);
 			const Real span = domHi[d] - domLo[d];
 			origin_[d]      = domLo[d];
 			invH_[d]        = span > 0 && n_[d] > 1 ? Real(n_[d]) / span : Real(0);

@@ -31,15 +31,15 @@ template <class Real> struct ContactLaw {
 };
 
 template <class Real> struct ContactResponse {
-	using Vec3 = Eigen::Matrix<Real, 3, 1>;
-	Vec3 normal = Vec3::Zero();  // the contact's unit normal (from body 1 to body 2)
-	Real load   = 0;             // N: elastic plus damper, along normal (>= 0 unless attraction is allowed)
-	Vec3 damper = Vec3::Zero();  // the normal dashpot's force on body 2 (the elastic part is the terms')
-	Vec3 shear  = Vec3::Zero();  // F_t: spring plus tangential dashpot, |shear| <= mu load
-	Real viscous = 0;            // energy the two dashpots dissipated over the step (>= 0 where the elastic load pushes)
-	Real slip    = 0;            // energy the Coulomb slider dissipated over the step (>= 0)
-	Real shearEnergy = 0;        // the spring's elastic energy |k_s xi|^2 / (2 k_s)
-	bool sliding = false;        // the Coulomb limit was reached
+	using Vec3       = Eigen::Matrix<Real, 3, 1>;
+	Vec3 normal      = Vec3::Zero(); // the contact's unit normal (from body 1 to body 2)
+	Real load        = 0;            // N: elastic plus damper, along normal (>= 0 unless attraction is allowed)
+	Vec3 damper      = Vec3::Zero(); // the normal dashpot's force on body 2 (the elastic part is the terms')
+	Vec3 shear       = Vec3::Zero(); // F_t: spring plus tangential dashpot, |shear| <= mu load
+	Real viscous     = 0;            // energy the two dashpots dissipated over the step (>= 0 where the elastic load pushes)
+	Real slip        = 0;            // energy the Coulomb slider dissipated over the step (>= 0)
+	Real shearEnergy = 0;            // the spring's elastic energy |k_s xi|^2 / (2 k_s)
+	bool sliding     = false;        // the Coulomb limit was reached
 };
 
 // The contact's response, and its spring updated in place.
@@ -53,21 +53,21 @@ template <class Real> struct ContactResponse {
 //              than carried (rotated with the frame)
 template <class Real>
 ContactResponse<Real> contactResponse(
-        const ContactLaw<Real>&             law,
-        const Eigen::Matrix<Real, 3, 1>&    elastic,
-        const Eigen::Matrix<Real, 3, 1>&    pushDir,
-        const Eigen::Matrix<Real, 3, 1>&    vRel,
-        Eigen::Matrix<Real, 3, 1>&          spring,
-        const Eigen::Matrix<Real, 3, 1>&    oldNormal,
-        Real                                twist,
-        bool                                fresh,
-        Real                                dt)
+        const ContactLaw<Real>&          law,
+        const Eigen::Matrix<Real, 3, 1>& elastic,
+        const Eigen::Matrix<Real, 3, 1>& pushDir,
+        const Eigen::Matrix<Real, 3, 1>& vRel,
+        Eigen::Matrix<Real, 3, 1>&       spring,
+        const Eigen::Matrix<Real, 3, 1>& oldNormal,
+        Real                             twist,
+        bool                             fresh,
+        Real                             dt)
 {
 	using Vec3 = Eigen::Matrix<Real, 3, 1>;
 	ContactResponse<Real> r;
-	const Real e  = elastic.norm();
-	const Real ep = elastic.dot(pushDir);
-	Real       ne; // the elastic load along the normal
+	const Real            e  = elastic.norm();
+	const Real            ep = elastic.dot(pushDir);
+	Real                  ne; // the elastic load along the normal
 	if (ep > 0) {
 		r.normal = elastic / e;
 		ne       = e;

@@ -33,68 +33,67 @@
 
 namespace spheropoly {
 
-template <class Real>
-struct PointPolygonResult {
-    Real sqrDistance;
-    Vec3<Real> closest;  ///< on the polygon
-    Real height;         ///< (p - v[0]) . normal, signed
-    Feature feature;     ///< Face 0, Edge k (edgeParam = t along v[k] -> v[k+1]) or Vertex k
-    Real edgeParam;      ///< t along edge k when feature is Edge k; 0 otherwise
+template <class Real> struct PointPolygonResult {
+	Real       sqrDistance;
+	Vec3<Real> closest;   ///< on the polygon
+	Real       height;    ///< (p - v[0]) . normal, signed
+	Feature    feature;   ///< Face 0, Edge k (edgeParam = t along v[k] -> v[k+1]) or Vertex k
+	Real       edgeParam; ///< t along edge k when feature is Edge k; 0 otherwise
 };
 
 template <class Real>
-PointPolygonResult<Real> distPointPolygon(const Vec3<Real>& p, const Vec3<Real>* vertices, const int* loop, int n,
-                                          const Vec3<Real>& unitNormal) {
-    using Tol = Tolerances<Real>;
-    PointPolygonResult<Real> res;
-    res.height = (p - vertices[loop[0]]).dot(unitNormal);
-    bool strictlyInside = true;
-    bool anyEdge = false;
-    bool haveCandidate = false;
-    for (int k = 0; k < n; ++k) {
-        const int next = k + 1 == n ? 0 : k + 1;
-        const Vec3<Real>& vk = vertices[loop[k]];
-        const Vec3<Real>& vNext = vertices[loop[next]];
-        const Vec3<Real> e = vNext - vk;
-        const Vec3<Real> w = p - vk;
-        const Real ee = e.squaredNorm();
-        const Real scaleSq = ee + w.squaredNorm();
-        // Zero-length edge: bounds nothing (see header).
-        if (ee <= Tol::degenerateSq(scaleSq)) continue;
-        anyEdge = true;
-        const Real sigma = unitNormal.cross(e).dot(w);
-        // Strictly on the inner side of this edge's line: this edge cannot hold the closest point.
-        if (sigma > Real(0) && sigma * sigma > Tol::featureSq(scaleSq) * ee) continue;
-        strictlyInside = false;
-        const PointSegmentResult<Real> ps = distPointSegment(p, vk, vNext);
-        if (haveCandidate && !(ps.sqrDistance < res.sqrDistance)) continue;
-        haveCandidate = true;
-        res.sqrDistance = ps.sqrDistance;
-        res.closest = ps.closest;
-        if (ps.feature.type == FeatureType::Edge) {
-            res.feature = Feature::edge(k);
-            res.edgeParam = ps.t;
-        } else {
-            res.feature = Feature::vertex(ps.feature.index == 0 ? k : next);
-            res.edgeParam = Real(0);
-        }
-    }
-    // Every edge degenerate: the polygon is the point v[0].
-    if (!anyEdge) {
-        res.closest = vertices[loop[0]];
-        res.sqrDistance = (p - res.closest).squaredNorm();
-        res.feature = Feature::vertex(0);
-        res.edgeParam = Real(0);
-        return res;
-    }
-    // Projection strictly inside: the plane distance.
-    if (strictlyInside) {
-        res.sqrDistance = res.height * res.height;
-        res.closest = p - res.height * unitNormal;
-        res.feature = Feature::face(0);
-        res.edgeParam = Real(0);
-    }
-    return res;
+PointPolygonResult<Real> distPointPolygon(const Vec3<Real>& p, const Vec3<Real>* vertices, const int* loop, int n, const Vec3<Real>& unitNormal)
+{
+	using Tol = Tolerances<Real>;
+	PointPolygonResult<Real> res;
+	res.height          = (p - vertices[loop[0]]).dot(unitNormal);
+	bool strictlyInside = true;
+	bool anyEdge        = false;
+	bool haveCandidate  = false;
+	for (int k = 0; k < n; ++k) {
+		const int         next    = k + 1 == n ? 0 : k + 1;
+		const Vec3<Real>& vk      = vertices[loop[k]];
+		const Vec3<Real>& vNext   = vertices[loop[next]];
+		const Vec3<Real>  e       = vNext - vk;
+		const Vec3<Real>  w       = p - vk;
+		const Real        ee      = e.squaredNorm();
+		const Real        scaleSq = ee + w.squaredNorm();
+		// Zero-length edge: bounds nothing (see header).
+		if (ee <= Tol::degenerateSq(scaleSq)) continue;
+		anyEdge          = true;
+		const Real sigma = unitNormal.cross(e).dot(w);
+		// Strictly on the inner side of this edge's line: this edge cannot hold the closest point.
+		if (sigma > Real(0) && sigma * sigma > Tol::featureSq(scaleSq) * ee) continue;
+		strictlyInside                    = false;
+		const PointSegmentResult<Real> ps = distPointSegment(p, vk, vNext);
+		if (haveCandidate && !(ps.sqrDistance < res.sqrDistance)) continue;
+		haveCandidate   = true;
+		res.sqrDistance = ps.sqrDistance;
+		res.closest     = ps.closest;
+		if (ps.feature.type == FeatureType::Edge) {
+			res.feature   = Feature::edge(k);
+			res.edgeParam = ps.t;
+		} else {
+			res.feature   = Feature::vertex(ps.feature.index == 0 ? k : next);
+			res.edgeParam = Real(0);
+		}
+	}
+	// Every edge degenerate: the polygon is the point v[0].
+	if (!anyEdge) {
+		res.closest     = vertices[loop[0]];
+		res.sqrDistance = (p - res.closest).squaredNorm();
+		res.feature     = Feature::vertex(0);
+		res.edgeParam   = Real(0);
+		return res;
+	}
+	// Projection strictly inside: the plane distance.
+	if (strictlyInside) {
+		res.sqrDistance = res.height * res.height;
+		res.closest     = p - res.height * unitNormal;
+		res.feature     = Feature::face(0);
+		res.edgeParam   = Real(0);
+	}
+	return res;
 }
 
-}  // namespace spheropoly
+} // namespace spheropoly

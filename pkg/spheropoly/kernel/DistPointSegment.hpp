@@ -20,36 +20,35 @@
 
 namespace spheropoly {
 
-template <class Real>
-struct PointSegmentResult {
-    Real sqrDistance;    ///< |p - closest|^2
-    Real t;              ///< closest = p0 + t (p1 - p0), t in [0,1]
-    Vec3<Real> closest;  ///< on the segment
-    Feature feature;     ///< Vertex 0, Vertex 1 or Edge 0
+template <class Real> struct PointSegmentResult {
+	Real       sqrDistance; ///< |p - closest|^2
+	Real       t;           ///< closest = p0 + t (p1 - p0), t in [0,1]
+	Vec3<Real> closest;     ///< on the segment
+	Feature    feature;     ///< Vertex 0, Vertex 1 or Edge 0
 };
 
-template <class Real>
-PointSegmentResult<Real> distPointSegment(const Vec3<Real>& p, const Vec3<Real>& p0, const Vec3<Real>& p1) {
-    using Tol = Tolerances<Real>;
-    const Vec3<Real> d = p1 - p0;
-    const Vec3<Real> w = p - p0;
-    const Real dd = d.squaredNorm();
-    const Real ww = w.squaredNorm();
-    const Real scaleSq = dd + ww;
+template <class Real> PointSegmentResult<Real> distPointSegment(const Vec3<Real>& p, const Vec3<Real>& p0, const Vec3<Real>& p1)
+{
+	using Tol                = Tolerances<Real>;
+	const Vec3<Real> d       = p1 - p0;
+	const Vec3<Real> w       = p - p0;
+	const Real       dd      = d.squaredNorm();
+	const Real       ww      = w.squaredNorm();
+	const Real       scaleSq = dd + ww;
 
-    // Zero-length segment: it is the point p0; no division by dd.
-    if (dd <= Tol::degenerateSq(scaleSq)) return {ww, Real(0), p0, Feature::vertex(0)};
+	// Zero-length segment: it is the point p0; no division by dd.
+	if (dd <= Tol::degenerateSq(scaleSq)) return { ww, Real(0), p0, Feature::vertex(0) };
 
-    const Real snapSq = Tol::featureSq(scaleSq) * dd;  // (featureRel L |d|)^2
-    const Real wd = w.dot(d);                           // t* dd
-    // Before p0, or within featureRel L of it along the segment: the vertex p0.
-    if (wd <= Real(0) || wd * wd <= snapSq) return {ww, Real(0), p0, Feature::vertex(0)};
-    const Real wdEnd = dd - wd;  // (1 - t*) dd
-    // After p1, or within featureRel L of it: the vertex p1.
-    if (wdEnd <= Real(0) || wdEnd * wdEnd <= snapSq) return {(p - p1).squaredNorm(), Real(1), p1, Feature::vertex(1)};
-    // Interior: the projection.
-    const Real t = wd / dd;
-    return {(w - t * d).squaredNorm(), t, p0 + t * d, Feature::edge(0)};
+	const Real snapSq = Tol::featureSq(scaleSq) * dd; // (featureRel L |d|)^2
+	const Real wd     = w.dot(d);                     // t* dd
+	// Before p0, or within featureRel L of it along the segment: the vertex p0.
+	if (wd <= Real(0) || wd * wd <= snapSq) return { ww, Real(0), p0, Feature::vertex(0) };
+	const Real wdEnd = dd - wd; // (1 - t*) dd
+	// After p1, or within featureRel L of it: the vertex p1.
+	if (wdEnd <= Real(0) || wdEnd * wdEnd <= snapSq) return { (p - p1).squaredNorm(), Real(1), p1, Feature::vertex(1) };
+	// Interior: the projection.
+	const Real t = wd / dd;
+	return { (w - t * d).squaredNorm(), t, p0 + t * d, Feature::edge(0) };
 }
 
-}  // namespace spheropoly
+} // namespace spheropoly

@@ -86,12 +86,13 @@ template <class Real> struct FeatureContact {
 	Real       distance;       // |pointB - pointA|
 	FeatureKey key;
 	bool       coreContact; // the cores touch (distance ~ 0): normal taken from the features, not the points
-	Real       weight = 1;  // coefficient of d(delta^2) in the change of the pair's potential / (k/2): the force is weight k delta n (Unique set: any sign, never 0)
+	Real       weight
+	        = 1; // coefficient of d(delta^2) in the change of the pair's potential / (k/2): the force is weight k delta n (Unique set: any sign, never 0)
 	// The physical contact this term belongs to: terms linked through the inclusion-exclusion
 	// lattice (a term and the boundary terms its excess is measured over) are one contact, which
 	// carries one normal load, one damper and one Coulomb limit. Numbered 0, 1, ... in the order
 	// of each contact's first term; in the Paper and Voronoi sets every term is its own contact.
-	int        component = 0;
+	int component = 0;
 };
 
 // Named tolerances of the contact set, relative (dimensionless).
@@ -202,19 +203,19 @@ template <class Real> struct CandidateCacheHot {
 	bool                      keepTerms      = false;
 	bool                      termsValid     = false;
 	std::uint8_t              termSet        = 0;
-	bool                      recentIsKept   = true; // the last replay's pose is the kept one (no replay since)
+	bool                      recentIsKept   = true;  // the last replay's pose is the kept one (no replay since)
 	bool                      valid          = false; // the candidates
 	bool                      keepCandidates = true;
 	bool                      touching       = false; // the last call found contacts: the axis search is skipped
 	Real                      termMargin     = 0;
 	Real                      termSlack      = 0;
-	Real                      margin         = 0; // the candidates'
+	Real                      margin         = 0;        // the candidates'
 	std::uint64_t             termOwners[2]  = { 0, 0 }; // the polytopes' serials
 	Eigen::Matrix<Real, 3, 3> termRot        = Eigen::Matrix<Real, 3, 3>::Identity();
 	Eigen::Matrix<Real, 3, 1> termPos        = Eigen::Matrix<Real, 3, 1>::Zero();
 	std::vector<KeptTerm>     terms;
-	Eigen::Matrix<Real, 3, 3> recentRot      = Eigen::Matrix<Real, 3, 3>::Identity();
-	Eigen::Matrix<Real, 3, 1> recentPos      = Eigen::Matrix<Real, 3, 1>::Zero();
+	Eigen::Matrix<Real, 3, 3> recentRot = Eigen::Matrix<Real, 3, 3>::Identity();
+	Eigen::Matrix<Real, 3, 1> recentPos = Eigen::Matrix<Real, 3, 1>::Zero();
 	// Unique set's inclusion-exclusion (FeatureContactFinder::exclude). In the pair's cache: the
 	// lattice of the last call's n terms and the keys it was found for (the same keys in the same
 	// order reuse it), in one block (read at every call, mostly from memory): the keys (2n words:
@@ -222,16 +223,16 @@ template <class Real> struct CandidateCacheHot {
 	// follows (n + 1 offsets, from word 4n + 1), and those terms (indices from the first term).
 	// In the workspace: the terms by key, their excesses and weights.
 	std::vector<std::uint32_t> exclusionLattice;
-	std::size_t                exclusionTerms     = 0; // n
+	std::size_t                exclusionTerms     = 0;        // n
 	std::uint64_t              exclusionOwners[2] = { 0, 0 }; // and the polytopes' serials
 	// The last best separating axis (A's frame; zero: none yet), tried first at the next call.
-	Eigen::Matrix<Real, 3, 1> axis     = Eigen::Matrix<Real, 3, 1>::Zero();
-	std::size_t               pairCall = 0; // forPairs calls of the current find()
+	Eigen::Matrix<Real, 3, 1> axis        = Eigen::Matrix<Real, 3, 1>::Zero();
+	std::size_t               pairCall    = 0;                // forPairs calls of the current find()
 	long                      termRefresh = 0, termReuse = 0; // how many calls recorded the terms, replayed them
-	long                      termEvaluations = 0; // kept pairs the replays evaluated (the others were left out by their gaps)
-	long                      rejected        = 0; // calls ended by the support-gap test (no contact possible; counted in either mode)
-	long                      refresh         = 0; // how many times the candidates were selected
-	long                      reuse           = 0; // how many times they were reused
+	long                      termEvaluations = 0;            // kept pairs the replays evaluated (the others were left out by their gaps)
+	long                      rejected        = 0;            // calls ended by the support-gap test (no contact possible; counted in either mode)
+	long                      refresh         = 0;            // how many times the candidates were selected
+	long                      reuse           = 0;            // how many times they were reused
 };
 
 template <class Real> struct CandidateCache : CandidateCacheHot<Real> {
@@ -244,7 +245,7 @@ template <class Real> struct CandidateCache : CandidateCacheHot<Real> {
 	std::vector<Eigen::Matrix<Real, 3, 1>> vB, faceCentresB, faceNormalsB; // faces: of B's candidate faces
 	std::vector<Real>                      projA, projB;
 	std::vector<FeatureBox<Real>>          edgeBoxesA, edgeBoxesB, faceBoxesA, faceBoxesB; // of the candidate edges and faces
-	BoxPairGrid<Real>                pairGrid; // pairing of large candidate sets (FeatureContactFinder::forPairs)
+	BoxPairGrid<Real>                      pairGrid; // pairing of large candidate sets (FeatureContactFinder::forPairs)
 	// The grid's pairs of each forPairs call of a find() (in call order), with what they hold for:
 	// the candidate selection (refresh count), the list sizes and the pose of B they were found at.
 	struct KeptPairs {
@@ -255,10 +256,10 @@ template <class Real> struct CandidateCache : CandidateCacheHot<Real> {
 		Eigen::Matrix<Real, 3, 3>        rotB;
 		Eigen::Matrix<Real, 3, 1>        posB;
 	};
-	std::vector<KeptPairs> keptPairs;
-	long                   pairReuse = 0, pairRefresh = 0; // how many times kept pairs were reused, found anew
-	std::vector<int>       freeEdgeList, freeVertexList; // of the vertex / edge family
-	std::vector<std::pair<std::uint64_t, int>> exclusionIndex; // the exclusion's workspace (see above)
+	std::vector<KeptPairs>                     keptPairs;
+	long                                       pairReuse = 0, pairRefresh = 0; // how many times kept pairs were reused, found anew
+	std::vector<int>                           freeEdgeList, freeVertexList;   // of the vertex / edge family
+	std::vector<std::pair<std::uint64_t, int>> exclusionIndex;                 // the exclusion's workspace (see above)
 	std::vector<Real>                          exclusionExcess, exclusionByDepth, exclusionByBoundary, exclusionWeight;
 	std::vector<std::uint32_t>                 exclusionRoot; // the union-find of the physical contacts
 };
@@ -328,7 +329,7 @@ public:
 		potential_              = 0;
 		const bool persistent   = !own_.has_value();
 		const bool keepTerms    = persistent && cc->keepTerms && cc->termMargin > 0 && !std::isinf(double(reach));
-		Real sinceKept = 0;
+		Real       sinceKept    = 0;
 		if (keepTerms && termsStillValid(sinceKept)) {
 			++cc->termReuse;
 			replayTerms(out, sinceKept);
@@ -342,7 +343,7 @@ public:
 		// slab along the best separating axis.
 		const bool keep = persistent && cc->keepCandidates;
 		if (keepTerms && !keep) reach = touchRadius + cc->termMargin; // candidates for the kept terms' wider reach
-		Real candidatesMoved = 0; // how far B has moved since the candidates were selected
+		Real candidatesMoved = 0;                                     // how far B has moved since the candidates were selected
 		if (!keep || !cacheStillValid(candidatesMoved)) {
 			// Cheap rejection: along any unit u, the cores are at least min_B u.x - max_A u.x
 			// apart (the vertices' convex hulls contain the cores, convex or not). If some axis
@@ -362,8 +363,28 @@ public:
 				}
 				project(u);
 			}
-			candidates(a, a.vertices.data(), cB, b.boundingRadius, aVertices, aEdges, aFaces, cull ? tmp->projA.data() : nullptr, loB - reach - cullSlack, 1);
-			candidates(b, vB.data(), Vec3::Zero(), a.boundingRadius, bVertices, bEdges, bFaces, cull ? tmp->projB.data() : nullptr, -(hiA + reach + cullSlack), -1);
+			candidates(
+			        a,
+			        a.vertices.data(),
+			        cB,
+			        b.boundingRadius,
+			        aVertices,
+			        aEdges,
+			        aFaces,
+			        cull ? tmp->projA.data() : nullptr,
+			        loB - reach - cullSlack,
+			        1);
+			candidates(
+			        b,
+			        vB.data(),
+			        Vec3::Zero(),
+			        a.boundingRadius,
+			        bVertices,
+			        bEdges,
+			        bFaces,
+			        cull ? tmp->projB.data() : nullptr,
+			        -(hiA + reach + cullSlack),
+			        -1);
 			cc->rotB      = rotB_;
 			cc->posB      = cB;
 			cc->valid     = keep;
@@ -374,7 +395,7 @@ public:
 		} else
 			++cc->reuse;
 		// The kept terms' slack: their margin, or what the kept candidates still cover.
-		const Real slack = !keepTerms ? Real(0) : keep ? std::min(cc->termMargin, cc->margin - candidatesMoved) : cc->termMargin;
+		const Real slack  = !keepTerms ? Real(0) : keep ? std::min(cc->termMargin, cc->margin - candidatesMoved) : cc->termMargin;
 		const bool record = keepTerms && slack > 0;
 		if (record) {
 			pairReach = touchRadius + slack;
@@ -395,9 +416,14 @@ public:
 		const auto point = [](const Vec3* x) { return [x](int id, int d) { return x[id][d]; }; };
 		const auto boxLo = [](const std::vector<FeatureBox<Real>>& bx) { return [&bx](int id, int d) { return bx[id].lo[d]; }; };
 		const auto boxHi = [](const std::vector<FeatureBox<Real>>& bx) { return [&bx](int id, int d) { return bx[id].hi[d]; }; };
-		forPairs(bFaces, boxLo(tmp->faceBoxesB), boxHi(tmp->faceBoxesB), aVertices, point(a.vertices.data()), point(a.vertices.data()), [&](int f, int v) {
-			vertexFace(Side::A, v, f, out);
-		});
+		forPairs(
+		        bFaces,
+		        boxLo(tmp->faceBoxesB),
+		        boxHi(tmp->faceBoxesB),
+		        aVertices,
+		        point(a.vertices.data()),
+		        point(a.vertices.data()),
+		        [&](int f, int v) { vertexFace(Side::A, v, f, out); });
 		forPairs(aFaces, boxLo(tmp->faceBoxesA), boxHi(tmp->faceBoxesA), bVertices, point(vB.data()), point(vB.data()), [&](int f, int v) {
 			vertexFace(Side::B, v, f, out);
 		});
@@ -407,9 +433,14 @@ public:
 		vertexFreeEdge(Side::A, out);
 		vertexFreeEdge(Side::B, out);
 		if (set_ == ContactSet::Unique)
-			forPairs(bVertices, point(vB.data()), point(vB.data()), aVertices, point(a.vertices.data()), point(a.vertices.data()), [&](int vb, int va) {
-				vertexPair(va, vb, out);
-			});
+			forPairs(
+			        bVertices,
+			        point(vB.data()),
+			        point(vB.data()),
+			        aVertices,
+			        point(a.vertices.data()),
+			        point(a.vertices.data()),
+			        [&](int vb, int va) { vertexPair(va, vb, out); });
 		else
 			isolatedPairs(out);
 		if (record) recordTerms(slack);
@@ -432,37 +463,37 @@ private:
 	// Which body owns the vertex of a vertex-feature term.
 	enum class Side { A, B };
 
-	const Polytope<Real>& a;
-	const Polytope<Real>& b;
-	ContactSet            set_;
-	Mat3                  rotB_;
-	Vec3                  cB;          // B's frame origin in A's frame
-	Real                  touchRadius; // R_A + R_B: terms closer than this overlap
-	Real                  cullSlack;   // rounding slack of the culling tests, a length (see ContactTolerances::cullSlack)
-	Real                  reach;       // touchRadius + margin: radius of the candidate selection
-	Real                  pairReach;   // radius of the feature-pair culling tests (infinite: no culling)
-	std::optional<CandidateCache<Real>> own_; // made only when the caller keeps no cache
-	Real                  potential_ = 0; // see potential()
-	Real                  blend_     = Real(ContactTolerances::exclusionBlend);
-	CandidateCache<Real>* cc;
-	CandidateCache<Real>* tmp; // the workspace of this call (see the constructor)
+	const Polytope<Real>&               a;
+	const Polytope<Real>&               b;
+	ContactSet                          set_;
+	Mat3                                rotB_;
+	Vec3                                cB;             // B's frame origin in A's frame
+	Real                                touchRadius;    // R_A + R_B: terms closer than this overlap
+	Real                                cullSlack;      // rounding slack of the culling tests, a length (see ContactTolerances::cullSlack)
+	Real                                reach;          // touchRadius + margin: radius of the candidate selection
+	Real                                pairReach;      // radius of the feature-pair culling tests (infinite: no culling)
+	std::optional<CandidateCache<Real>> own_;           // made only when the caller keeps no cache
+	Real                                potential_ = 0; // see potential()
+	Real                                blend_     = Real(ContactTolerances::exclusionBlend);
+	CandidateCache<Real>*               cc;
+	CandidateCache<Real>*               tmp; // the workspace of this call (see the constructor)
 	// Where the candidate lists live: in the cache when it keeps them, else in the workspace.
 	CandidateCache<Real>& candidateStore() const { return own_.has_value() || !cc->keepCandidates ? *tmp : *cc; }
-	std::vector<int>&     aVertices;   // candidate features (in candidateStore())
+	std::vector<int>&     aVertices; // candidate features (in candidateStore())
 	std::vector<int>&     aEdges;
 	std::vector<int>&     aFaces;
 	std::vector<int>&     bVertices;
 	std::vector<int>&     bEdges;
 	std::vector<int>&     bFaces;
-	std::vector<Vec3>&    vB;          // B's vertices in A's frame (in *tmp)
-	std::vector<Vec3>&    fcB;         // centres of B's candidate faces in A's frame (in *tmp)
-	std::vector<Vec3>&    nfB;         // normals of B's candidate faces in A's frame (in *tmp)
+	std::vector<Vec3>&    vB;  // B's vertices in A's frame (in *tmp)
+	std::vector<Vec3>&    fcB; // centres of B's candidate faces in A's frame (in *tmp)
+	std::vector<Vec3>&    nfB; // normals of B's candidate faces in A's frame (in *tmp)
 	// Kept terms: while recording, the pairs closer than sqrt(recordSq_) go to *rec_; while
 	// replaying, the pairs are evaluated without their culling tests (whose boxes are not built).
 	std::vector<typename CandidateCache<Real>::KeptTerm>* rec_      = nullptr;
 	typename CandidateCache<Real>::KeptTerm*              replayed_ = nullptr; // the kept pair a replay evaluates
-	Real                                                 recordSq_ = 0;
-	bool                                                 replay_   = false;
+	Real                                                  recordSq_ = 0;
+	bool                                                  replay_   = false;
 
 	// The families of feature pairs (KeptTerm::family): first, second are the pair's features.
 	enum Family : std::uint8_t {
@@ -530,8 +561,8 @@ private:
 				default: isolatedPair(first, t.second, out); break; // IsolatedVertices
 			}
 		}
-		replayed_       = nullptr;
-		replay_         = false;
+		replayed_        = nullptr;
+		replay_          = false;
 		cc->recentIsKept = false;
 		cc->recentRot    = rotB_;
 		cc->recentPos    = cB;
@@ -570,12 +601,12 @@ private:
 		return (cB - pos).norm() + (std::sqrt(std::max(Real(0), t)) + Real(ContactTolerances::movedSlack)) * b.boundingRadius;
 	}
 
-	static Real sqr(Real x) { return x * x; }
-	const Polytope<Real>& body(Side s) const { return s == Side::A ? a : b; }
-	const Vec3*           verts(Side s) const { return s == Side::A ? a.vertices.data() : vB.data(); }
+	static Real             sqr(Real x) { return x * x; }
+	const Polytope<Real>&   body(Side s) const { return s == Side::A ? a : b; }
+	const Vec3*             verts(Side s) const { return s == Side::A ? a.vertices.data() : vB.data(); }
 	const std::vector<int>& candVertices(Side s) const { return s == Side::A ? aVertices : bVertices; }
 	const std::vector<int>& candEdges(Side s) const { return s == Side::A ? aEdges : bEdges; }
-	static Side           other(Side s) { return s == Side::A ? Side::B : Side::A; }
+	static Side             other(Side s) { return s == Side::A ? Side::B : Side::A; }
 	// A direction given in A's frame, expressed in the own frame of body s.
 	Vec3 own(Side s, const Vec3& d) const { return s == Side::A ? d : Vec3(rotB_.transpose() * d); }
 	// Unit vector from A's origin towards B's: the normal of last resort.
@@ -589,26 +620,42 @@ private:
 	// of the vertices on the slab axis, reaching the other body's slab: sign * proj >= slab at
 	// some vertex of the feature (sign 1: A's features against B's lowest projection, -1: B's
 	// against A's highest).
-	void candidates(const Polytope<Real>& p, const Vec3* v, const Vec3& c, Real r, std::vector<int>& vs, std::vector<int>& es, std::vector<int>& fs,
-	                const Real* proj, Real slab, int sign) const
+	void candidates(
+	        const Polytope<Real>& p,
+	        const Vec3*           v,
+	        const Vec3&           c,
+	        Real                  r,
+	        std::vector<int>&     vs,
+	        std::vector<int>&     es,
+	        std::vector<int>&     fs,
+	        const Real*           proj,
+	        Real                  slab,
+	        int                   sign) const
 	{
 		vs.clear();
 		es.clear();
 		fs.clear();
-		const Real lim   = r + reach;
+		const Real lim    = r + reach;
 		const auto inSlab = [&](int i) { return !proj || sign * proj[i] >= slab; };
 		for (int i = 0; i < int(p.vertices.size()); ++i)
 			if (inSlab(i) && (v[i] - c).squaredNorm() <= sqr(lim)) vs.push_back(i);
 		for (int e = 0; e < int(p.edges.size()); ++e)
-			if ((inSlab(p.edges[e][0]) || inSlab(p.edges[e][1])) && ((v[p.edges[e][0]] + v[p.edges[e][1]]) / 2 - c).squaredNorm() <= sqr(lim + p.featureRadius[p.edgeSphere(e)]))
+			if ((inSlab(p.edges[e][0]) || inSlab(p.edges[e][1]))
+			    && ((v[p.edges[e][0]] + v[p.edges[e][1]]) / 2 - c).squaredNorm() <= sqr(lim + p.featureRadius[p.edgeSphere(e)]))
 				es.push_back(e);
 		for (int f = 0; f < int(p.faces.size()); ++f)
-			if (std::any_of(p.faces[f].begin(), p.faces[f].end(), inSlab) && (faceCentre(p, v, f) - c).squaredNorm() <= sqr(lim + p.featureRadius[p.faceSphere(f)]))
+			if (std::any_of(p.faces[f].begin(), p.faces[f].end(), inSlab)
+			    && (faceCentre(p, v, f) - c).squaredNorm() <= sqr(lim + p.featureRadius[p.faceSphere(f)]))
 				fs.push_back(f);
 	}
 	// Boxes of the candidate edges and faces of p (vertices v).
-	static void boxes(const Polytope<Real>& p, const Vec3* v, const std::vector<int>& es, const std::vector<int>& fs, std::vector<FeatureBox<Real>>& eb,
-	                  std::vector<FeatureBox<Real>>& fb)
+	static void
+	boxes(const Polytope<Real>&          p,
+	      const Vec3*                    v,
+	      const std::vector<int>&        es,
+	      const std::vector<int>&        fs,
+	      std::vector<FeatureBox<Real>>& eb,
+	      std::vector<FeatureBox<Real>>& fb)
 	{
 		eb.resize(p.edges.size());
 		fb.resize(p.faces.size());
@@ -646,10 +693,10 @@ private:
 	// line; out, the best axis (also kept in the cache for the next call).
 	Real bestAxis(Vec3& u, Real& hiA, Real& loB) const
 	{
-		const Real beyond = touchRadius + cullSlack;
-		Real       best   = -std::numeric_limits<Real>::infinity();
+		const Real beyond  = touchRadius + cullSlack;
+		Real       best    = -std::numeric_limits<Real>::infinity();
 		const auto tryAxis = [&](const Vec3& w) {
-			Real h, l;
+			Real       h, l;
 			const Real gap = gapAlong(w, h, l);
 			if (gap > best) {
 				best = gap;
@@ -699,26 +746,34 @@ private:
 	// Build a term from closest points pA (on A) and pB (on B), in place at the end of `out`.
 	// `fallbackNormal()` (A to B) gives the normal when the cores touch; it is called only then
 	// (most terms never need it, and it costs square roots). False when the term does not overlap.
-	template <class Fallback> bool push(const Vec3& pA, const Vec3& pB, FeatureKey key, std::vector<FeatureContact<Real>>& out, Fallback fallbackNormal) const
+	template <class Fallback>
+	bool push(const Vec3& pA, const Vec3& pB, FeatureKey key, std::vector<FeatureContact<Real>>& out, Fallback fallbackNormal) const
 	{
 		const Vec3 u = pB - pA;
 		const Real d = u.norm();
 		if (!(d < touchRadius)) return false;
 		FeatureContact<Real>& c = out.emplace_back();
-		c.pointA         = pA;
-		c.pointB         = pB;
-		c.distance       = d;
-		c.depth          = touchRadius - d;
-		c.key            = key;
-		const Real touch = Real(ContactTolerances::coreTouch) * std::max(a.lengthScale, b.lengthScale);
-		c.coreContact    = !(d > touch);
-		c.normal         = c.coreContact ? Vec3(fallbackNormal()) : Vec3(u / d);
+		c.pointA                = pA;
+		c.pointB                = pB;
+		c.distance              = d;
+		c.depth                 = touchRadius - d;
+		c.key                   = key;
+		const Real touch        = Real(ContactTolerances::coreTouch) * std::max(a.lengthScale, b.lengthScale);
+		c.coreContact           = !(d > touch);
+		c.normal                = c.coreContact ? Vec3(fallbackNormal()) : Vec3(u / d);
 		return true;
 	}
 	// Push a vertex term: x is the vertex (of body `vs`), y the closest point on the other body;
 	// `fromVertex()` the normal of last resort, pointing from the vertex's body to the other.
 	template <class Fallback>
-	void pushVertexTerm(Side vs, const Vec3& x, const Vec3& y, std::uint32_t vertexId, std::uint32_t otherId, std::vector<FeatureContact<Real>>& out, Fallback fromVertex) const
+	void pushVertexTerm(
+	        Side                               vs,
+	        const Vec3&                        x,
+	        const Vec3&                        y,
+	        std::uint32_t                      vertexId,
+	        std::uint32_t                      otherId,
+	        std::vector<FeatureContact<Real>>& out,
+	        Fallback                           fromVertex) const
 	{
 		if (vs == Side::A) push(x, y, FeatureKey { vertexId, otherId }, out, fromVertex);
 		else
@@ -839,8 +894,9 @@ private:
 		const bool keep = !own_.has_value() && cc->keepCandidates;
 		const Real m    = keep ? Real(ContactTolerances::pairMargin) * pairReach : Real(0);
 		if (keep && cc->keptPairs.size() <= call) cc->keptPairs.resize(call + 1);
-		auto*      kept = keep ? &cc->keptPairs[call] : nullptr;
-		if (kept && kept->refresh == cc->refresh && kept->nO == outer.size() && kept->nI == inner.size() && pad + moved(kept->rotB, kept->posB) <= kept->width) {
+		auto* kept = keep ? &cc->keptPairs[call] : nullptr;
+		if (kept && kept->refresh == cc->refresh && kept->nO == outer.size() && kept->nI == inner.size()
+		    && pad + moved(kept->rotB, kept->posB) <= kept->width) {
 			++cc->pairReuse;
 		} else {
 			const auto& found = tmp->pairGrid.pairs(
@@ -878,8 +934,8 @@ private:
 		const Vec3& b0 = vB[b.edges[eb][0]];
 		const Vec3& b1 = vB[b.edges[eb][1]];
 		if (!replay_) {
-			const Vec3              mb = (b0 + b1) / 2;
-			const Real              rb = b.featureRadius[b.edgeSphere(eb)];
+			const Vec3 mb = (b0 + b1) / 2;
+			const Real rb = b.featureRadius[b.edgeSphere(eb)];
 			if ((a.featureCentre[a.edgeSphere(ea)] - mb).squaredNorm() > sqr(pairReach + rb + a.featureRadius[a.edgeSphere(ea)])) return;
 			const FeatureBox<Real>& ba = tmp->edgeBoxesA[ea];
 			const FeatureBox<Real>& bb = tmp->edgeBoxesB[eb];
@@ -957,12 +1013,12 @@ private:
 	// Vertex v of body vs against edge e of the other.
 	void vertexEdgePair(Side vs, int v, int e, std::vector<FeatureContact<Real>>& out) const
 	{
-		const Side                     es = other(vs);
-		const Polytope<Real>&          ep = body(es);
-		const Vec3*                    ex = verts(es);
-		const Vec3&                    x  = verts(vs)[v];
-		const Vec3&                    e0 = ex[ep.edges[e][0]];
-		const Vec3&                    e1 = ex[ep.edges[e][1]];
+		const Side            es = other(vs);
+		const Polytope<Real>& ep = body(es);
+		const Vec3*           ex = verts(es);
+		const Vec3&           x  = verts(vs)[v];
+		const Vec3&           e0 = ex[ep.edges[e][0]];
+		const Vec3&           e1 = ex[ep.edges[e][1]];
 		if (ep.edgeKinds[e] == EdgeKind::Flat || body(vs).vertexIsFlat(v)) return; // inside a planar face
 		if (!replay_ && boxGap(x, x, e0.cwiseMin(e1), e0.cwiseMax(e1)) > pairReach + cullSlack) return;
 		const PointSegmentResult<Real> r = distPointSegment<Real>(x, e0, e1);
@@ -992,7 +1048,9 @@ private:
 	{
 		if (a.vertexIsFlat(va) || b.vertexIsFlat(vb)) return; // inside a planar face
 		note(VertexVertex, va, vb, (vB[vb] - a.vertices[va]).squaredNorm());
-		push(a.vertices[va], vB[vb], FeatureKey { FeatureId::pack(FeatureType::Vertex, va), FeatureId::pack(FeatureType::Vertex, vb) }, out, [this] { return centreNormal(); });
+		push(a.vertices[va], vB[vb], FeatureKey { FeatureId::pack(FeatureType::Vertex, va), FeatureId::pack(FeatureType::Vertex, vb) }, out, [this] {
+			return centreNormal();
+		});
 	}
 
 	// Isolated vertices (on no edge) of both bodies: sphere against sphere.
@@ -1005,7 +1063,9 @@ private:
 	void isolatedPair(int va, int vb, std::vector<FeatureContact<Real>>& out) const
 	{
 		note(IsolatedVertices, va, vb, (vB[vb] - a.vertices[va]).squaredNorm());
-		push(a.vertices[va], vB[vb], FeatureKey { FeatureId::pack(FeatureType::Vertex, va), FeatureId::pack(FeatureType::Vertex, vb) }, out, [this] { return centreNormal(); });
+		push(a.vertices[va], vB[vb], FeatureKey { FeatureId::pack(FeatureType::Vertex, va), FeatureId::pack(FeatureType::Vertex, vb) }, out, [this] {
+			return centreNormal();
+		});
 	}
 
 	// ---------------------------------------------------------------- Unique set: inclusion-exclusion
@@ -1099,7 +1159,7 @@ private:
 		const std::uint32_t* subs     = L.data() + 4 * n + 1;
 		// Indices from here on count from the first term (t: out[start + t]).
 		auto& x  = tmp->exclusionExcess;
-		auto& dD = tmp->exclusionByDepth; // dX/dD
+		auto& dD = tmp->exclusionByDepth;    // dX/dD
 		auto& dS = tmp->exclusionByBoundary; // dX/dS
 		auto& w  = tmp->exclusionWeight;
 		x.resize(n); // x, dD, dS: written for each term (in `order`) before any super-term reads them
@@ -1131,9 +1191,9 @@ private:
 			} else if (s > (1 - eta) * D) { // the band
 				const Real r = s / D, u = (r - 1 + eta) / eta;
 				const Real f = eta * sqr(1 - u) * (1 + u), df = (3 * u + 1) * (u - 1);
-				x[t]         = D * f;
-				dD[t]        = f - r * df;
-				dS[t]        = df;
+				x[t]  = D * f;
+				dD[t] = f - r * df;
+				dS[t] = df;
 			} else { // on the line f = 1 - r: exactly 1 and -1 (integer weights stay exact)
 				x[t]  = D - s;
 				dD[t] = 1;
@@ -1207,11 +1267,11 @@ private:
 // Convenience: all contacts of B (posed by rotB, posB in A's frame) against A.
 template <class Real>
 std::vector<FeatureContact<Real>> featureContacts(
-        const Polytope<Real>&               A,
-        const Polytope<Real>&               B,
-        const Eigen::Matrix<Real, 3, 3>&    rotB,
-        const Eigen::Matrix<Real, 3, 1>&    posB,
-        ContactSet                          set = ContactSet::Unique)
+        const Polytope<Real>&            A,
+        const Polytope<Real>&            B,
+        const Eigen::Matrix<Real, 3, 3>& rotB,
+        const Eigen::Matrix<Real, 3, 1>& posB,
+        ContactSet                       set = ContactSet::Unique)
 {
 	std::vector<FeatureContact<Real>> out;
 	FeatureContactFinder<Real>(A, B, rotB, posB, set).find(out);

@@ -13,26 +13,25 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/Geometry>  // cross products
+#include <Eigen/Geometry> // cross products
 #include <cstdint>
 
 namespace spheropoly {
 
-template <class Real>
-using Vec3 = Eigen::Matrix<Real, 3, 1>;
+template <class Real> using Vec3 = Eigen::Matrix<Real, 3, 1>;
 
 enum class FeatureType : std::uint8_t { Vertex = 0, Edge = 1, Face = 2 };
 
 struct Feature {
-    FeatureType type;
-    int index;
+	FeatureType type;
+	int         index;
 
-    static constexpr Feature vertex(int k) { return Feature{FeatureType::Vertex, k}; }
-    static constexpr Feature edge(int k) { return Feature{FeatureType::Edge, k}; }
-    static constexpr Feature face(int k = 0) { return Feature{FeatureType::Face, k}; }
+	static constexpr Feature vertex(int k) { return Feature { FeatureType::Vertex, k }; }
+	static constexpr Feature edge(int k) { return Feature { FeatureType::Edge, k }; }
+	static constexpr Feature face(int k = 0) { return Feature { FeatureType::Face, k }; }
 
-    constexpr bool operator==(const Feature& other) const { return type == other.type && index == other.index; }
-    constexpr bool operator!=(const Feature& other) const { return !(*this == other); }
+	constexpr bool operator==(const Feature& other) const { return type == other.type && index == other.index; }
+	constexpr bool operator!=(const Feature& other) const { return !(*this == other); }
 };
 
-}  // namespace spheropoly
+} // namespace spheropoly

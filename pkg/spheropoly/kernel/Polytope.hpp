@@ -62,8 +62,7 @@ enum class EdgeKind : std::uint8_t { Free = 0, Boundary = 1, Convex = 2, Reflex 
 // (from 4 vertices on);
 // every turn of the loop in the normal's sense within convexity. On success *normal is the unit
 // normal, right-handed with the loop.
-template <class Vec3, class Real>
-std::string faceProblem(const std::vector<Vec3>& vertices, const std::vector<int>& loop, Real L, Vec3* normal = nullptr)
+template <class Vec3, class Real> std::string faceProblem(const std::vector<Vec3>& vertices, const std::vector<int>& loop, Real L, Vec3* normal = nullptr)
 {
 	using std::abs;
 	using T      = PolytopeTolerances;
@@ -140,28 +139,28 @@ template <class Real> struct Polytope {
 	Real                            radius = 0;
 
 	// ---- derived ----
-	std::vector<Vec3>               faceNormals;    // unit, right-handed with the loop
-	std::vector<std::vector<int>>   faceEdges;      // faceEdges[f][k]: edge of loop side k -> k+1
-	std::vector<std::vector<Vec3>>  faceInward;     // faceInward[f][k]: unit, in plane, perpendicular to side k, into the face
-	std::vector<std::array<int, 2>> edgeFaces;      // up to two faces bordering each edge (-1: none)
-	std::vector<EdgeKind>           edgeKinds;      // free (no face), boundary (one), convex, reflex or flat (two)
-	std::vector<std::vector<int>>   vertexEdges;    // edges meeting at each vertex
-	std::vector<std::vector<int>>   vertexFaces;    // faces containing each vertex
-	std::vector<Vec3>               featureCentre;  // bounding sphere of each edge, then each face (see below)
+	std::vector<Vec3>               faceNormals;   // unit, right-handed with the loop
+	std::vector<std::vector<int>>   faceEdges;     // faceEdges[f][k]: edge of loop side k -> k+1
+	std::vector<std::vector<Vec3>>  faceInward;    // faceInward[f][k]: unit, in plane, perpendicular to side k, into the face
+	std::vector<std::array<int, 2>> edgeFaces;     // up to two faces bordering each edge (-1: none)
+	std::vector<EdgeKind>           edgeKinds;     // free (no face), boundary (one), convex, reflex or flat (two)
+	std::vector<std::vector<int>>   vertexEdges;   // edges meeting at each vertex
+	std::vector<std::vector<int>>   vertexFaces;   // faces containing each vertex
+	std::vector<Vec3>               featureCentre; // bounding sphere of each edge, then each face (see below)
 	std::vector<Real>               featureRadius;
-	std::vector<int>                freeEdges;        // edges with no face
-	std::vector<int>                isolatedVertices; // vertices on no edge
-	std::vector<std::uint8_t>       flatVertices;     // 1: every edge at the vertex is flat (vertexIsFlat)
-	Real                            lengthScale    = 0; // bounding-box diagonal (R for a point)
-	Real                            boundingRadius = 0; // max |v| about the frame origin (core only)
+	std::vector<int>                freeEdges;              // edges with no face
+	std::vector<int>                isolatedVertices;       // vertices on no edge
+	std::vector<std::uint8_t>       flatVertices;           // 1: every edge at the vertex is flat (vertexIsFlat)
+	Real                            lengthScale    = 0;     // bounding-box diagonal (R for a point)
+	Real                            boundingRadius = 0;     // max |v| about the frame origin (core only)
 	bool                            closed         = false; // every edge borders exactly two faces
 	// Unique per build() (copies share it): what a per-pair cache keeps is valid for the polytopes
 	// of this serial only; an address could be reused by a rebuilt shape.
 	std::uint64_t serial = 0;
 
-	int  edgeSphere(int e) const { return e; }
-	int  faceSphere(int f) const { return int(edges.size()) + f; }
-	int  featureCount() const { return int(vertices.size() + edges.size() + faces.size()); }
+	int edgeSphere(int e) const { return e; }
+	int faceSphere(int f) const { return int(edges.size()) + f; }
+	int featureCount() const { return int(vertices.size() + edges.size() + faces.size()); }
 	// No reflex edge at v (flat edges do not count: they are inside a planar face).
 	bool vertexIsConvex(int v) const
 	{
@@ -175,10 +174,15 @@ template <class Real> struct Polytope {
 	int otherEnd(int e, int v) const { return edges[e][0] == v ? edges[e][1] : edges[e][0]; }
 
 	// allowZeroRadius: R = 0 is accepted for proxies of YADE boundaries of zero thickness (Facet).
-	static Polytope build(std::vector<Vec3> vertices, std::vector<std::array<int, 2>> edges, std::vector<std::vector<int>> faces, Real radius, bool allowZeroRadius = false);
+	static Polytope
+	build(std::vector<Vec3>               vertices,
+	      std::vector<std::array<int, 2>> edges,
+	      std::vector<std::vector<int>>   faces,
+	      Real                            radius,
+	      bool                            allowZeroRadius = false);
 
 private:
-	[[noreturn]] static void fail(const std::string& what) { throw std::invalid_argument("SpheroPoly: " + what); }
+	[[noreturn]] static void              fail(const std::string& what) { throw std::invalid_argument("SpheroPoly: " + what); }
 	template <class T> static std::string str(const T& x)
 	{
 		std::ostringstream o;
@@ -188,12 +192,14 @@ private:
 };
 
 template <class Real>
-Polytope<Real> Polytope<Real>::build(std::vector<Vec3> vertices, std::vector<std::array<int, 2>> edges, std::vector<std::vector<int>> faces, Real radius, bool allowZeroRadius)
+Polytope<Real>
+Polytope<Real>::build(std::vector<Vec3> vertices, std::vector<std::array<int, 2>> edges, std::vector<std::vector<int>> faces, Real radius, bool allowZeroRadius)
 {
 	using std::isfinite;
 	using T = PolytopeTolerances;
 	Polytope p;
-	if (!(isfinite(double(radius)) && (radius > 0 || (allowZeroRadius && radius == 0)))) fail("radius must be finite and > 0 (got " + str(double(radius)) + ")");
+	if (!(isfinite(double(radius)) && (radius > 0 || (allowZeroRadius && radius == 0))))
+		fail("radius must be finite and > 0 (got " + str(double(radius)) + ")");
 	if (vertices.empty()) fail("a spheropolytope needs at least one vertex");
 	const int nv = int(vertices.size());
 	for (int i = 0; i < nv; ++i)
@@ -253,7 +259,7 @@ Polytope<Real> Polytope<Real>::build(std::vector<Vec3> vertices, std::vector<std
 			const int dir  = (p.edges[e][0] == a) ? 1 : -1;
 			auto&     slot = p.edgeFaces[e];
 			if (slot[0] < 0) {
-				slot[0]      = int(f);
+				slot[0]       = int(f);
 				edgeDir[e][0] = dir;
 			} else if (slot[1] < 0) {
 				if (edgeDir[e][0] == dir)
@@ -262,7 +268,8 @@ Polytope<Real> Polytope<Real>::build(std::vector<Vec3> vertices, std::vector<std
 				slot[1]       = int(f);
 				edgeDir[e][1] = dir;
 			} else
-				fail("edge (" + str(a) + "," + str(b) + ") borders more than two faces (" + str(slot[0]) + ", " + str(slot[1]) + ", " + str(f) + ")");
+				fail("edge (" + str(a) + "," + str(b) + ") borders more than two faces (" + str(slot[0]) + ", " + str(slot[1]) + ", " + str(f)
+				     + ")");
 			fe[k]     = e;
 			inward[k] = p.faceNormals[f].cross(vertices[b] - vertices[a]).normalized();
 		}

@@ -120,9 +120,9 @@ template <class Real> ViewMesh<Real> viewMesh(const Polytope<Real>& P, int segme
 		};
 		std::vector<int> index(dir.size(), -1);
 		auto             at = [&](int i, int j) {
-            const std::size_t k = std::size_t(i * segments + (j % segments));
-            if (index[k] < 0) index[k] = viewmesh_detail::addPoint(m, V(c0 + R * dir[k]), dir[k]);
-            return index[k];
+                        const std::size_t k = std::size_t(i * segments + (j % segments));
+                        if (index[k] < 0) index[k] = viewmesh_detail::addPoint(m, V(c0 + R * dir[k]), dir[k]);
+                        return index[k];
 		};
 		auto tri = [&](int i0, int j0, int i1, int j1, int i2, int j2) {
 			const V& x = dir[std::size_t(i0 * segments + j0 % segments)];
@@ -162,13 +162,14 @@ template <class Real> ViewMesh<Real> viewMesh(const Polytope<Real>& P, int segme
 			dir[std::size_t(j)] = std::cos(delta * Real(j)) * a + std::sin(delta * Real(j)) * b;
 		std::vector<std::array<int, 2>> index(std::size_t(segments), { -1, -1 });
 		auto                            at = [&](int j, int end) {
-            auto& slot = index[std::size_t(j % segments)][std::size_t(end)];
-            if (slot < 0) slot = viewmesh_detail::addPoint(m, V((end ? p1 : p0) + R * dir[std::size_t(j % segments)]), dir[std::size_t(j % segments)]);
-            return slot;
+                        auto& slot = index[std::size_t(j % segments)][std::size_t(end)];
+                        if (slot < 0)
+                                slot = viewmesh_detail::addPoint(m, V((end ? p1 : p0) + R * dir[std::size_t(j % segments)]), dir[std::size_t(j % segments)]);
+                        return slot;
 		};
 		for (int j = 0; j < segments; ++j) {
-			const V& x = dir[std::size_t(j)];
-			const V& y = dir[std::size_t((j + 1) % segments)];
+			const V& x    = dir[std::size_t(j)];
+			const V& y    = dir[std::size_t((j + 1) % segments)];
 			bool     drop = false;
 			for (const V& d : inward)
 				if (x.dot(d) > 0 && y.dot(d) > 0) drop = true;

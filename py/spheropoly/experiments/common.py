@@ -16,7 +16,6 @@ from yade.minieigenHP import Quaternion, Vector3
 
 O = Omega()
 
-
 # ---------------------------------------------------------------- parameter checks
 from ..checks import number, positive, nonNegative, inRange, count  # noqa: F401 (re-exported)
 
@@ -53,7 +52,6 @@ def setParameters(obj, values, rules, choices=None):
         checked[name] = choice(values[name], name, options)
     for name, v in checked.items():
         setattr(obj, name, v)
-
 
 
 def choice(x, name, options):
@@ -121,8 +119,7 @@ def scriptParams(doc, small, paper, argv=None, help=None):
     for item in O.tags['params'].split(','):  # readParamsFromTable sets it: the names the table gave
         if '=' in item:
             fromTable.add(item.split('=', 1)[0])
-    ap = argparse.ArgumentParser(description=doc.strip().splitlines()[0], prog=os.path.basename(sys.argv[0]) if sys.argv else None,
-                                 allow_abbrev=False)
+    ap = argparse.ArgumentParser(description=doc.strip().splitlines()[0], prog=os.path.basename(sys.argv[0]) if sys.argv else None, allow_abbrev=False)
     for k, v in defaults.items():
         kind = 'list' if isinstance(v, tuple) else type(v).__name__
         h = (help or {}).get(k, '')

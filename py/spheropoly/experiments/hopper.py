@@ -57,15 +57,22 @@ class Hopper(object):
     :param contactSet: ``'unique'`` or ``'paper'`` (see doc/contact-model.md).
     """
 
-    def __init__(self, shape='rice', n=120, volume=0.3, aspect=None, tetraRadius=0.2, opening=2.5, top=8.0, angle=35.0, wallRadius=0.05,
-                 kn=1e4, en=0.3, mu=0.0, density=1.0, gravity=9.81, fillDamping=0.3, fillTime=3.0, settleEnergy=1e-3, maxTime=12.0,
-                 jamTime=1.5, safety=0.15, seed=1, contactSet='unique', quiet=False):
+    def __init__(self, shape='rice', n=120, volume=0.3, aspect=None, tetraRadius=0.2, opening=2.5, top=8.0, angle=35.0, wallRadius=0.05, kn=1e4, en=0.3, mu=0.0,
+                 density=1.0, gravity=9.81, fillDamping=0.3, fillTime=3.0, settleEnergy=1e-3, maxTime=12.0, jamTime=1.5, safety=0.15, seed=1,
+                 contactSet='unique', quiet=False):
         if aspect is None:
             aspect = 0.5 if shape == 'rice' else 0.3
-        common.setParameters(self, locals(), {'>0': 'volume opening top wallRadius kn density gravity fillTime settleEnergy maxTime jamTime',
-                                              '>=0': 'mu', '(0,1]': 'aspect en safety', '(0,10]': 'tetraRadius', '(0,80]': 'angle',
-                                              '[0,1)': 'fillDamping', 'int>=1': 'n', 'int>=0': 'seed'},
-                              choices=dict(shape=SHAPES, contactSet=('unique', 'paper')))
+        common.setParameters(
+            self, locals(), {
+                '>0': 'volume opening top wallRadius kn density gravity fillTime settleEnergy maxTime jamTime',
+                '>=0': 'mu',
+                '(0,1]': 'aspect en safety',
+                '(0,10]': 'tetraRadius',
+                '(0,80]': 'angle',
+                '[0,1)': 'fillDamping',
+                'int>=1': 'n',
+                'int>=0': 'seed'
+            }, choices=dict(shape=SHAPES, contactSet=('unique', 'paper')))
         if self.top <= self.opening:
             raise ValueError('top (%g) must be larger than opening (%g)' % (self.top, self.opening))
         self.quiet = bool(quiet)
@@ -124,8 +131,8 @@ class Hopper(object):
         # the closing plate: its top surface just under the opening
         c = b + 2 * r
         self.gateZ = z0 - 2 * r
-        gate = spheropoly.polygon([(-c, -c, 0), (c, -c, 0), (c, c, 0), (-c, c, 0)], r, center=(0, 0, self.gateZ), fixed=True,
-                                  color=(0.8, 0.2, 0.2), mask=masks[8], material=mat)
+        gate = spheropoly.polygon([(-c, -c, 0), (c, -c, 0), (c, c, 0), (-c, c, 0)], r, center=(0, 0, self.gateZ), fixed=True, color=(0.8, 0.2, 0.2),
+                                  mask=masks[8], material=mat)
         self.gateId = O.bodies.append(gate)
         rnd = common.rng(self.seed)
         self.grainIds = []
@@ -142,8 +149,7 @@ class Hopper(object):
                     self.grainIds.append(O.bodies.append(g))
                     k += 1
         self.totalMass = sum(O.bodies[i].state.mass for i in self.grainIds)
-        O.engines = spheropoly.engines(gravity=(0, 0, -self.gravity), damping=self.fillDamping, contactSet=self.contactSet, kn=self.kn,
-                                       mu=self.mu, en=self.en)
+        O.engines = spheropoly.engines(gravity=(0, 0, -self.gravity), damping=self.fillDamping, contactSet=self.contactSet, kn=self.kn, mu=self.mu, en=self.en)
         O.dt = spheropoly.timeStep(safety=self.safety)
         self.removedMass = 0.0
         self.cost = dict(steps=0, wallTime=0.0)
@@ -238,8 +244,8 @@ class Hopper(object):
             rate = float(np.polyfit(t[sel], m[sel], 1)[0])
         else:
             rate = 0.0
-        return dict(shape=self.shape, aspect=self.aspect if self.shape != 'tetra' else float('nan'), n=self.n, span=self.span,
-                    opening=self.opening, openingOverSpan=self.opening / self.span, totalMass=self.totalMass, discharged=float(final),
+        return dict(shape=self.shape, aspect=self.aspect if self.shape != 'tetra' else float('nan'), n=self.n, span=self.span, opening=self.opening,
+                    openingOverSpan=self.opening / self.span, totalMass=self.totalMass, discharged=float(final),
                     dischargedFraction=float(final / self.totalMass), flowRate=rate, jammed=bool(self.jammed), duration=float(t[-1]),
                     massBalance=float(abs(self.massLeft() + self.removedMass - self.totalMass) / self.totalMass), dt=O.dt, seed=self.seed,
                     bodies=self.bodiesAtStart, steps=self.cost['steps'], wallTime=self.cost['wallTime'],
@@ -305,24 +311,22 @@ def run(out='', shapes=SHAPES, aspect=None, riceAspect=None, picture=False, **kw
         a = {'yermis': aspect, 'rice': riceAspect}.get(s)
         h = Hopper(shape=s, aspect=a, **kw)
         h.build()
-        print('hopper: %s: %d grains of span %.3g (opening / span = %.2f), seed %d, dt = %.3g s' %
-              (h.tag(), h.n, h.span, h.opening / h.span, h.seed, O.dt))
+        print('hopper: %s: %d grains of span %.3g (opening / span = %.2f), seed %d, dt = %.3g s' % (h.tag(), h.n, h.span, h.opening / h.span, h.seed, O.dt))
         h.fill()
         h.discharge()
         h.write(folder)
         if picture:
             import os
             a = h.top / 2  # framed: the funnel and the container's lower part, where the grains stay
-            pictures.append(spheropoly.picture(os.path.join(folder, 'hopper_%s_bodies.png' % h.tag()), size=(400, 520), view=(1, -2, 0.6),
-                                               color='id', fixedOpacity=0.12, bounds=(-a, a, -a, a, h.gateZ, h.hopperHeight + 0.5 * h.top),
-                                               title='%s, end of the discharge' % h.tag()))
+            pictures.append(
+                spheropoly.picture(os.path.join(folder, 'hopper_%s_bodies.png' % h.tag()), size=(400, 520), view=(1, -2, 0.6), color='id', fixedOpacity=0.12,
+                                   bounds=(-a, a, -a, a, h.gateZ, h.hopperHeight + 0.5 * h.top), title='%s, end of the discharge' % h.tag()))
             print('hopper: picture %s' % pictures[-1])
         res = h.results()
         results.append(res)
         runs.append((h.tag(), list(h.history), res))
         print('hopper: %s: flow rate %.4g mass/s, discharged %.1f %% in %.2f s, %s, mass balance error %.1e' %
-              (h.tag(), res['flowRate'], 100 * res['dischargedFraction'], res['duration'], 'JAMMED' if res['jammed'] else 'not jammed',
-               res['massBalance']))
+              (h.tag(), res['flowRate'], 100 * res['dischargedFraction'], res['duration'], 'JAMMED' if res['jammed'] else 'not jammed', res['massBalance']))
     import os
     plotDischarge(runs, os.path.join(folder, 'hopper_all.png'))
     if len(pictures) > 1:

@@ -82,12 +82,17 @@ class RoughBlock(object):
     :param seed: seed of the random asperities.
     """
 
-    def __init__(self, size=3.0, asperities=200, length=0.2, radius=0.05, tilt=10.0, load=400.0, mass=1.0, k=100.0, speed=1e-2, travel=1.0,
-                 kn=1e4, ks=5e3, mu=0.0, en=0.5, dt=1e-3, settleTime=0.5, samples=4000, stuckSpeed=0.1, dropThreshold=0.05, seed=1,
-                 contactSet='unique', quiet=False):
-        common.setParameters(self, locals(), {'>0': 'size length radius load mass k speed travel kn dt stuckSpeed dropThreshold',
-                                              '>=0': 'ks mu settleTime', '[0,80]': 'tilt', '(0,1]': 'en', 'int>=0': 'asperities seed',
-                                              'int>=10': 'samples'}, choices=dict(contactSet=('unique', 'paper')))
+    def __init__(self, size=3.0, asperities=200, length=0.2, radius=0.05, tilt=10.0, load=400.0, mass=1.0, k=100.0, speed=1e-2, travel=1.0, kn=1e4, ks=5e3,
+                 mu=0.0, en=0.5, dt=1e-3, settleTime=0.5, samples=4000, stuckSpeed=0.1, dropThreshold=0.05, seed=1, contactSet='unique', quiet=False):
+        common.setParameters(
+            self, locals(), {
+                '>0': 'size length radius load mass k speed travel kn dt stuckSpeed dropThreshold',
+                '>=0': 'ks mu settleTime',
+                '[0,80]': 'tilt',
+                '(0,1]': 'en',
+                'int>=0': 'asperities seed',
+                'int>=10': 'samples'
+            }, choices=dict(contactSet=('unique', 'paper')))
         self.quiet = bool(quiet)
         self.built = False
         self.records = []
@@ -102,8 +107,7 @@ class RoughBlock(object):
         rnd = common.rng(self.seed)
         baseX = self.size + self.travel + self.length
         nBase = int(round(self.asperities * baseX / self.size))
-        base, bv = roughSurface(self.size, nBase, self.length, self.radius, self.tilt, +1, rnd, sizeX=baseX, fixed=True, material=mat,
-                                color=(0.6, 0.6, 0.6))
+        base, bv = roughSurface(self.size, nBase, self.length, self.radius, self.tilt, +1, rnd, sizeX=baseX, fixed=True, material=mat, color=(0.6, 0.6, 0.6))
         # the base's left end under the block's left end, its extra length ahead in +x
         shift = Vector3((baseX - self.size) / 2, 0, 0)
         self.baseId = O.bodies.append(common.atDesign(base, [Vector3(*bv[0]) + shift]))
@@ -116,8 +120,8 @@ class RoughBlock(object):
         block.state.blockedDOFs = 'yXYZ'
         self.blockId = O.bodies.append(block)
         self.nBase = nBase
-        O.engines = spheropoly.engines(gravity=(0, 0, -self.load / self.mass), contactSet=self.contactSet, kn=self.kn, ks=self.ks, mu=self.mu,
-                                       en=self.en, verletDist=0.2 * self.radius)
+        O.engines = spheropoly.engines(gravity=(0, 0, -self.load / self.mass), contactSet=self.contactSet, kn=self.kn, ks=self.ks, mu=self.mu, en=self.en,
+                                       verletDist=0.2 * self.radius)
         common.insertBeforeNewton(common.callback(self._spring, 1, label='roughSpring'))
         O.dt = self.dt
         self.tipStart = None
@@ -195,9 +199,9 @@ class RoughBlock(object):
         return dict(speed=self.speed, asperities=self.asperities, baseAsperities=self.nBase, meanForce=mean, maxForce=float(F.max()),
                     apparentFriction=mean / self.load, stuckFraction=stuck, drops=len(drops), meanDrop=float(np.mean(amps)) if amps else 0.0,
                     maxDrop=float(max(amps)) if amps else 0.0, relativeDrop=(float(np.mean(amps)) / mean) if amps and mean > 0 else 0.0,
-                    meanSpeedRatio=float(np.mean(v) / self.speed), slidingFrom=float(r[k0, 1]), duration=float(r[-1, 0]), dt=O.dt,
-                    stableDt=self.stable, tilt=self.tilt, seed=self.seed, travel=self.travel, bodies=len(O.bodies), steps=self.cost['steps'],
-                    wallTime=self.cost['wallTime'], msPerStep=1e3 * self.cost['wallTime'] / max(1, self.cost['steps']))
+                    meanSpeedRatio=float(np.mean(v) / self.speed), slidingFrom=float(r[k0, 1]), duration=float(r[-1, 0]), dt=O.dt, stableDt=self.stable,
+                    tilt=self.tilt, seed=self.seed, travel=self.travel, bodies=len(O.bodies), steps=self.cost['steps'], wallTime=self.cost['wallTime'],
+                    msPerStep=1e3 * self.cost['wallTime'] / max(1, self.cost['steps']))
 
     def write(self, folder):
         """Write <folder>/roughblock_v<speed>.csv and return its path."""
@@ -275,12 +279,12 @@ def run(out='', speeds=(1e-2, 1.0), picture=False, **kw):
         if picture:
             png = os.path.join(folder, 'roughblock_v%g_bodies.png' % v)
             print('roughblock: picture %s' % spheropoly.picture(png, contacts=True, size=(800, 400), view=(0.2, -1, 0.18), opacity=0.3, fixedOpacity=0.3,
-                                                              contactRadius=1.5 * rb.radius, title='spring speed %g: end of the pull, contacts in red' % v))
+                                                                contactRadius=1.5 * rb.radius, title='spring speed %g: end of the pull, contacts in red' % v))
         res = rb.analysis()
         runs.append((rb, res))
         print('roughblock: v=%g: mean force %.1f (apparent friction %.3f), stuck %.1f %% of the time, %d force drops of mean %.1f (%.0f %% of the mean '
               'force); %d steps, %.0f s (%.3f ms/step)' % (v, res['meanForce'], res['apparentFriction'], 100 * res['stuckFraction'], res['drops'],
-                                                          res['meanDrop'], 100 * res['relativeDrop'], res['steps'], res['wallTime'], res['msPerStep']))
+                                                           res['meanDrop'], 100 * res['relativeDrop'], res['steps'], res['wallTime'], res['msPerStep']))
         summary = [x for _, x in runs]
         keys = sorted(summary[0])  # after every speed: a stopped run keeps what it ran
         common.writeCSV(os.path.join(folder, 'roughblock_summary.csv'), keys, [[r[k] for k in keys] for r in summary])

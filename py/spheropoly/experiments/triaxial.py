@@ -106,12 +106,22 @@ class Triaxial(object):
     """
 
     def __init__(self, aspect=0.3, n=64, volume=0.3, pressure=100.0, path='compression', strainRate=0.05, inertialNumber=0.0, maxStrain=0.15, kn=1e4, ks=8e3,
-                 mu=0.25, consolidationMu=0.0, en=0.3, kappa=0.0, density=1.0, damping=0.2, gain=0.5, integralGain=0.05, wallSpeed=0.5, tolerance=0.02, consolidationTime=4.0, servoPeriod=5, samples=3000,
-                 wallRadius=0.05, safety=0.5, dt=0.0, seed=1, contactSet='unique', loadedFraction=0.05, quiet=False):
-        common.setParameters(self, locals(), {'>0': 'volume pressure strainRate kn wallSpeed tolerance consolidationTime wallRadius density',
-                                              '>=0': 'inertialNumber ks kappa mu consolidationMu dt', '(0,1]': 'aspect en gain safety',
-                                              '[0,1)': 'damping loadedFraction', '[0,1]': 'integralGain', '(0,0.9]': 'maxStrain',
-                                              'int>=8': 'n', 'int>=1': 'servoPeriod', 'int>=10': 'samples', 'int>=0': 'seed'}, choices=dict(path=PATHS, contactSet=CONTACT_SETS))
+                 mu=0.25, consolidationMu=0.0, en=0.3, kappa=0.0, density=1.0, damping=0.2, gain=0.5, integralGain=0.05, wallSpeed=0.5, tolerance=0.02,
+                 consolidationTime=4.0, servoPeriod=5, samples=3000, wallRadius=0.05, safety=0.5, dt=0.0, seed=1, contactSet='unique', loadedFraction=0.05,
+                 quiet=False):
+        common.setParameters(
+            self, locals(), {
+                '>0': 'volume pressure strainRate kn wallSpeed tolerance consolidationTime wallRadius density',
+                '>=0': 'inertialNumber ks kappa mu consolidationMu dt',
+                '(0,1]': 'aspect en gain safety',
+                '[0,1)': 'damping loadedFraction',
+                '[0,1]': 'integralGain',
+                '(0,0.9]': 'maxStrain',
+                'int>=8': 'n',
+                'int>=1': 'servoPeriod',
+                'int>=10': 'samples',
+                'int>=0': 'seed'
+            }, choices=dict(path=PATHS, contactSet=CONTACT_SETS))
         self.integralGainShear = self.integralGain
         self.quiet = bool(quiet)
         self.built = False
@@ -155,8 +165,7 @@ class Triaxial(object):
                     if k == self.n:
                         break
                     c = (-half[0] + pitch * (i + 0.5), -half[1] + pitch * (j + 0.5), -half[2] + pitch * (l + 0.5))
-                    g = spheropoly.yermisFromAspect(self.aspect, self.volume, center=c, orientation=common.randomOrientation(rnd), mask=grainMask,
-                                                    material=mat)
+                    g = spheropoly.yermisFromAspect(self.aspect, self.volume, center=c, orientation=common.randomOrientation(rnd), mask=grainMask, material=mat)
                     self.grainIds.append(O.bodies.append(g))
                     k += 1
         self.grainSet = set(self.grainIds)
@@ -345,8 +354,8 @@ class Triaxial(object):
             self.maxOverlap = max(self.maxOverlap, self.deepestOverlap())
             row = self.analysis(last=True)
             e = row['epsD'] if ext else abs(math.log(self.dimensions()[2] / self.L0[2]))
-            prog(e / self.maxStrain, '%s strain %.4f  q/p %.3f  p/p0 %.3f  eps_v %.4f' %
-                 ('deviatoric' if ext else 'axial', e, row['eta'], row['p'] / self.pressure, row['epsV']))
+            prog(e / self.maxStrain,
+                 '%s strain %.4f  q/p %.3f  p/p0 %.3f  eps_v %.4f' % ('deviatoric' if ext else 'axial', e, row['eta'], row['p'] / self.pressure, row['epsV']))
             if e >= self.maxStrain:
                 break
         self.recording = False
@@ -421,11 +430,11 @@ class Triaxial(object):
         return dict(aspect=self.aspect, pressure=self.pressure, path=self.path, n=len(self.grainIds), porosity0=self.porosity0, peakEta=M,
                     epsDAtPeak=float(epsD[k]), phi=phi, criticalEta=etaCrit, phiCritical=phiCrit, dilatancy=D, psi=psi, epsVMin=float(epsV[m]),
                     epsVEnd=float(epsV[-1]), servoError=float(dev.max()), meanServoError=float(dev.mean()), sigmaZMin=float(sz.min()),
-                    sigmaZMax=float(sz.max()), consolidationError=self.consolidationError, dt=O.dt, safety=self.safety if self.dt <= 0 else 0.0, strainRate=self.strainRate, kn=self.knUsed,
-                    kappa=self.knUsed / (self.pressure * self.span), span=self.span, maxOverlap=self.maxOverlap, seed=self.seed,
-                    inertialNumber=self.strainRate * self.span * math.sqrt(self.density / self.pressure), loadedShare=float(loaded[after:].mean()),
-                    minWallStress=float(c['minWall'][after:].min() / self.pressure), bodies=len(O.bodies), threads=O.numThreads, steps=steps,
-                    shearSteps=self.cost['shearSteps'], wallTime=wall, msPerStep=1e3 * wall / max(steps, 1))
+                    sigmaZMax=float(sz.max()), consolidationError=self.consolidationError, dt=O.dt, safety=self.safety if self.dt <= 0 else 0.0,
+                    strainRate=self.strainRate, kn=self.knUsed, kappa=self.knUsed / (self.pressure * self.span), span=self.span, maxOverlap=self.maxOverlap,
+                    seed=self.seed, inertialNumber=self.strainRate * self.span * math.sqrt(self.density / self.pressure),
+                    loadedShare=float(loaded[after:].mean()), minWallStress=float(c['minWall'][after:].min() / self.pressure), bodies=len(O.bodies),
+                    threads=O.numThreads, steps=steps, shearSteps=self.cost['shearSteps'], wallTime=wall, msPerStep=1e3 * wall / max(steps, 1))
 
     def tag(self):
         return runTag(self.path, self.aspect, self.pressure, len(self.grainIds), self.seed)
@@ -438,8 +447,10 @@ class Triaxial(object):
             rows.append([c['time'][k]] + list(c['eps'][k]) + [c['epsV'][k], c['epsD'][k]] + list(c['sigma'][k]) +
                         [c['p'][k], c['q'][k], c['eta'][k], int(c['contacts'][k]), c['minWall'][k]])
         path = os.path.join(folder, 'triaxial_%s.csv' % self.tag())
-        common.writeCSV(path, ['time', 'eps_x', 'eps_y', 'eps_z', 'eps_v', 'eps_d', 'sigma_x', 'sigma_y', 'sigma_z', 'p', 'q', 'q_over_p', 'wall_contacts', 'min_wall_stress'],
-                        rows)
+        common.writeCSV(
+            path,
+            ['time', 'eps_x', 'eps_y', 'eps_z', 'eps_v', 'eps_d', 'sigma_x', 'sigma_y', 'sigma_z', 'p', 'q', 'q_over_p', 'wall_contacts', 'min_wall_stress'],
+            rows)
         return path
 
 
@@ -535,7 +546,7 @@ def run(out='', aspects=(0.3, ), pressures=(100.0, ), paths=PATHS, picture=False
                 if picture:
                     png = os.path.join(folder, 'triaxial_%s_bodies.png' % t.tag())
                     print('triaxial: picture %s' % spheropoly.picture(png, size=(480, 480), color='id', fixedOpacity=0.1, fit='moving', zoom=0.9,
-                                                                    title='%s, aspect %.2f, p = %g: end of the shear' % (path, a, p)))
+                                                                      title='%s, aspect %.2f, p = %g: end of the shear' % (path, a, p)))
                 res = t.analysis()
                 summary.append(res)
                 runs.append((res, t.curves()))
@@ -543,8 +554,8 @@ def run(out='', aspects=(0.3, ), pressures=(100.0, ), paths=PATHS, picture=False
                       'sigma_z/p %.2f..%.2f, servo error %.1f %% (mean %.1f %%), all walls loaded in %.0f %% of the states; '
                       'I = %.2g; %d bodies, %d steps, %.0f s (%.2f ms/step)' %
                       (path, a, p, res['peakEta'], res['phi'], res['criticalEta'], res['phiCritical'], res['dilatancy'], res['psi'], res['sigmaZMin'],
-                       res['sigmaZMax'], 100 * res['servoError'], 100 * res['meanServoError'], 100 * res['loadedShare'], res['inertialNumber'],
-                       res['bodies'], res['steps'], res['wallTime'], res['msPerStep']))
+                       res['sigmaZMax'], 100 * res['servoError'], 100 * res['meanServoError'], 100 * res['loadedShare'], res['inertialNumber'], res['bodies'],
+                       res['steps'], res['wallTime'], res['msPerStep']))
                 keys = sorted(summary[0])  # after every test: a stopped sweep keeps what it ran
                 common.writeCSV(os.path.join(folder, 'triaxial_summary.csv'), keys, [[r[k] for k in keys] for r in summary])
     plotFigure4(runs, summary, os.path.join(folder, 'triaxial.png'), aspect=aspects[0])
@@ -556,9 +567,9 @@ def readRun(path):
     import numpy as np
     c = common.readCSV(path)
     f = {k: np.asarray(v, dtype=float) for k, v in c.items()}
-    return dict(time=f['time'], eps=np.stack([f['eps_x'], f['eps_y'], f['eps_z']], axis=1), epsV=f['eps_v'], epsD=f['eps_d'],
-                sigma=np.stack([f['sigma_x'], f['sigma_y'], f['sigma_z']], axis=1), p=f['p'], q=f['q'], eta=f['q_over_p'], contacts=f['wall_contacts'],
-                minWall=f['min_wall_stress'])
+    return dict(time=f['time'], eps=np.stack([f['eps_x'], f['eps_y'], f['eps_z']],
+                                             axis=1), epsV=f['eps_v'], epsD=f['eps_d'], sigma=np.stack([f['sigma_x'], f['sigma_y'], f['sigma_z']], axis=1),
+                p=f['p'], q=f['q'], eta=f['q_over_p'], contacts=f['wall_contacts'], minWall=f['min_wall_stress'])
 
 
 def groupRuns(rows, keys=('path', 'aspect', 'n', 'inertialNumber', 'safety'), fields=('phi', 'phiCritical', 'psi', 'peakEta', 'criticalEta')):

@@ -13,10 +13,11 @@ using Poly = spheropoly::Polytope<double>;
 inline Poly box(double a, double b, double c, double R)
 {
 	const double x = a / 2, y = b / 2, z = c / 2;
-	return Poly::build({ { -x, -y, -z }, { x, -y, -z }, { x, y, -z }, { -x, y, -z }, { -x, -y, z }, { x, -y, z }, { x, y, z }, { -x, y, z } },
-	                   {},
-	                   { { 0, 3, 2, 1 }, { 4, 5, 6, 7 }, { 0, 1, 5, 4 }, { 1, 2, 6, 5 }, { 2, 3, 7, 6 }, { 3, 0, 4, 7 } },
-	                   R);
+	return Poly::build(
+	        { { -x, -y, -z }, { x, -y, -z }, { x, y, -z }, { -x, y, -z }, { -x, -y, z }, { x, -y, z }, { x, y, z }, { -x, y, z } },
+	        {},
+	        { { 0, 3, 2, 1 }, { 4, 5, 6, 7 }, { 0, 1, 5, 4 }, { 1, 2, 6, 5 }, { 2, 3, 7, 6 }, { 3, 0, 4, 7 } },
+	        R);
 }
 
 // A regular tetrahedron of the given edge, centred at the origin.
@@ -39,10 +40,11 @@ inline Poly point(double R) { return Poly::build({ Eigen::Vector3d::Zero() }, {}
 inline Poly yermis(double l, double R)
 {
 	const double h = l / 2;
-	return Poly::build({ { 0, 0, 0 }, { h, 0, 0 }, { -h, 0, 0 }, { 0, h, 0 }, { 0, -h, 0 }, { 0, 0, h }, { 0, 0, -h } },
-	                   { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 0, 4 }, { 0, 5 }, { 0, 6 } },
-	                   {},
-	                   R);
+	return Poly::build(
+	        { { 0, 0, 0 }, { h, 0, 0 }, { -h, 0, 0 }, { 0, h, 0 }, { 0, -h, 0 }, { 0, 0, h }, { 0, 0, -h } },
+	        { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 0, 4 }, { 0, 5 }, { 0, 6 } },
+	        {},
+	        R);
 }
 
 } // namespace spheropoly_test

@@ -40,8 +40,7 @@ spheropoly.snapshot(os.path.join(out, 'moved.png'), **camera)
 O.reset()
 O.materials.append(FrictMat(density=1.0, frictionAngle=0.5))
 O.bodies.append(spheropoly.polygon([(-2, -2, 0), (2, -2, 0), (2, 2, 0), (-2, 2, 0)], 0.05, fixed=True, color=(0.5, 0.5, 0.5)))
-O.bodies.append(spheropoly.cube(1.0, 0.1, center=(0, 0, 0.64), color=(0, 0, 1),
-                                orientation=Quaternion(Vector3(1, 1, 0).normalized(), 0.02)))
+O.bodies.append(spheropoly.cube(1.0, 0.1, center=(0, 0, 0.64), color=(0, 0, 1), orientation=Quaternion(Vector3(1, 1, 0).normalized(), 0.02)))
 O.engines = spheropoly.engines(gravity=(0, 0, -10), kn=1e4)
 O.dt = 1e-5
 O.step()
