@@ -18,8 +18,8 @@ pkgs=(
   python3-pyqt5.qtopengl freeglut3-dev libglu1-mesa-dev libglib2.0-dev libxmu-dev libxi-dev
   # YADE's MPI (yade.mpy)
   libopenmpi-dev openmpi-bin python3-mpi4py
-  # the project's own tests and benchmarks
-  libgtest-dev googletest libbenchmark-dev
+  # the project's own tests and benchmarks, and the formatters of scripts/check-format.sh
+  libgtest-dev googletest libbenchmark-dev clang-format yapf3
   # ParaView export and pictures (spheropoly.VTKRecorder, scripts/render.py): VTK, and an X server
   # for off-screen rendering on machines without a display
   python3-vtk9 xvfb xauth

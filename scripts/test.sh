@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The project's test command:  bash scripts/test.sh
-# Checks the documentation's links (scripts/check-links.py: one test), builds what is missing
+# Checks the documentation's links (scripts/check-links.py: one test) and the formatting
+# (scripts/check-format.sh: one test; it runs after setup, which installs the formatters), builds what is missing
 # (scripts/setup.sh --no-demo: reuses the cached YADE), then runs
 #   1. the kernel unit tests (GoogleTest, through ctest),
 #   2. the Python tests inside YADE (yade -n -x tests/python/run.py),
@@ -13,6 +14,9 @@ echo "== documentation links (scripts/check-links.py)"
 if python3 "$repo/scripts/check-links.py"; then l_passed=1; l_failed=0; else l_passed=0; l_failed=1; fi
 
 bash "$repo/scripts/setup.sh" --no-demo || { echo "tests: $l_passed passed, $(( l_failed + 1 )) failed (setup failed)"; exit 1; }
+
+echo "== formatting (scripts/check-format.sh)"
+if bash "$repo/scripts/check-format.sh"; then l_passed=$((l_passed + 1)); else l_failed=$((l_failed + 1)); fi
 export PATH=/usr/sbin:/usr/bin:/sbin:/bin
 log=$(mktemp -d)
 
@@ -35,6 +39,6 @@ p_passed=${p_passed:-0}; p_failed=${p_failed:-1}
 
 passed=$(( l_passed + k_total - k_failed + p_passed ))
 failed=$(( l_failed + k_failed + p_failed ))
-echo "links: $l_passed passed, $l_failed failed; kernel: $(( k_total - k_failed )) passed, $k_failed failed; python: $p_passed passed, $p_failed failed"
+echo "links and format: $l_passed passed, $l_failed failed; kernel: $(( k_total - k_failed )) passed, $k_failed failed; python: $p_passed passed, $p_failed failed"
 echo "tests: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
