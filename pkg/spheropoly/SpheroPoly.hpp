@@ -44,7 +44,6 @@ public:
 	static boost::python::tuple pyConvexHull(const vector<Vector3r>& points);
 	static std::string          pyFaceProblem(const vector<Vector3r>& vertices, const vector<int>& loop);
 	static boost::python::dict  pyTolerances();
-	int                         nVertices() const { return int(vertices.size()); }
 
 	// clang-format off
 	YADE_CLASS_BASE_DOC_ATTRS_CTOR_PY(SpheroPoly,Shape,

@@ -316,7 +316,6 @@ def _earClip(P, loop):
     def inside(p, a, b, c):
         return all((y - x).cross(p - x).dot(n) >= 0 for x, y in ((a, b), (b, c), (c, a)))
 
-    guard = 0
     while len(idx) > 3:
         m = len(idx)
         for k in range(m):
@@ -331,7 +330,6 @@ def _earClip(P, loop):
             break
         else:
             raise ValueError('face %r is not a simple polygon: it cannot be split into triangles' % (list(loop), ))
-        guard += 1
     tris.append(tuple(idx))
     return tris
 
