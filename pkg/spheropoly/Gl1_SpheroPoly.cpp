@@ -2,7 +2,6 @@
 #ifdef YADE_OPENGL
 
 #include <lib/opengl/OpenGLWrapper.hpp>
-#include <pkg/common/Sphere.hpp>
 #include <pkg/spheropoly/Gl1_SpheroPoly.hpp>
 #include <pkg/spheropoly/SpheroPolyPhys.hpp>
 
@@ -35,7 +34,7 @@ Real Gl1_SpheroPolyGeom::pointSize    = 5.0;
 Real Gl1_SpheroPolyGeom::maxForce     = 0;
 
 namespace {
-	// One display list per (GL context, core). The weak pointer tells whether the core is still
+	// One display list per (GL context, core, coarse or fine). The weak pointer tells whether the core is still
 	// alive (an address can be reused by a new core); the segment count whether quality changed.
 	struct ListEntry {
 		std::weak_ptr<const SpheroPoly::Core> core;
@@ -112,14 +111,8 @@ namespace {
 		return r * Real(pr[5]) * Real(vp[3]) / (2 * w);
 	}
 
-	// The spheroradius (or sphere radius) of a body's shape; NaN for other shapes.
-	Real roundingRadius(const shared_ptr<Body>& b)
-	{
-		if (!b || !b->shape) return NaN;
-		if (const auto* s = dynamic_cast<const SpheroPoly*>(b->shape.get())) return s->core ? s->core->radius : NaN;
-		if (const auto* s = dynamic_cast<const Sphere*>(b->shape.get())) return s->radius;
-		return NaN;
-	}
+	// The rounding radius of a body's shape (roundingRadius, SpheroPoly.hpp); NaN for others.
+	Real bodyRadius(const shared_ptr<Body>& b) { return b ? roundingRadius(b->shape.get(), NaN) : NaN; }
 } // namespace
 
 int Gl1_SpheroPoly::segments()
@@ -168,7 +161,7 @@ void Gl1_SpheroPolyGeom::go(const shared_ptr<IGeom>& ig, const shared_ptr<Intera
 	if (g->size() == 0) return;
 	Real L = normalLength;
 	if (!(L > 0)) {
-		const Real r1 = roundingRadius(b1), r2 = roundingRadius(b2);
+		const Real r1 = bodyRadius(b1), r2 = bodyRadius(b2);
 		L = std::isfinite(r1) && std::isfinite(r2) ? std::min(r1, r2) : (std::isfinite(r1) ? r1 : r2);
 		if (!(L > 0)) return; // no length to draw with
 	}
@@ -196,25 +189,22 @@ void Gl1_SpheroPolyGeom::go(const shared_ptr<IGeom>& ig, const shared_ptr<Intera
 			glVertex3v(Vector3r(g->points[std::size_t(i)] + L * g->normals[std::size_t(i)]));
 		}
 	glEnd();
-	const auto* phys = forces ? dynamic_cast<const SpheroPolyPhys*>(I->phys.get()) : nullptr;
-	if (!phys) {
-		glEnable(GL_DEPTH_TEST);
-		return;
+	if (const auto* phys = forces ? dynamic_cast<const SpheroPolyPhys*>(I->phys.get()) : nullptr) {
+		const std::size_t n = std::min({ phys->loads.size(), phys->shears.size(), phys->springNormals.size(), phys->springPoints.size() });
+		glColor3(0.9, 0.1, 0.1);
+		glBegin(GL_LINES)
+			;
+			for (std::size_t k = 0; k < n; ++k) {
+				const Vector3r F = phys->loads[k] * phys->springNormals[k] + phys->shears[k];
+				const Real     f = F.norm();
+				if (!std::isfinite(f) || f == 0) continue;
+				maxForce         = std::max(maxForce, f);
+				const Real scale = forceScale > 0 ? forceScale : (forceLength > 0 ? forceLength : 4 * L) / maxForce;
+				glVertex3v(phys->springPoints[k]);
+				glVertex3v(Vector3r(phys->springPoints[k] + scale * F));
+			}
+		glEnd();
 	}
-	const std::size_t n = std::min({ phys->loads.size(), phys->shears.size(), phys->springNormals.size(), phys->springPoints.size() });
-	glColor3(0.9, 0.1, 0.1);
-	glBegin(GL_LINES)
-		;
-		for (std::size_t k = 0; k < n; ++k) {
-			const Vector3r F = phys->loads[k] * phys->springNormals[k] + phys->shears[k];
-			const Real     f = F.norm();
-			if (!std::isfinite(f) || f == 0) continue;
-			maxForce         = std::max(maxForce, f);
-			const Real scale = forceScale > 0 ? forceScale : (forceLength > 0 ? forceLength : 4 * L) / maxForce;
-			glVertex3v(phys->springPoints[k]);
-			glVertex3v(Vector3r(phys->springPoints[k] + scale * F));
-		}
-	glEnd();
 	glEnable(GL_DEPTH_TEST);
 }
 

@@ -18,12 +18,8 @@ YADE_PLUGIN((Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack));
 CREATE_LOGGER(Law2_SpheroPolyGeom_SpheroPolyPhys_CundallStrack);
 
 namespace {
-	Real spheroRadius(const Shape* s)
-	{
-		if (const auto* p = dynamic_cast<const SpheroPoly*>(s)) return p->radius;
-		if (const auto* q = dynamic_cast<const Sphere*>(s)) return q->radius;
-		return std::numeric_limits<Real>::infinity();
-	}
+	// A Wall or Facet does not bound how far a contact is followed: the other body does.
+	Real spheroRadius(const Shape* s) { return roundingRadius(s, std::numeric_limits<Real>::infinity()); }
 	// Buffers of one call, per thread (the functor is shared by the threads of the interaction
 	// loop): reused from call to call, so that a step allocates nothing once they have grown.
 	// Per physical contact c: its terms' elastic force, the weighted normals and points of its

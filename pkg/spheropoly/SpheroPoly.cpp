@@ -2,6 +2,7 @@
 #include <pkg/spheropoly/PeriodicBounds.hpp>
 
 #include <core/Body.hpp>
+#include <pkg/common/Sphere.hpp>
 #include <lib/high-precision/Constants.hpp>
 #include <core/Omega.hpp>
 #include <core/Scene.hpp>
@@ -21,6 +22,13 @@ CREATE_LOGGER(SpheroPoly);
 CREATE_LOGGER(Bo1_SpheroPoly_Aabb);
 
 SpheroPoly::~SpheroPoly() { }
+
+Real roundingRadius(const Shape* s, Real otherwise)
+{
+	if (const auto* p = dynamic_cast<const SpheroPoly*>(s)) return p->radius;
+	if (const auto* q = dynamic_cast<const Sphere*>(s)) return q->radius;
+	return otherwise;
+}
 
 namespace {
 	// YADE converts std::vector<std::vector<int>> to Python but not back: register the reverse

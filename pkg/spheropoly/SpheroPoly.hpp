@@ -82,6 +82,10 @@ public:
 };
 REGISTER_SERIALIZABLE(SpheroPoly);
 
+// The rounding radius of a shape: a SpheroPoly's spheroradius, a YADE Sphere's radius, and
+// `otherwise` for a shape without one (Wall, Facet, Box).
+Real roundingRadius(const Shape* s, Real otherwise);
+
 // The box of a SpheroPoly body, with the orientation it was made at and the rotation it covers
 // (read by SpheroPolyCollider::isActivated). YADE sees an Aabb (no class index of its own).
 class SpheroPolyAabb : public Aabb {

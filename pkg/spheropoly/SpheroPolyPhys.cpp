@@ -45,12 +45,7 @@ void Ip2_FrictMat_FrictMat_SpheroPolyPhys::postLoad(Ip2_FrictMat_FrictMat_Sphero
 
 namespace {
 	// The length that turns a Young modulus into a contact stiffness: the spheroradius.
-	Real stiffnessLength(const Shape* s)
-	{
-		if (const auto* p = dynamic_cast<const SpheroPoly*>(s)) return p->radius;
-		if (const auto* q = dynamic_cast<const Sphere*>(s)) return q->radius;
-		return NaN; // Wall, Facet: take the other body's
-	}
+	Real stiffnessLength(const Shape* s) { return roundingRadius(s, NaN); } // Wall, Facet: take the other body's
 	Real harmonic(Real a, Real b) { return (a > 0 && b > 0) ? 2 * a * b / (a + b) : 0; }
 }
 
