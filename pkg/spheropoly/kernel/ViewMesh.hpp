@@ -55,6 +55,20 @@ namespace viewmesh_detail {
 		b    = d.cross(a);
 	}
 
+	// Whether one of the half-spaces u . d > 0 (d in `beyond`) holds every corner direction: then
+	// it holds on the whole spherical triangle or arc between them, whose points are all closer
+	// to the body than R (inside it), so the piece can be dropped.
+	template <class Real, std::size_t N> bool insideOne(const std::vector<V3<Real>>& beyond, const std::array<const V3<Real>*, N>& corners)
+	{
+		for (const V3<Real>& d : beyond) {
+			bool all = true;
+			for (const V3<Real>* u : corners)
+				all = all && u->dot(d) > 0;
+			if (all) return true;
+		}
+		return false;
+	}
+
 	template <class Real> int addPoint(ViewMesh<Real>& m, const V3<Real>& p, const V3<Real>& n)
 	{
 		m.points.push_back(p);
@@ -113,11 +127,6 @@ template <class Real> ViewMesh<Real> viewMesh(const Polytope<Real>& P, int segme
 				dir.push_back(std::cos(th) * pole + std::sin(th) * (std::cos(ph) * a + std::sin(ph) * b));
 			}
 		}
-		auto hidden = [&](const V& x, const V& y, const V& z) {
-			for (const V& d : away)
-				if (x.dot(d) > 0 && y.dot(d) > 0 && z.dot(d) > 0) return true;
-			return false;
-		};
 		std::vector<int> index(dir.size(), -1);
 		auto             at = [&](int i, int j) {
                         const std::size_t k = std::size_t(i * segments + (j % segments));
@@ -128,7 +137,7 @@ template <class Real> ViewMesh<Real> viewMesh(const Polytope<Real>& P, int segme
 			const V& x = dir[std::size_t(i0 * segments + j0 % segments)];
 			const V& y = dir[std::size_t(i1 * segments + j1 % segments)];
 			const V& z = dir[std::size_t(i2 * segments + j2 % segments)];
-			if (hidden(x, y, z)) return;
+			if (viewmesh_detail::insideOne<Real, 3>(away, { &x, &y, &z })) return;
 			m.triangles.push_back({ at(i0, j0), at(i1, j1), at(i2, j2) });
 		};
 		for (int i = 0; i < rings; ++i)
@@ -168,12 +177,9 @@ template <class Real> ViewMesh<Real> viewMesh(const Polytope<Real>& P, int segme
                         return slot;
 		};
 		for (int j = 0; j < segments; ++j) {
-			const V& x    = dir[std::size_t(j)];
-			const V& y    = dir[std::size_t((j + 1) % segments)];
-			bool     drop = false;
-			for (const V& d : inward)
-				if (x.dot(d) > 0 && y.dot(d) > 0) drop = true;
-			if (drop) continue;
+			const V& x = dir[std::size_t(j)];
+			const V& y = dir[std::size_t((j + 1) % segments)];
+			if (viewmesh_detail::insideOne<Real, 2>(inward, { &x, &y })) continue;
 			// (a, b, t) right-handed: counter-clockwise about t seen from outside the cylinder
 			m.triangles.push_back({ at(j, 0), at(j + 1, 0), at(j + 1, 1) });
 			m.triangles.push_back({ at(j, 0), at(j + 1, 1), at(j, 1) });
