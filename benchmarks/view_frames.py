@@ -78,17 +78,11 @@ def grid(n):
     return [(2.0 * i, 2.0 * j, 2.0 * l) for i in range(k) for j in range(k) for l in range(k)][:n]
 
 
-def glWidget():
-    from PyQt5.QtWidgets import QApplication
-    for w in QApplication.allWidgets():
-        if w.inherits('QGLViewer'):
-            return w
-    raise RuntimeError('view_frames: no 3-D view widget')
-
-
 def frameTimes(frames):
     from PyQt5.QtWidgets import QApplication
-    w = glWidget()
+    w = spheropoly.view.widget()
+    if w is None:
+        raise RuntimeError('view_frames: no 3-D view widget')
     for _ in range(2):
         w.repaint()
         QApplication.processEvents()

@@ -65,13 +65,19 @@ def view(size=(640, 480), eye=None, lookAt=None, up=(0, 0, 1), overlays=True):
     return v
 
 
+def widget():
+    """The Qt widget of the open 3-D view (a QGLViewer), or None: for what YADE's view object
+    does not wrap (repaints, QGLViewer's slots)."""
+    from PyQt5.QtWidgets import QApplication
+    return next((w for w in QApplication.allWidgets() if w.inherits('QGLViewer')), None)
+
+
 def _setFormat(fmt):
     """QGLViewer writes snapshots as JPEG unless told otherwise (a slot YADE does not wrap)."""
     from PyQt5.QtCore import QMetaObject, Q_ARG, Qt
-    from PyQt5.QtWidgets import QApplication
-    for w in QApplication.allWidgets():
-        if w.inherits('QGLViewer'):
-            QMetaObject.invokeMethod(w, 'setSnapshotFormat', Qt.DirectConnection, Q_ARG('QString', fmt))
+    w = widget()
+    if w is not None:
+        QMetaObject.invokeMethod(w, 'setSnapshotFormat', Qt.DirectConnection, Q_ARG('QString', fmt))
 
 
 def snapshot(fileName, size=(640, 480), eye=None, lookAt=None, up=(0, 0, 1), contacts=False, wire=False, overlays=True, timeout=20.0):
